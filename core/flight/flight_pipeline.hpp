@@ -44,6 +44,8 @@ class FlightPipeline {
   trial::State state() const { return state_; }
   const PipelineStats& stats() const { return stats_; }
   const slq::Plan& flying_plan() const { return flying_; }
+  // The hoop prediction of the last successful replan, if any.
+  const std::optional<slq::ProjectileWaypoint>& waypoint() const { return waypoint_; }
   bool has_plan() const { return flying_.valid; }
   const PipelineSettings& settings() const { return settings_; }
 

@@ -38,6 +38,25 @@ flight::BodyPose observe(bool visible, const Eigen::Vector3d& p, const Eigen::Qu
   return pose;
 }
 
+// A new flying plan, and the true paths, every control tick.
+void record(TrialRecording& rec, const flight::FlightPipeline& pipeline, double& plan_t0, double t,
+            const Eigen::Vector3d& quad, const std::optional<FlyingHoop>& hoop) {
+  rec.quad.push_back({t, quad});
+  if (hoop) rec.hoop.push_back({t, hoop->centre(t)});
+  const slq::Plan& plan = pipeline.flying_plan();
+  if (!plan.valid || plan.t0 == plan_t0 || !pipeline.waypoint()) return;
+  plan_t0 = plan.t0;
+  ReplanRecord r;
+  r.t = t;
+  r.t_wp = pipeline.waypoint()->crossing_time();
+  r.predicted_hoop = pipeline.waypoint()->at(r.t_wp).segment<3>(model::kPos);
+  for (int k = 0; k <= plan.knots(); ++k) {
+    r.path.push_back(
+        {plan.time(k), plan.states[static_cast<std::size_t>(k)].segment<3>(model::kPos)});
+  }
+  rec.replans.push_back(std::move(r));
+}
+
 }  // namespace
 
 Rng trial_rng(std::uint64_t seed, int index) {
@@ -47,7 +66,7 @@ Rng trial_rng(std::uint64_t seed, int index) {
 
 TrialResult run_trial(const Scenario& sc, const flight::PipelineSettings& settings,
                       const RotorParams& rotors, std::uint64_t seed, int index,
-                      slq::SlqSolver::Clock clock) {
+                      slq::SlqSolver::Clock clock, TrialRecording* recording) {
   Rng rng = trial_rng(seed, index);
   const double g = settings.vehicle.gravity;
   TrialResult result;
@@ -82,6 +101,7 @@ TrialResult run_trial(const Scenario& sc, const flight::PipelineSettings& settin
                         sc.hoop.radius, 0.0);
   constexpr double kArmAt = 0.1;  // s: mocap has been flowing for a while
   bool armed = false;
+  double flying_plan_t0 = -1.0;
 
   for (long step = 1;; ++step) {
     const double t = static_cast<double>(step) * CrazyfliePlant::kPhysicsDt;
@@ -124,6 +144,7 @@ TrialResult run_trial(const Scenario& sc, const flight::PipelineSettings& settin
       }
       const control::LegacySetpoint sp = pipeline.tick(t);
       if (chance(rng) >= sc.radio.loss_probability) radio.push_back({t + draw.radio_latency, sp});
+      if (recording) record(*recording, pipeline, flying_plan_t0, t, plant.position(), hoop);
       if (pipeline.state() == trial::State::kHovering && release < 0.0) {
         (void)pipeline.command(trial::Event::kTrigger);
         release = t + kSettleBeforeThrow;

@@ -13,6 +13,7 @@
 #include "core/sim/crossing_scorer.hpp"
 #include "core/sim/hoop.hpp"
 #include "core/sim/scenario.hpp"
+#include "core/sim/trial_recording.hpp"
 
 namespace hoop::sim {
 
@@ -42,6 +43,6 @@ Rng trial_rng(std::uint64_t seed, int index);
 
 TrialResult run_trial(const Scenario& scenario, const flight::PipelineSettings& settings,
                       const RotorParams& rotors, std::uint64_t seed, int index,
-                      slq::SlqSolver::Clock clock = nullptr);
+                      slq::SlqSolver::Clock clock = nullptr, TrialRecording* recording = nullptr);
 
 }  // namespace hoop::sim
