@@ -5,6 +5,7 @@
 planner:
   replan_period: 0.2              # s between replans
   iterations: 1                   # SLQ iterations per replan
+  hoop_velocity_match: 0          # the paper flies level through the hoop
   commit:
     after_replans: 4              # stop replanning after this many
     window: 0.25                  # s, or once the crossing is closer than this

@@ -46,6 +46,7 @@ flight::PipelineSettings pipeline_settings(const Config& c) {
   s.thrust_coefficients = c.vehicle.rotor.thrust_coefficients;
   s.planner = slq_settings(c.planner);
   s.replan_period = c.planner.replan_period;
+  s.hoop_velocity_match = c.planner.hoop_velocity_match;
   s.commit_after_replans = c.planner.commit.after_replans;
   s.commit_window = c.planner.commit.window;
   s.tracking = c.tracking;

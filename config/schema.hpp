@@ -82,6 +82,8 @@ struct PlannerConfig {
   double tolerance = 1e-4;      // stop early when the relative cost change is below this
   double replan_period = 0.05;  // s (the paper: 0.2)
   double rho = 1000.0;          // 1/s², sharpness of the waypoint's Gaussian time window
+  // Fraction of the hoop's in-plane velocity (its fall) the quad matches at the crossing.
+  double hoop_velocity_match = 0.4;
   // The model's discretization in the planner: one evaluation per step, or RK4's four.
   slq::Integrator integrator = slq::Integrator::kConstantAcceleration;
   PlannerWeights weights;

@@ -32,6 +32,8 @@ planner:
   tolerance: 0.0001               # stop iterating when the relative cost change falls below this
   replan_period: 0.05             # s between replans (the paper: 0.2)
   rho: 1000                       # 1/s^2, sharpness of the waypoint's Gaussian time window
+  hoop_velocity_match: 0.4        # 0..1, share of the hoop's in-plane velocity (its fall) the quad
+                                  # matches at the crossing: timing errors then miss by less
   integrator: constant_acceleration  # model discretization: constant_acceleration (fast) or rk4
   weights:                        # diagonal cost weights; initial values, tuned by the planner work
     Q:                            # running state cost, about the goal

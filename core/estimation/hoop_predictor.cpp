@@ -18,6 +18,8 @@ HoopPredictor::HoopPredictor(const HoopPredictorSettings& s) : settings_(s) {
              "horizontal_velocity_factor = " << s.horizontal_velocity_factor);
   HOOP_CHECK(std::isfinite(s.passage_height), "passage_height = " << s.passage_height);
   HOOP_CHECK(std::isfinite(s.pass_speed) && s.pass_speed >= 0.0, "pass_speed = " << s.pass_speed);
+  HOOP_CHECK(s.velocity_match >= 0.0 && s.velocity_match <= 1.0,
+             "velocity_match = " << s.velocity_match << " is outside [0, 1]");
   HOOP_CHECK(std::isfinite(s.velocity_lag) && s.velocity_lag >= 0.0 && s.velocity_lag < 1.0,
              "velocity_lag = " << s.velocity_lag);
   const Eigen::Vector3d travel = horizontal(s.travel_direction);
@@ -55,6 +57,7 @@ std::optional<slq::ProjectileWaypoint::Params> HoopPredictor::predict(
   p.gravity = settings_.gravity;
   p.t_wp = *t_wp;
   p.pass_speed = settings_.pass_speed;
+  p.velocity_match = settings_.velocity_match;
   // The quad flies level through the hoop, so only the normal's horizontal part is usable; a
   // hoop lying nearly flat (or no orientation) leaves the travel direction.
   const Eigen::Vector3d n = o.normal.allFinite() ? horizontal(o.normal) : Eigen::Vector3d::Zero();

@@ -27,6 +27,7 @@ estimation::HoopPredictorSettings predictor_settings(const PipelineSettings& s) 
   p.horizontal_velocity_factor = s.horizontal_velocity_factor;
   p.passage_height = s.passage_height;
   p.pass_speed = s.pass_speed;
+  p.velocity_match = s.hoop_velocity_match;
   p.velocity_lag = 1.0 / (2.0 * M_PI * s.observer_cutoff_hz);
   p.travel_direction = s.goal - s.start;
   if (p.travel_direction.head<2>().norm() < 1e-6) p.travel_direction = {1, 0, 0};

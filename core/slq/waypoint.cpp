@@ -14,6 +14,8 @@ ProjectileWaypoint::ProjectileWaypoint(const Params& params) : p_(params) {
                  std::isfinite(p_.pass_speed),
              "t_anchor " << p_.t_anchor << ", t_wp " << p_.t_wp << ", gravity " << p_.gravity
                          << ", pass_speed " << p_.pass_speed);
+  HOOP_CHECK(p_.velocity_match >= 0.0 && p_.velocity_match <= 1.0,
+             "velocity_match = " << p_.velocity_match << " is outside [0, 1]");
   HOOP_CHECK(std::abs(p_.normal.norm() - 1.0) < 1e-9,
              "normal " << p_.normal.transpose() << " has length " << p_.normal.norm());
 }
@@ -23,7 +25,10 @@ model::State ProjectileWaypoint::at(double t) const {
   model::State x = model::State::Zero();
   x.segment<3>(model::kPos) = p_.position + p_.velocity * tau;
   x[model::kPos + 2] -= 0.5 * p_.gravity * tau * tau;
-  x.segment<3>(model::kVel) = p_.pass_speed * p_.normal;
+  Eigen::Vector3d hoop_velocity = p_.velocity;
+  hoop_velocity[2] -= p_.gravity * tau;
+  const Eigen::Vector3d in_plane = hoop_velocity - hoop_velocity.dot(p_.normal) * p_.normal;
+  x.segment<3>(model::kVel) = p_.pass_speed * p_.normal + p_.velocity_match * in_plane;
   return x;
 }
 

@@ -31,8 +31,11 @@ class StaticWaypoint final : public WaypointTrajectory {
 };
 
 // A hoop in free flight (paper Eq. 3): its centre follows p(t) = p0 + v0 τ − ½ g τ² e3 with
-// τ = t − t_anchor; the desired quad velocity is `pass_speed` along the hoop's unit normal.
-// Attitude and rates are level and still (weight them as the cost sees fit).
+// τ = t − t_anchor; the desired quad velocity is `pass_speed` along the hoop's unit normal plus
+// `velocity_match` times the hoop's own velocity in its plane (mostly its fall). Matching it
+// makes the crossing point insensitive to timing: arriving δt late then moves the quad
+// through the hoop's plane (1 − velocity_match) v δt off centre instead of v δt. Attitude
+// and rates are level and still (weight them as the cost sees fit).
 class ProjectileWaypoint final : public WaypointTrajectory {
  public:
   struct Params {
@@ -42,6 +45,7 @@ class ProjectileWaypoint final : public WaypointTrajectory {
     double gravity = 9.81;
     Eigen::Vector3d normal{1, 0, 0};  // direction the quad should fly through
     double pass_speed = 1.0;          // m/s along the normal at the crossing
+    double velocity_match = 0.0;      // 0..1, fraction of the hoop's in-plane velocity
     double t_wp = 0.0;
   };
   // Throws std::invalid_argument when the normal is not a unit vector or a value is not finite.

@@ -51,6 +51,19 @@ TEST(HoopPredictor, HorizontalVelocityFactorScalesOnlyTheHorizontal) {
   EXPECT_EQ(p->velocity, Vector3d(0.5, -0.2, 5.0));
 }
 
+TEST(HoopPredictor, WaypointMatchesTheConfiguredShareOfTheHoopsFall) {
+  HoopPredictorSettings s;
+  s.velocity_match = 0.4;
+  const auto p = HoopPredictor(s).predict({0.0, {0, 0, 1.5}, {0.0, 0.0, 5.0}, {1, 0, 0}});
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->velocity_match, 0.4);
+  // At the crossing the hoop falls at v_z(t_wp); the waypoint asks for 0.4 of that.
+  const double vz = 5.0 - kG * p->t_wp;
+  EXPECT_NEAR(slq::ProjectileWaypoint(*p).at(p->t_wp)[8], 0.4 * vz, 1e-12);
+  s.velocity_match = 1.2;
+  EXPECT_THROW(HoopPredictor{s}, std::invalid_argument);
+}
+
 TEST(HoopPredictor, NormalComesFromTheOrientationFacingTheTravel) {
   const HoopPredictor predictor({});
   const Vector3d tilted(-std::cos(0.3), -std::sin(0.3), 0.2);  // facing backwards, tipped

@@ -103,5 +103,22 @@ TEST(ProjectileWaypoint, FollowsTheParabolaWithTheNormalVelocity) {
   EXPECT_THROW(ProjectileWaypoint{bad}, std::invalid_argument);
 }
 
+TEST(ProjectileWaypoint, MatchesTheChosenShareOfTheHoopsInPlaneVelocity) {
+  ProjectileWaypoint::Params p = testing::FallingHoop::params();
+  p.velocity = {0.4, 0.3, 1.0};  // along the normal, across it, and up
+  p.velocity_match = 0.25;
+  const ProjectileWaypoint waypoint(p);
+  const double tau = 0.3;
+  const State x = waypoint.at(p.t_anchor + tau);
+  // The normal part is the pass speed alone: the hoop's own motion along it is not copied.
+  EXPECT_NEAR(x[model::kVel + 0], p.pass_speed * p.normal[0], 1e-12);
+  EXPECT_NEAR(x[model::kVel + 1], 0.25 * 0.3, 1e-12);
+  EXPECT_NEAR(x[model::kVel + 2], 0.25 * (1.0 - p.gravity * tau), 1e-12);
+  p.velocity_match = 1.5;
+  EXPECT_THROW(ProjectileWaypoint{p}, std::invalid_argument);
+  p.velocity_match = -0.1;
+  EXPECT_THROW(ProjectileWaypoint{p}, std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace hoop::slq
