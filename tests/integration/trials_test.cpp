@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "config/loader.hpp"
 #include "config/planner_settings.hpp"
 #include "config/scenario_loader.hpp"
@@ -76,27 +78,28 @@ TEST_F(Trials, AnIdealThrowInAPerfectWorldIsACleanCentredPass) {
   const sim::TrialResult t = sim::run_trial(ideal, config::pipeline_settings(config),
                                             config::rotor_params(config.vehicle), 1, 0);
   EXPECT_EQ(t.score.outcome, sim::Outcome::kClean) << sim::to_string(t.score.reason);
-  EXPECT_LT(t.score.error, 0.15);
+  EXPECT_LT(t.score.error, 0.15) << t.score.error;
   EXPECT_GT(t.replans, 4);
   EXPECT_FALSE(t.crashed);
 }
 
 // The targets are 95 % clean and 5 cm; these bounds guard what the loop does today
-// (200 trials measured 97.5 % clean, 12.8 cm) and that it beats the paper's schedule.
+// (1000 trials measured 97.6 % clean, 8.9 cm) and that it beats the paper's schedule flown by
+// the same pipeline (config/paper_baseline.yaml: 58.8 %, 31.9 cm).
 TEST_F(Trials, FiftyPaperTrialsBeatThePapersOwnSchedule) {
   const RunStats ours = fly(config::pipeline_settings(config), 50);
   EXPECT_GE(ours.clean_rate(), 0.9);
-  EXPECT_LE(ours.mean_error(), 0.2);
+  EXPECT_LE(ours.mean_error(), 0.12);
 
-  flight::PipelineSettings paper = config::pipeline_settings(config);
-  paper.replan_period = 0.2;
-  paper.commit_after_replans = 4;
-  paper.commit_window = 0.25;
-  paper.tracking.max_tilt_deg = 30;
-  paper.tracking.lookahead = paper.tracking.feedforward_lookahead = 0.03;
-  const RunStats baseline = fly(paper, 50);
+  const auto paper_config =
+      config::load_config_file(std::string(HOOP_SOURCE_DIR) + "/config/paper_baseline.yaml");
+  ASSERT_TRUE(paper_config);
+  const RunStats baseline = fly(config::pipeline_settings(*paper_config), 50);
   EXPECT_GT(ours.clean_rate(), baseline.clean_rate());
   EXPECT_LT(ours.mean_error(), baseline.mean_error());
+  std::printf("50 trials: %.0f %% clean, %.1f cm; the paper's schedule: %.0f %%, %.1f cm\n",
+              100 * ours.clean_rate(), 100 * ours.mean_error(), 100 * baseline.clean_rate(),
+              100 * baseline.mean_error());
 }
 
 }  // namespace
