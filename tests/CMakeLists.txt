@@ -54,9 +54,12 @@ if(HOOP_BUILD_TESTS)
   target_link_libraries(hoop_integration_tests PRIVATE hoop_config)
 
   hoop_test(hoop_tools_tests
+    tools/plot/checksums_test.cpp
+    tools/plot/png_reader.cpp
+    tools/plot/png_test.cpp
     tools/trial_report_test.cpp
   )
-  target_link_libraries(hoop_tools_tests PRIVATE hoop_tools_report)
+  target_link_libraries(hoop_tools_tests PRIVATE hoop_tools_report hoop_tools_plot)
 
   hoop_test(hoop_daemon_tests
     daemon/config_commands_test.cpp

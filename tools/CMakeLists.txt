@@ -9,3 +9,11 @@ target_link_libraries(hoop_tools_report PUBLIC hoop_core PRIVATE fmt::fmt)
 
 add_executable(hoopsim hoopsim/main.cpp)
 target_link_libraries(hoopsim PRIVATE hoop_tools_report hoop_config CLI11::CLI11 Threads::Threads)
+
+# The paper's figures as PNG files: a raster canvas with a built-in font and a store-only PNG
+# encoder, so that plotting needs no library beyond what hoopsim already links.
+add_library(hoop_tools_plot STATIC
+  hoopsim/plot/checksums.cpp
+  hoopsim/plot/png.cpp
+)
+target_link_libraries(hoop_tools_plot PUBLIC hoop_core hoop_tools_report PRIVATE fmt::fmt)
