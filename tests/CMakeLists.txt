@@ -54,7 +54,10 @@ if(HOOP_BUILD_TESTS)
   target_link_libraries(hoop_integration_tests PRIVATE hoop_config)
 
   hoop_test(hoop_tools_tests
+    tools/plot/axes_test.cpp
+    tools/plot/canvas_test.cpp
     tools/plot/checksums_test.cpp
+    tools/plot/font_test.cpp
     tools/plot/png_reader.cpp
     tools/plot/png_test.cpp
     tools/trial_report_test.cpp

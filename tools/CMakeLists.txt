@@ -13,7 +13,11 @@ target_link_libraries(hoopsim PRIVATE hoop_tools_report hoop_config CLI11::CLI11
 # The paper's figures as PNG files: a raster canvas with a built-in font and a store-only PNG
 # encoder, so that plotting needs no library beyond what hoopsim already links.
 add_library(hoop_tools_plot STATIC
+  hoopsim/plot/axes.cpp
+  hoopsim/plot/canvas.cpp
   hoopsim/plot/checksums.cpp
+  hoopsim/plot/font.cpp
   hoopsim/plot/png.cpp
+  hoopsim/plot/titles.cpp
 )
 target_link_libraries(hoop_tools_plot PUBLIC hoop_core hoop_tools_report PRIVATE fmt::fmt)
