@@ -57,12 +57,14 @@ if(HOOP_BUILD_TESTS)
     tools/plot/axes_test.cpp
     tools/plot/canvas_test.cpp
     tools/plot/checksums_test.cpp
+    tools/plot/figures_test.cpp
     tools/plot/font_test.cpp
+    tools/plot/png_files_test.cpp
     tools/plot/png_reader.cpp
     tools/plot/png_test.cpp
     tools/trial_report_test.cpp
   )
-  target_link_libraries(hoop_tools_tests PRIVATE hoop_tools_report hoop_tools_plot)
+  target_link_libraries(hoop_tools_tests PRIVATE hoop_tools_report hoop_tools_plot hoop_config)
 
   hoop_test(hoop_daemon_tests
     daemon/config_commands_test.cpp

@@ -16,8 +16,13 @@ add_library(hoop_tools_plot STATIC
   hoopsim/plot/axes.cpp
   hoopsim/plot/canvas.cpp
   hoopsim/plot/checksums.cpp
+  hoopsim/plot/crossings_figure.cpp
   hoopsim/plot/font.cpp
+  hoopsim/plot/legend.cpp
   hoopsim/plot/png.cpp
+  hoopsim/plot/png_files.cpp
+  hoopsim/plot/replans_figure.cpp
+  hoopsim/plot/side_view.cpp
   hoopsim/plot/titles.cpp
 )
 target_link_libraries(hoop_tools_plot PUBLIC hoop_core hoop_tools_report PRIVATE fmt::fmt)

@@ -1,0 +1,169 @@
+#include "tools/hoopsim/plot/figures.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "config/loader.hpp"
+#include "config/planner_settings.hpp"
+#include "config/scenario_loader.hpp"
+#include "tools/hoopsim/plot/side_view.hpp"
+
+namespace hoop::plot {
+namespace {
+
+constexpr Rgb kWhite{255, 255, 255};
+
+sim::TrialResult crossing(int index, sim::Outcome outcome, double across, double up) {
+  sim::TrialResult t;
+  t.index = index;
+  t.score.outcome = outcome;
+  t.score.crossed = true;
+  t.score.point = {across, up};
+  t.score.error = std::hypot(across, up);
+  return t;
+}
+
+Rgb at(const Image& img, Point p) {
+  return img.at(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+}
+
+// Within a few levels per channel: a stroke's nearest pixel centre may be a little off its
+// centre line, and anti-aliasing then mixes in some background.
+bool near(Rgb a, Rgb b) {
+  return std::abs(a.r - b.r) <= 12 && std::abs(a.g - b.g) <= 12 && std::abs(a.b - b.b) <= 12;
+}
+
+// White or the light grey of the grid: nothing drawn there.
+bool empty(Rgb c) {
+  return c.r == c.g && c.g == c.b && c.r >= 225;
+}
+
+// Which of red, green and blue is strongest, as a letter.
+char dominant(Rgb c) {
+  if (c.g > c.r && c.g > c.b) return 'g';
+  if (c.b > c.r && c.b > c.g) return 'b';
+  if (c.r > c.g && c.r > c.b) return 'r';
+  return '-';
+}
+
+TEST(CrossingsFigure, MarksEachCrossingPointInItsOutcomesColour) {
+  sim::Scenario sc;
+  sc.name = "unit";
+  sim::TrialResult never;
+  never.score.outcome = sim::Outcome::kMiss;  // not crossed: no point
+  const std::vector<sim::TrialResult> trials{crossing(0, sim::Outcome::kClean, 0.10, -0.05),
+                                             crossing(1, sim::Outcome::kMiss, -0.55, 0.30), never};
+  const auto stats = tools::statistics(trials, {});
+  const Image img = crossings_figure(sc, trials, stats);
+  EXPECT_EQ(img.width(), 1160);
+  EXPECT_EQ(img.height(), 810);
+
+  const Axes axes = crossings_axes(sc, trials);
+  EXPECT_DOUBLE_EQ(axes.x().span(), axes.y().span());  // equal aspect on a square area
+  EXPECT_GE(axes.x().hi, 55 * 1.05 - 1e-9);            // the miss is in view
+  EXPECT_EQ(dominant(at(img, axes.pixel(10, -5))), 'g');
+  EXPECT_EQ(dominant(at(img, axes.pixel(-55, 30))), 'b');
+  EXPECT_EQ(at(img, axes.pixel(0, 44)), (Rgb{70, 70, 70}));  // on the ring
+  EXPECT_EQ(at(img, axes.pixel(15, 25)), kWhite);            // inside it, no crossing there
+}
+
+TEST(CrossingsFigure, FarMissesDoNotShrinkTheHoopBeyondTwoAndAHalfRadii) {
+  sim::Scenario sc;
+  const std::vector<sim::TrialResult> trials{crossing(0, sim::Outcome::kMiss, 3.0, 0.0)};
+  EXPECT_NEAR(crossings_axes(sc, trials).x().hi, 2.5 * 44, 1e-9);
+}
+
+// A made-up trial: the quad along x at 2 m, the hoop up and down at x = 0, two plans.
+sim::TrialRecording recording() {
+  sim::TrialRecording rec;
+  for (int k = 0; k <= 200; ++k) {
+    const double t = k * 0.01;
+    rec.quad.push_back({t, Eigen::Vector3d(-1 + t, 0, 2)});
+    rec.hoop.push_back({t, Eigen::Vector3d(0, 0, 1.2 + 2.5 * t - 1.5 * t * t)});
+  }
+  for (int i = 0; i < 2; ++i) {
+    sim::ReplanRecord r;
+    r.t = 0.2 + 0.1 * i;
+    r.t_wp = 1.0;
+    r.predicted_hoop = Eigen::Vector3d(0.1 * (1 - i), 0, 2.0);
+    for (int k = 0; k <= 30; ++k) {
+      r.path.push_back({r.t + 0.1 * k, Eigen::Vector3d(-0.8 + 0.07 * k, 0, 1.9 - 0.1 * i)});
+    }
+    rec.replans.push_back(r);
+  }
+  return rec;
+}
+
+TEST(ReplansFigure, DrawsPlansPredictionsAndTruePathsWhereTheyAre) {
+  sim::Scenario sc;
+  sc.name = "unit";
+  sc.quad.start = {-1, 0, 2};
+  sc.quad.goal = {1, 0, 2};
+  sim::TrialResult trial = crossing(4, sim::Outcome::kClean, 0.02, 0.0);
+  trial.score.time = 1.0;
+  const sim::TrialRecording rec = recording();
+  const Image img = replans_figure(sc, trial, rec);
+  EXPECT_EQ(img.width(), 1240);
+  EXPECT_EQ(img.height(), 780);
+
+  const Axes axes = replans_axes(sc, trial, rec);
+  EXPECT_EQ(at(img, axes.pixel(-0.5, 2.0)), (Rgb{0, 0, 0}));           // quad, over the passage
+  EXPECT_EQ(at(img, axes.pixel(0.0, 1.5)), SideView::kHoop);           // hoop on its way up
+  EXPECT_TRUE(near(at(img, axes.pixel(-0.45, 1.9)), plan_ramp(0.0)));  // first plan
+  EXPECT_TRUE(near(at(img, axes.pixel(-0.45, 1.8)), plan_ramp(1.0)));  // last plan
+  EXPECT_EQ(at(img, axes.pixel(0.0, 2.0)), plan_ramp(1.0));            // its prediction
+  EXPECT_FALSE(empty(at(img, axes.pixel(0.1, 2.0))));                  // the first one's
+  EXPECT_TRUE(empty(at(img, axes.pixel(-0.45, 2.15))));                // above it all
+}
+
+TEST(ReplansFigure, SideViewFollowsStartToGoal) {
+  sim::Scenario sc;
+  sc.quad.start = {0, -1, 1};
+  sc.quad.goal = {0, 3, 2};
+  sim::TrialRecording rec;
+  const SideView view(sc, rec);
+  EXPECT_NEAR((view.along - Eigen::Vector3d::UnitY()).norm(), 0, 1e-12);
+  EXPECT_EQ(view.horizontal_label(), "y (m)");
+  sc.quad.goal = {1, 0, 1};
+  EXPECT_EQ(SideView(sc, rec).horizontal_label(), "along start -> goal (m)");
+}
+
+TEST(ReplansFigure, PositionsBetweenSamplesAreInterpolated) {
+  const std::vector<sim::TimedPoint> path{{0.0, Eigen::Vector3d(0, 0, 0)},
+                                          {1.0, Eigen::Vector3d(2, 0, 4)}};
+  EXPECT_NEAR((*position_at(path, 0.25) - Eigen::Vector3d(0.5, 0, 1)).norm(), 0, 1e-12);
+  EXPECT_FALSE(position_at(path, 1.5).has_value());
+  EXPECT_FALSE(position_at({}, 0.0).has_value());
+}
+
+// hoopsim draws Fig. 10 by flying the chosen trial again with a recording: that is only right
+// if recording changes nothing and the re-run is the same trial.
+TEST(ReplansFigure, ARecordedReRunIsTheSameTrial) {
+  const auto config = config::load_embedded_sim_config();
+  ASSERT_TRUE(config);
+  const auto sc =
+      config::load_scenario_file(std::string(HOOP_SOURCE_DIR) + "/../shared/scenarios/paper.yaml");
+  ASSERT_TRUE(sc) << sc.error().front().to_string();
+  const auto settings = config::pipeline_settings(*config);
+  const auto rotors = config::rotor_params(config->vehicle);
+  const sim::TrialResult plain = sim::run_trial(*sc, settings, rotors, 1, 2);
+  sim::TrialRecording rec;
+  const sim::TrialResult again = sim::run_trial(*sc, settings, rotors, 1, 2, nullptr, &rec);
+  EXPECT_EQ(again.score.outcome, plain.score.outcome);
+  EXPECT_EQ(again.score.point, plain.score.point);
+  EXPECT_EQ(again.replans, plain.replans);
+  ASSERT_FALSE(rec.replans.empty());
+  EXPECT_LE(static_cast<int>(rec.replans.size()), plain.replans);
+  EXPECT_FALSE(rec.quad.empty());
+  EXPECT_FALSE(rec.hoop.empty());
+
+  const Image img = replans_figure(*sc, again, rec);
+  const Axes axes = replans_axes(*sc, again, rec);
+  const Point last =
+      axes.pixel(rec.replans.back().predicted_hoop.x(), rec.replans.back().predicted_hoop.z());
+  EXPECT_EQ(at(img, last), plan_ramp(1.0));
+}
+
+}  // namespace
+}  // namespace hoop::plot

@@ -1,0 +1,42 @@
+#pragma once
+// The paper's two figures, drawn from a `hoopsim trials` run:
+//   Fig. 9, where every crossed trial crossed the hoop's plane, coloured by outcome;
+//   Fig. 10, one trial from the side: every flown plan, the hoop prediction each was made for,
+//   and the true paths of the quad and the hoop.
+
+#include <string>
+#include <vector>
+
+#include "core/sim/scenario.hpp"
+#include "core/sim/trial_recording.hpp"
+#include "core/sim/trial_runner.hpp"
+#include "tools/hoopsim/plot/axes.hpp"
+#include "tools/hoopsim/plot/image.hpp"
+#include "tools/hoopsim/trial_report.hpp"
+
+namespace hoop::plot {
+
+inline constexpr const char* kCrossingsFile = "fig9_crossings.png";
+inline constexpr const char* kReplansFile = "fig10_replans.png";
+
+// Fig. 9: crossing points in the hoop's plane (across, up) in cm, with the ring and the circle
+// inside which the quad's centre passes without touching it.
+Image crossings_figure(const sim::Scenario& scenario, const std::vector<sim::TrialResult>& trials,
+                       const tools::RunStatistics& stats);
+
+// Fig. 10: trial `trial` seen from the side, its horizontal axis along start -> goal.
+Image replans_figure(const sim::Scenario& scenario, const sim::TrialResult& trial,
+                     const sim::TrialRecording& recording);
+
+// Where each figure puts its (main) axes and which ranges they show: the figures' layout, for
+// the tests to find what should be drawn where. Fig. 9's are in cm; Fig. 10's whole side view
+// in metres, along start -> goal and up.
+Axes crossings_axes(const sim::Scenario& scenario, const std::vector<sim::TrialResult>& trials);
+Axes replans_axes(const sim::Scenario& scenario, const sim::TrialResult& trial,
+                  const sim::TrialRecording& recording);
+
+// The figures' colour for each outcome, and its label ("clipped through").
+Rgb outcome_colour(sim::Outcome outcome);
+std::string outcome_label(sim::Outcome outcome);
+
+}  // namespace hoop::plot
