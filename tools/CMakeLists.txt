@@ -26,3 +26,4 @@ add_library(hoop_tools_plot STATIC
   hoopsim/plot/titles.cpp
 )
 target_link_libraries(hoop_tools_plot PUBLIC hoop_core hoop_tools_report PRIVATE fmt::fmt)
+target_link_libraries(hoopsim PRIVATE hoop_tools_plot)

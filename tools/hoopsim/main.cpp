@@ -1,6 +1,6 @@
 // hoopsim: the simulated world as a tool. `hoopsim trials` runs Monte Carlo trials of a
-// scenario file in virtual time and reports them (hoopsim serve, the world over the real
-// protocols, arrives with the transports).
+// scenario file in virtual time and reports them, optionally with the paper's Fig. 9 and 10 as
+// PNG files (hoopsim serve, the world over the real protocols, arrives with the transports).
 
 #include <unistd.h>
 
@@ -15,6 +15,8 @@
 #include "config/loader.hpp"
 #include "config/planner_settings.hpp"
 #include "config/scenario_loader.hpp"
+#include "tools/hoopsim/plot/figures.hpp"
+#include "tools/hoopsim/plot/png_files.hpp"
 #include "tools/hoopsim/trial_report.hpp"
 
 namespace {
@@ -37,15 +39,52 @@ void progress(int done, int total) {
   std::fflush(stderr);
 }
 
-int run_trials(const std::string& scenario_path, const std::string& config_path, int count,
-               std::uint64_t seed, int jobs, const std::string& json_path) {
-  const auto config = config_path.empty() ? hoop::config::load_embedded_sim_config()
-                                          : hoop::config::load_config_file(config_path);
+struct Options {
+  std::string scenario, config, json, plots;
+  int count = 100, jobs = 1, plot_trial = 0;
+  std::uint64_t seed = 1;
+};
+
+// Fig. 9 from the whole run; Fig. 10 from trial `plot_trial` flown again with a recording
+// (a trial is reproducible from (scenario, seed, index), and the Monte Carlo run records
+// nothing, so that it allocates nothing per tick). Returns the exit status.
+int write_plots(const Options& o, const hoop::sim::Scenario& scenario,
+                const hoop::flight::PipelineSettings& settings,
+                const hoop::sim::RotorParams& rotors,
+                const std::vector<hoop::sim::TrialResult>& results,
+                const hoop::tools::RunStatistics& stats) {
+  try {
+    hoop::sim::TrialRecording recording;
+    const hoop::sim::TrialResult trial =
+        hoop::sim::run_trial(scenario, settings, rotors, o.seed, o.plot_trial, nullptr, &recording);
+    std::vector<hoop::plot::NamedImage> images;
+    images.push_back(
+        {hoop::plot::kCrossingsFile, hoop::plot::crossings_figure(scenario, results, stats)});
+    images.push_back(
+        {hoop::plot::kReplansFile, hoop::plot::replans_figure(scenario, trial, recording)});
+    const auto written = hoop::plot::write_pngs(o.plots, images);
+    if (!written) {
+      std::cerr << "hoopsim: --plots: " << written.error().message << "\n";
+      return 1;
+    }
+    for (const auto& path : *written) std::cout << "wrote " << path.string() << "\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "hoopsim: --plots " << o.plots << ": cannot draw the figures: " << e.what()
+              << "\n";
+    return 1;
+  }
+}
+
+int run_trials(const Options& o) {
+  const int count = o.count, jobs = o.jobs;
+  const auto config = o.config.empty() ? hoop::config::load_embedded_sim_config()
+                                       : hoop::config::load_config_file(o.config);
   if (!config) {
     print_errors(config.error());
     return 2;
   }
-  const auto scenario = hoop::config::load_scenario_file(scenario_path);
+  const auto scenario = hoop::config::load_scenario_file(o.scenario);
   if (!scenario) {
     print_errors(scenario.error());
     return 2;
@@ -61,7 +100,7 @@ int run_trials(const std::string& scenario_path, const std::string& config_path,
     for (int i = next++; i < count; i = next++) {
       const auto t0 = std::chrono::steady_clock::now();
       results[static_cast<std::size_t>(i)] =
-          hoop::sim::run_trial(*scenario, settings, rotors, seed, i, &steady_ns);
+          hoop::sim::run_trial(*scenario, settings, rotors, o.seed, i, &steady_ns);
       cpu[static_cast<std::size_t>(i)] =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       ++done;
@@ -82,22 +121,27 @@ int run_trials(const std::string& scenario_path, const std::string& config_path,
 
   hoop::tools::RunInfo info;
   info.scenario = scenario->name;
-  info.seed = seed;
+  info.seed = o.seed;
   info.jobs = jobs;
   info.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (const double c : cpu) info.cpu_seconds += c;
   const auto stats = hoop::tools::statistics(results, info);
   std::cout << hoop::tools::summary_table(stats, info);
-  if (!json_path.empty()) {
-    std::ofstream out(json_path);
+  // A failure to write one output does not stop the others: each says what went wrong.
+  int status = 0;
+  if (!o.json.empty()) {
+    std::ofstream out(o.json);
     out << hoop::tools::to_json(results, stats, info);
     if (!out) {
-      std::cerr << "hoopsim: cannot write " << json_path << "\n";
-      return 1;
+      std::cerr << "hoopsim: cannot write " << o.json << "\n";
+      status = 1;
     }
   }
-  return 0;
+  if (!o.plots.empty() && write_plots(o, *scenario, settings, rotors, results, stats) != 0) {
+    status = 1;
+  }
+  return status;
 }
 
 }  // namespace
@@ -106,21 +150,45 @@ int main(int argc, char** argv) {
   CLI::App app{"hoopsim: hoopd's simulated world (a Crazyflie and a thrown hoop)."};
   app.require_subcommand(1);
   auto* trials = app.add_subcommand(
-      "trials", "Run Monte Carlo trials of a scenario in virtual time and print the statistics");
-  std::string scenario, config, json;
-  int count = 100, jobs = 1;
-  std::uint64_t seed = 1;
-  trials->add_option("--scenario", scenario, "Scenario file (shared/scenarios/README.md form)")
+      "trials",
+      "Run Monte Carlo trials of a scenario in virtual time and print the statistics; optionally "
+      "write them as JSON and draw the paper's Fig. 9 and 10");
+  Options o;
+  trials->add_option("--scenario", o.scenario, "Scenario file (shared/scenarios/README.md form)")
       ->required()
       ->check(CLI::ExistingFile);
   trials
-      ->add_option("--config", config,
+      ->add_option("--config", o.config,
                    "hoopd config to fly with (default: the built-in config/sim.yaml)")
       ->check(CLI::ExistingFile);
-  trials->add_option("--count", count, "Number of trials")->check(CLI::Range(1, 1000000));
-  trials->add_option("--seed", seed, "Seed of the run; trial i draws from (seed, i)");
-  trials->add_option("--jobs", jobs, "Trials run in parallel")->check(CLI::Range(1, 256));
-  trials->add_option("--json", json, "Write every trial and the statistics as JSON to this file");
+  trials->add_option("--count", o.count, "Number of trials")->check(CLI::Range(1, 1000000));
+  trials->add_option("--seed", o.seed, "Seed of the run; trial i draws from (seed, i)");
+  trials->add_option("--jobs", o.jobs, "Trials run in parallel")->check(CLI::Range(1, 256));
+  trials->add_option("--json", o.json, "Write every trial and the statistics as JSON to this file");
+  auto* plots =
+      trials
+          ->add_option(
+              "--plots", o.plots,
+              "Write the paper's figures as PNG files into this directory (created if missing): "
+              "fig9_crossings.png, every crossed trial's crossing point in the hoop's plane by "
+              "outcome, and fig10_replans.png, the plans one trial flew (see --plot-trial) from "
+              "the side")
+          ->type_name("DIR");
+  trials
+      ->add_option("--plot-trial", o.plot_trial,
+                   "The trial fig10_replans.png shows, 0 to --count minus 1 (default 0); flown "
+                   "again with a recording after the run")
+      ->type_name("K")
+      ->needs(plots);
   CLI11_PARSE(app, argc, argv);
-  return run_trials(scenario, config, count, seed, jobs, json);
+  if (plots->count() > 0 && o.plots.empty()) {
+    std::cerr << "hoopsim: --plots needs a directory name\n";
+    return 2;
+  }
+  if (o.plot_trial < 0 || o.plot_trial >= o.count) {
+    std::cerr << "hoopsim: --plot-trial " << o.plot_trial << " is out of range: the run has "
+              << o.count << " trial(s), numbered 0 to " << o.count - 1 << "\n";
+    return 2;
+  }
+  return run_trials(o);
 }
