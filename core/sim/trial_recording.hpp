@@ -15,10 +15,10 @@ struct TimedPoint {
 };
 
 struct ReplanRecord {
-  double t = 0.0;                  // when the plan started being flown (s)
-  double t_wp = 0.0;               // the crossing time it was made for (s)
-  Eigen::Vector3d predicted_hoop;  // the predicted hoop centre at t_wp
-  std::vector<TimedPoint> path;    // the plan's positions, every knot
+  double t = 0.0;     // when the plan started being flown (s)
+  double t_wp = 0.0;  // the crossing time it was made for (s)
+  Eigen::Vector3d predicted_hoop = Eigen::Vector3d::Zero();  // the hoop centre predicted at t_wp
+  std::vector<TimedPoint> path;                              // the plan's positions, every knot
 };
 
 struct TrialRecording {
