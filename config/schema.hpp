@@ -84,6 +84,9 @@ struct PlannerConfig {
   double rho = 1000.0;          // 1/s², sharpness of the waypoint's Gaussian time window
   // Fraction of the hoop's in-plane velocity (its fall) the quad matches at the crossing.
   double hoop_velocity_match = 0.4;
+  // Virtual time: a plan requested at t is flown from the first control tick at or after
+  // t + this (hoopsim trials --measured-delay uses each solve's measured time instead).
+  double compute_delay = 0.003;  // s
   // The model's discretization in the planner: one evaluation per step, or RK4's four.
   slq::Integrator integrator = slq::Integrator::kConstantAcceleration;
   PlannerWeights weights;

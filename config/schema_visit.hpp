@@ -120,6 +120,7 @@ void visit(V& v, PlannerConfig& c) {
   v.number("replan_period", c.replan_period, positive_up_to(10.0), "s", kOptional);
   v.number("rho", c.rho, positive_up_to(1e6), "1/s^2", kOptional);
   v.number("hoop_velocity_match", c.hoop_velocity_match, between(0.0, 1.0), "", kOptional);
+  v.number("compute_delay", c.compute_delay, between(0.0, 1.0), "s", kOptional);
   v.choice("integrator", c.integrator, kIntegrators);
   v.section("weights", c.weights, kOptional);
   v.section("commit", c.commit, kOptional);

@@ -34,6 +34,8 @@ planner:
   rho: 1000                       # 1/s^2, sharpness of the waypoint's Gaussian time window
   hoop_velocity_match: 0.4        # 0..1, share of the hoop's in-plane velocity (its fall) the quad
                                   # matches at the crossing: timing errors then miss by less
+  compute_delay: 0.003            # s; simulation only: a replan is flown this long after it
+                                  # was asked for (hoopsim trials --measured-delay: its solve time)
   integrator: constant_acceleration  # model discretization: constant_acceleration (fast) or rk4
   weights:                        # diagonal cost weights; initial values, tuned by the planner work
     Q:                            # running state cost, about the goal

@@ -4,6 +4,7 @@ add_library(hoop_core STATIC
   control/position_controller.cpp
   estimation/hoop_predictor.cpp
   flight/flight_pipeline.cpp
+  flight/replanner.cpp
   estimation/velocity_observer.cpp
   math/euler_zyx.cpp
   model/quad_model.cpp
@@ -13,7 +14,7 @@ add_library(hoop_core STATIC
   sim/crossing_scorer.cpp
   sim/distribution.cpp
   sim/hoop.cpp
-  sim/trial_runner.cpp
+  sim/sim_world.cpp
   slq/lqr.cpp
   slq/quadratic_costs.cpp
   slq/slq_solver.cpp

@@ -3,6 +3,9 @@ find_package(CLI11 REQUIRED)
 
 add_library(hoop_daemon STATIC
   config_commands.cpp
+  flight_tasks.cpp
+  virtual_scheduler.cpp
+  virtual_trial.cpp
 )
 target_link_libraries(hoop_daemon PUBLIC hoop_core hoop_io hoop_config)
 

@@ -51,7 +51,7 @@ if(HOOP_BUILD_TESTS)
   hoop_test(hoop_integration_tests
     integration/trials_test.cpp
   )
-  target_link_libraries(hoop_integration_tests PRIVATE hoop_config)
+  target_link_libraries(hoop_integration_tests PRIVATE hoop_daemon)
 
   hoop_test(hoop_tools_tests
     tools/plot/axes_test.cpp
@@ -64,10 +64,12 @@ if(HOOP_BUILD_TESTS)
     tools/plot/png_test.cpp
     tools/trial_report_test.cpp
   )
-  target_link_libraries(hoop_tools_tests PRIVATE hoop_tools_report hoop_tools_plot hoop_config)
+  target_link_libraries(hoop_tools_tests PRIVATE hoop_tools_report hoop_tools_plot hoop_daemon)
 
   hoop_test(hoop_daemon_tests
     daemon/config_commands_test.cpp
+    daemon/flight_tasks_test.cpp
+    daemon/virtual_scheduler_test.cpp
   )
   target_link_libraries(hoop_daemon_tests PRIVATE hoop_daemon)
 

@@ -8,7 +8,7 @@ add_library(hoop_tools_report STATIC hoopsim/trial_report.cpp)
 target_link_libraries(hoop_tools_report PUBLIC hoop_core PRIVATE fmt::fmt)
 
 add_executable(hoopsim hoopsim/main.cpp)
-target_link_libraries(hoopsim PRIVATE hoop_tools_report hoop_config CLI11::CLI11 Threads::Threads)
+target_link_libraries(hoopsim PRIVATE hoop_tools_report hoop_daemon CLI11::CLI11 Threads::Threads)
 
 # The paper's figures as PNG files: a raster canvas with a built-in font and a store-only PNG
 # encoder, so that plotting needs no library beyond what hoopsim already links.

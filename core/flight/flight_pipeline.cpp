@@ -21,22 +21,9 @@ constexpr double kGoalSettleFor = 1.0;     // s at the goal after the plan ends
 constexpr double kLandingSpeed = 0.4;      // m/s down
 constexpr double kLandedHeight = 0.06;     // m
 
-estimation::HoopPredictorSettings predictor_settings(const PipelineSettings& s) {
-  estimation::HoopPredictorSettings p;
-  p.gravity = s.vehicle.gravity;
-  p.horizontal_velocity_factor = s.horizontal_velocity_factor;
-  p.passage_height = s.passage_height;
-  p.pass_speed = s.pass_speed;
-  p.velocity_match = s.hoop_velocity_match;
-  p.velocity_lag = 1.0 / (2.0 * M_PI * s.observer_cutoff_hz);
-  p.travel_direction = s.goal - s.start;
-  if (p.travel_direction.head<2>().norm() < 1e-6) p.travel_direction = {1, 0, 0};
-  return p;
-}
-
 }  // namespace
 
-FlightPipeline::FlightPipeline(const PipelineSettings& s, slq::SlqSolver::Clock clock)
+FlightPipeline::FlightPipeline(const PipelineSettings& s)
     : settings_(s),
       thrust_limit_(4.0 *
                     model::motor_thrust(s.thrust_coefficients, model::kLegacyThrustCommandMax)),
@@ -44,15 +31,9 @@ FlightPipeline::FlightPipeline(const PipelineSettings& s, slq::SlqSolver::Clock 
       quad_angles_(s.observer_cutoff_hz, s.observer_max_gap,
                    estimation::VelocityObserver::Kind::kAngles),
       hoop_position_(s.observer_cutoff_hz, s.observer_max_gap),
-      predictor_(predictor_settings(s)),
-      solver_(s.vehicle, s.planner),
       controller_(s.tracking, thrust_limit_),
-      pending_(s.planner.knots),
       flying_(s.planner.knots),
-      hover_point_(s.start),
-      clock_(clock) {
-  solver_.set_clock(clock);
-}
+      hover_point_(s.start) {}
 
 Result<State, trial::Refusal> FlightPipeline::command(Event e) {
   // Preflight: arming needs the quad tracked (the daemon adds link and battery checks).
@@ -77,7 +58,10 @@ Result<State, trial::Refusal> FlightPipeline::event(Event e) {
       stats_.replans = 0;
       stats_.failed_replans = 0;
       stats_.solve_ms.fill(0.0);
-      flying_.valid = pending_.valid = false;
+      stats_.planner_busy = 0;
+      flying_.valid = false;
+      request_.reset();
+      tracking_since_ = last_tick_;
       next_replan_ = -1e9;  // now
       break;
     case State::kWaitingForThrow:
@@ -130,43 +114,68 @@ model::State FlightPipeline::quad_state(double t) const {
   return x;
 }
 
-void FlightPipeline::replan(double t) {
+void FlightPipeline::request_replan(double t) {
+  if (awaiting_plan_) {
+    ++stats_.planner_busy;  // the planner has not answered the last one: skip this slot
+    return;
+  }
   // A reset or stale observer knows no velocity: better the last plan than one for a hoop
   // that seems to hang in the air.
   const bool hoop_fresh =
       hoop_position_.valid() && t - hoop_position_.last_time() <= settings_.observer_max_gap;
-  const auto predicted =
-      hoop_fresh ? predictor_.predict({hoop_position_.last_time(), hoop_position_.value(),
-                                       hoop_position_.velocity(), hoop_normal_})
-                 : std::nullopt;
-  if (!predicted) {
+  if (!hoop_fresh) {
     ++stats_.failed_replans;
+    apply_commit_rule(t);
     return;
   }
-  waypoint_.emplace(*predicted);
-  stats_.t_wp = predicted->t_wp;
-  slq::SlqProblem problem;
-  problem.x0 = quad_state(t);
-  problem.t0 = t;
-  problem.goal = model::QuadModel::hover_state(settings_.goal);
-  problem.waypoint = &*waypoint_;
-  const auto report =
-      solver_.solve(problem, stats_.replans == 0 ? slq::Start::kCold : slq::Start::kWarm);
-  if (!report) {
+  request_ = PlanRequest{
+      t,
+      quad_state(t),
+      {hoop_position_.last_time(), hoop_position_.value(), hoop_position_.velocity(), hoop_normal_},
+      stats_.replans == 0};
+}
+
+std::optional<PlanRequest> FlightPipeline::take_plan_request() {
+  std::optional<PlanRequest> r;
+  r.swap(request_);
+  if (r) awaiting_plan_ = true;
+  return r;
+}
+
+void FlightPipeline::deliver(const PlanOutcome& o, const slq::Plan& plan) {
+  awaiting_plan_ = false;
+  if (state_ != State::kTracking || o.requested_at < tracking_since_) return;
+  if (o.status != PlanStatus::kSolved) {
     // The solver refuses non-finite inputs and rollouts that diverge (from aggressive states
     // a warm start can). With a plan still to fly, keep flying it; with none, it is a fault
-    // (DESIGN.md: a failed plan).
+    // (DESIGN.md: a failed plan). A hoop that will not come down through the passage height
+    // is not a fault: the next observation may say otherwise.
     ++stats_.failed_replans;
-    if (!flying_.valid && !pending_.valid) (void)event(Event::kFault);
+    if (o.status == PlanStatus::kRefused && !flying_.valid) {
+      (void)event(Event::kFault);
+      return;
+    }
+    apply_commit_rule(o.requested_at);
     return;
   }
-  pending_ = solver_.plan();  // same sizes: the vectors' storage is reused, nothing allocated
-  pending_from_ = t + settings_.compute_delay;
-  stats_.last_solve_ms = static_cast<double>(report->total_ns) * 1e-6;
+  flying_ = plan;  // same sizes: the vectors' storage is reused, nothing allocated
+  waypoint_.emplace(o.waypoint);
+  stats_.t_wp = o.waypoint.t_wp;
+  stats_.last_solve_ms = static_cast<double>(o.solve_ns) * 1e-6;
   if (stats_.replans < PipelineStats::kMaxSolves) {
     stats_.solve_ms[static_cast<std::size_t>(stats_.replans)] = stats_.last_solve_ms;
   }
   ++stats_.replans;
+  apply_commit_rule(o.requested_at);
+}
+
+// Commit after enough replans, or once the crossing is closer than the window, measured from
+// the time the last replan was asked for (not when its answer came).
+void FlightPipeline::apply_commit_rule(double t) {
+  if (stats_.replans >= settings_.commit_after_replans ||
+      (stats_.replans > 0 && stats_.t_wp - t < settings_.commit_window)) {
+    (void)event(Event::kCommit);
+  }
 }
 
 // Replans on the schedule and commits by the rule; the crossing passes at t_wp.
@@ -175,11 +184,7 @@ void FlightPipeline::track(double t) {
   // hair past the tick it means, and must not slip to the next one.
   if (t + 0.5 * settings_.control_period >= next_replan_) {
     next_replan_ = (next_replan_ < -1e8 ? t : next_replan_) + settings_.replan_period;
-    replan(t);
-    if (stats_.replans >= settings_.commit_after_replans ||
-        (stats_.replans > 0 && stats_.t_wp - t < settings_.commit_window)) {
-      (void)event(Event::kCommit);
-    }
+    request_replan(t);
   }
   if (stats_.replans > 0 && t > stats_.t_wp + kPassedAfter) (void)event(Event::kPassed);
 }
@@ -213,10 +218,7 @@ control::Reference FlightPipeline::reference(double t) {
 }
 
 control::LegacySetpoint FlightPipeline::tick(double t) {
-  if (pending_.valid && t >= pending_from_) {
-    std::swap(flying_, pending_);
-    pending_.valid = false;
-  }
+  last_tick_ = t;
   if (trial::is_flying(state_)) {
     const bool fenced = quad_position_.has_sample() &&
                         ((quad_position_.value().array() < settings_.geofence_min.array()).any() ||
@@ -245,7 +247,7 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
       if (hoop_position_.valid() && hoop_position_.value()[2] > settings_.start_threshold &&
           hoop_position_.velocity()[2] > 0.0) {
         (void)event(Event::kThrowDetected);
-        track(t);  // the first plan now, not a tick later
+        track(t);  // the first request now, not a tick later
       } else if (t - waiting_since_ > settings_.throw_timeout) {
         (void)event(Event::kThrowTimeout);
       }

@@ -3,9 +3,11 @@
 // predictor, the SLQ planner with its replan-and-commit schedule, the position loop and the
 // trial state machine (DESIGN.md "The controller", "The trial state machine").
 //
-// It is driven from outside: on_mocap() for every frame, tick() every control period. The
-// virtual-time trial runner calls both from one thread; the real-time daemon will split the
-// planner off onto its own thread. Sized at construction; tick() allocates nothing.
+// It is driven from outside: on_mocap() for every frame, tick() every control period. When a
+// replan is due, tick() leaves a PlanRequest for the planner task (take_plan_request()), which
+// solves it with a Replanner and hands back the outcome and plan (deliver()) — at once in
+// virtual time, after the modelled compute delay (daemon/virtual_scheduler.hpp), or from its
+// own thread in the real-time daemon. Sized at construction; nothing here allocates.
 
 #include <array>
 #include <optional>
@@ -16,7 +18,8 @@
 #include "core/estimation/velocity_observer.hpp"
 #include "core/flight/mocap_frame.hpp"
 #include "core/flight/pipeline_settings.hpp"
-#include "core/slq/slq_solver.hpp"
+#include "core/flight/plan_request.hpp"
+#include "core/slq/plan.hpp"
 #include "core/trial/state_machine.hpp"
 
 namespace hoop::flight {
@@ -29,17 +32,25 @@ struct PipelineStats {
   static constexpr int kMaxSolves = 16;
   std::array<double, kMaxSolves> solve_ms{};  // per replan of the current trial
   int faults = 0;
+  int planner_busy = 0;  // replan slots skipped because the last request had no answer yet
 };
 
 class FlightPipeline {
  public:
-  explicit FlightPipeline(const PipelineSettings& settings, slq::SlqSolver::Clock clock = nullptr);
+  explicit FlightPipeline(const PipelineSettings& settings);
 
   // An operator command (arm, disarm, takeoff, trigger, land, kill).
   Result<trial::State, trial::Refusal> command(trial::Event event);
   void on_mocap(const MocapFrame& frame);
   // One control period at time t: the trial logic, a replan when one is due, and the setpoint.
   control::LegacySetpoint tick(double t);
+  // The replan the last tick asked for, once: the planner task takes it and answers with
+  // deliver(). No new request is made while one is unanswered.
+  std::optional<PlanRequest> take_plan_request();
+  // The planner's answer: a solved plan starts being flown now (copied into preallocated
+  // storage), and the commit rule is applied; answers that arrive after the trial left
+  // tracking, or for an earlier trial, are dropped.
+  void deliver(const PlanOutcome& outcome, const slq::Plan& plan);
 
   trial::State state() const { return state_; }
   const PipelineStats& stats() const { return stats_; }
@@ -54,7 +65,8 @@ class FlightPipeline {
   Result<trial::State, trial::Refusal> event(trial::Event e);
   bool quad_fresh(double t) const;
   model::State quad_state(double t) const;
-  void replan(double t);
+  void request_replan(double t);
+  void apply_commit_rule(double t);
   void track(double t);
   control::Reference reference(double t);
 
@@ -64,13 +76,13 @@ class FlightPipeline {
 
   estimation::VelocityObserver quad_position_, quad_angles_, hoop_position_;
   Eigen::Vector3d hoop_normal_ = Eigen::Vector3d::UnitX();
-  estimation::HoopPredictor predictor_;
   std::optional<slq::ProjectileWaypoint> waypoint_;
-  slq::SlqSolver solver_;
   control::PositionController controller_;
 
-  slq::Plan pending_;  // solved, flown from pending_from_
-  double pending_from_ = 0.0;
+  std::optional<PlanRequest> request_;
+  bool awaiting_plan_ = false;
+  double tracking_since_ = 0.0;
+  double last_tick_ = 0.0;
   slq::Plan flying_;
   double next_replan_ = 0.0;
   double settled_since_ = -1.0;
@@ -80,7 +92,6 @@ class FlightPipeline {
   double goal_reached_at_ = -1.0;
   Eigen::Vector3d hover_point_;
   PipelineStats stats_;
-  slq::SlqSolver::Clock clock_;
 };
 
 }  // namespace hoop::flight

@@ -19,8 +19,6 @@ struct PipelineSettings {
   double replan_period = 0.05;  // s
   int commit_after_replans = 20;
   double commit_window = 0.05;  // s before t_wp
-  // Planner compute delay in virtual time: a plan started at t is flown from t + this (s).
-  double compute_delay = 0.003;
   control::TrackingGains tracking;
   double observer_cutoff_hz = 10.0;
   double observer_max_gap = 0.1;

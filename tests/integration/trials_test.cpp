@@ -7,7 +7,7 @@
 #include "config/loader.hpp"
 #include "config/planner_settings.hpp"
 #include "config/scenario_loader.hpp"
-#include "core/sim/trial_runner.hpp"
+#include "daemon/virtual_trial.hpp"
 
 namespace hoop {
 namespace {
@@ -35,7 +35,7 @@ class Trials : public ::testing::Test {
     RunStats r;
     for (int i = 0; i < count; ++i) {
       const sim::TrialResult t =
-          sim::run_trial(scenario, settings, config::rotor_params(config.vehicle), seed, i);
+          daemon::run_trial(scenario, settings, config::rotor_params(config.vehicle), seed, i);
       ++r.trials;
       if (t.score.outcome == sim::Outcome::kClean) ++r.clean;
       if (t.score.crossed) {
@@ -52,9 +52,9 @@ class Trials : public ::testing::Test {
 TEST_F(Trials, AreReproducibleFromSeedAndIndex) {
   const auto settings = config::pipeline_settings(config);
   const auto rotors = config::rotor_params(config.vehicle);
-  const sim::TrialResult a = sim::run_trial(scenario, settings, rotors, 7, 3);
-  const sim::TrialResult b = sim::run_trial(scenario, settings, rotors, 7, 3);
-  const sim::TrialResult c = sim::run_trial(scenario, settings, rotors, 7, 4);
+  const sim::TrialResult a = daemon::run_trial(scenario, settings, rotors, 7, 3);
+  const sim::TrialResult b = daemon::run_trial(scenario, settings, rotors, 7, 3);
+  const sim::TrialResult c = daemon::run_trial(scenario, settings, rotors, 7, 4);
   EXPECT_EQ(a.score.error, b.score.error);
   EXPECT_EQ(a.score.time, b.score.time);
   EXPECT_EQ(a.replans, b.replans);
@@ -75,8 +75,8 @@ TEST_F(Trials, AnIdealThrowInAPerfectWorldIsACleanCentredPass) {
   ideal.mocap.dropout_probability = ideal.mocap.degraded_dropout_probability = 0;
   ideal.radio.latency_s = sim::Distribution::fixed(0);
   ideal.radio.loss_probability = 0;
-  const sim::TrialResult t = sim::run_trial(ideal, config::pipeline_settings(config),
-                                            config::rotor_params(config.vehicle), 1, 0);
+  const sim::TrialResult t = daemon::run_trial(ideal, config::pipeline_settings(config),
+                                               config::rotor_params(config.vehicle), 1, 0);
   EXPECT_EQ(t.score.outcome, sim::Outcome::kClean) << sim::to_string(t.score.reason);
   EXPECT_LT(t.score.error, 0.15) << t.score.error;
   EXPECT_GT(t.replans, 4);
@@ -100,6 +100,20 @@ TEST_F(Trials, FiftyPaperTrialsBeatThePapersOwnSchedule) {
   std::printf("50 trials: %.0f %% clean, %.1f cm; the paper's schedule: %.0f %%, %.1f cm\n",
               100 * ours.clean_rate(), 100 * ours.mean_error(), 100 * baseline.clean_rate(),
               100 * baseline.mean_error());
+}
+
+// The virtual scheduler models the planner's compute delay: a delay longer than the replan
+// period leaves the planner busy for every other slot, so fewer plans are flown.
+TEST_F(Trials, ALongComputeDelayMeansFewerPlans) {
+  const auto settings = config::pipeline_settings(config);
+  const auto rotors = config::rotor_params(config.vehicle);
+  const sim::TrialResult quick = daemon::run_trial(scenario, settings, rotors, 1, 0);
+  daemon::TrialOptions slow;
+  slow.compute_delay.seconds = 1.5 * settings.replan_period;
+  const sim::TrialResult late = daemon::run_trial(scenario, settings, rotors, 1, 0, slow);
+  ASSERT_GT(quick.replans, 6);
+  EXPECT_LT(late.replans, quick.replans - 3);
+  EXPECT_EQ(late.draw.hoop.position, quick.draw.hoop.position) << "the same trial";
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "config/loader.hpp"
 #include "config/planner_settings.hpp"
 #include "config/scenario_loader.hpp"
+#include "daemon/virtual_trial.hpp"
 #include "tools/hoopsim/plot/figures.hpp"
 #include "tools/hoopsim/plot/png_files.hpp"
 #include "tools/hoopsim/trial_report.hpp"
@@ -43,6 +44,7 @@ struct Options {
   std::string scenario, config, json, plots;
   int count = 100, jobs = 1, plot_trial = 0;
   std::uint64_t seed = 1;
+  bool measured_delay = false;
 };
 
 // Fig. 9 from the whole run; Fig. 10 from trial `plot_trial` flown again with a recording
@@ -50,13 +52,14 @@ struct Options {
 // nothing, so that it allocates nothing per tick). Returns the exit status.
 int write_plots(const Options& o, const hoop::sim::Scenario& scenario,
                 const hoop::flight::PipelineSettings& settings,
-                const hoop::sim::RotorParams& rotors,
+                const hoop::sim::RotorParams& rotors, const hoop::daemon::ComputeDelay& delay,
                 const std::vector<hoop::sim::TrialResult>& results,
                 const hoop::tools::RunStatistics& stats) {
   try {
     hoop::sim::TrialRecording recording;
     const hoop::sim::TrialResult trial =
-        hoop::sim::run_trial(scenario, settings, rotors, o.seed, o.plot_trial, nullptr, &recording);
+        hoop::daemon::run_trial(scenario, settings, rotors, o.seed, o.plot_trial,
+                                {delay.measured ? &steady_ns : nullptr, delay, &recording});
     std::vector<hoop::plot::NamedImage> images;
     images.push_back(
         {hoop::plot::kCrossingsFile, hoop::plot::crossings_figure(scenario, results, stats)});
@@ -91,6 +94,7 @@ int run_trials(const Options& o) {
   }
   const auto settings = hoop::config::pipeline_settings(*config);
   const auto rotors = hoop::config::rotor_params(config->vehicle);
+  const hoop::daemon::ComputeDelay delay{config->planner.compute_delay, o.measured_delay};
 
   std::vector<hoop::sim::TrialResult> results(static_cast<std::size_t>(count));
   std::vector<double> cpu(static_cast<std::size_t>(count), 0.0);
@@ -100,7 +104,7 @@ int run_trials(const Options& o) {
     for (int i = next++; i < count; i = next++) {
       const auto t0 = std::chrono::steady_clock::now();
       results[static_cast<std::size_t>(i)] =
-          hoop::sim::run_trial(*scenario, settings, rotors, o.seed, i, &steady_ns);
+          hoop::daemon::run_trial(*scenario, settings, rotors, o.seed, i, {&steady_ns, delay});
       cpu[static_cast<std::size_t>(i)] =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       ++done;
@@ -138,7 +142,7 @@ int run_trials(const Options& o) {
       status = 1;
     }
   }
-  if (!o.plots.empty() && write_plots(o, *scenario, settings, rotors, results, stats) != 0) {
+  if (!o.plots.empty() && write_plots(o, *scenario, settings, rotors, delay, results, stats) != 0) {
     status = 1;
   }
   return status;
@@ -180,6 +184,9 @@ int main(int argc, char** argv) {
                    "again with a recording after the run")
       ->type_name("K")
       ->needs(plots);
+  trials->add_flag("--measured-delay", o.measured_delay,
+                   "Fly each plan after its own measured solve time instead of the config's "
+                   "planner.compute_delay (the run then depends on this machine and its load)");
   CLI11_PARSE(app, argc, argv);
   if (plots->count() > 0 && o.plots.empty()) {
     std::cerr << "hoopsim: --plots needs a directory name\n";

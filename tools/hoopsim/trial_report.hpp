@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "core/sim/trial_runner.hpp"
+#include "core/sim/trial_result.hpp"
 
 namespace hoop::tools {
 

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
+#include "core/flight/replanner.hpp"
 #include "tests/core/slq/slq_fixtures.hpp"
 
 namespace hoop::flight {
@@ -91,10 +93,16 @@ namespace hoop::flight {
 namespace {
 
 // Drives a pipeline through take-off and a throw seen by perfect mocap; returns the time of
-// the throw detection (or a negative number).
+// the throw detection (or a negative number). Replan requests are answered by hand, the plan
+// delivered before the next tick (the planner task's part, daemon/flight_tasks.hpp), unless
+// `answer` is off.
 struct Flight {
   PipelineSettings s = settings();
   std::unique_ptr<FlightPipeline> pipeline;
+  std::unique_ptr<Replanner> replanner;
+  std::optional<PlanOutcome> answered;
+  bool answer = true;
+  int requests = 0;
   double thrown_at = 1e9;
   double detected_at = -1.0;
   int tick = 2;  // the next tick to run, in 10 ms steps
@@ -107,6 +115,7 @@ struct Flight {
   void fly(double until, bool throw_it = true) {
     if (!pipeline) {
       pipeline = std::make_unique<FlightPipeline>(s);
+      replanner = std::make_unique<Replanner>(s);
       pipeline->on_mocap(at(0.0));
       pipeline->on_mocap(at(0.01));
       EXPECT_TRUE(pipeline->command(Event::kArm));
@@ -115,7 +124,14 @@ struct Flight {
     for (; tick * 0.01 <= until + 1e-9; ++tick) {
       const double t = tick * 0.01;
       pipeline->on_mocap(at(t));
+      if (answered) pipeline->deliver(*answered, replanner->plan());
+      answered.reset();
       (void)pipeline->tick(t);
+      if (const auto request = pipeline->take_plan_request()) {
+        ++requests;
+        EXPECT_NEAR(request->t, t, 1e-12);
+        if (answer) answered = replanner->solve(*request);
+      }
       if (throw_it && pipeline->state() == State::kHovering && thrown_at > 1e8) {
         (void)pipeline->command(Event::kTrigger);
         thrown_at = t;
@@ -134,8 +150,64 @@ TEST(FlightPipeline, ReplansKeepTheirPeriodExactly) {
   Flight g;  // the same flight cut 0.3 s after the detection
   g.s = f.s;
   g.fly(f.detected_at + 0.3);
-  // Replans at +0, +0.05, ..., +0.30: seven, none slipping a tick.
-  EXPECT_EQ(g.pipeline->stats().replans, 7);
+  // Requests at +0, +0.05, ..., +0.30: seven, none slipping a tick; the seventh is answered
+  // after the cut.
+  EXPECT_EQ(g.requests, 7);
+  EXPECT_EQ(g.pipeline->stats().replans, 6);
+  EXPECT_TRUE(g.pipeline->has_plan());
+}
+
+TEST(FlightPipeline, AnUnansweredRequestHoldsBackTheNextAndCountsTheSlot) {
+  Flight f;
+  f.answer = false;
+  f.s.commit_after_replans = 1000;
+  f.s.commit_window = 0.0;
+  f.fly(1.2);
+  ASSERT_GT(f.detected_at, 0.0);
+  EXPECT_EQ(f.requests, 1) << "one request in flight at a time";
+  // Every later slot of the 50 ms grid up to 1.2 s found the planner busy.
+  const int slots = static_cast<int>(std::floor((1.2 - f.detected_at) / 0.05 + 1e-6));
+  ASSERT_GT(slots, 3);
+  EXPECT_EQ(f.pipeline->stats().planner_busy, slots);
+  EXPECT_EQ(f.pipeline->stats().replans, 0);
+  EXPECT_FALSE(f.pipeline->has_plan());
+}
+
+TEST(FlightPipeline, AnswersAreDroppedOnceTheTrialLeftTracking) {
+  Flight f;
+  f.answer = false;
+  f.fly(1.2);
+  ASSERT_GT(f.detected_at, 0.0);
+  ASSERT_EQ(f.pipeline->state(), State::kTracking);
+  // The planner's answer to the first request comes after an operator's land command.
+  FlightPipeline& p = *f.pipeline;
+  PlanRequest request;
+  request.t = f.detected_at;
+  request.x0 = model::QuadModel::hover_state(f.s.start);
+  request.hoop = {f.detected_at, {0, 0, 1.6}, {0, 0, 4.0}, {1, 0, 0}};
+  request.cold = true;
+  const PlanOutcome outcome = f.replanner->solve(request);
+  ASSERT_EQ(outcome.status, PlanStatus::kSolved);
+  ASSERT_TRUE(p.command(Event::kLand));
+  p.deliver(outcome, f.replanner->plan());
+  EXPECT_FALSE(p.has_plan());
+  EXPECT_EQ(p.stats().replans, 0);
+}
+
+TEST(FlightPipeline, ARefusedFirstPlanIsAFaultAndAMissingCrossingIsNot) {
+  for (const PlanStatus status : {PlanStatus::kNoCrossing, PlanStatus::kRefused}) {
+    Flight f;
+    f.answer = false;
+    f.fly(1.2);
+    ASSERT_EQ(f.pipeline->state(), State::kTracking);
+    PlanOutcome outcome;
+    outcome.status = status;
+    outcome.requested_at = f.detected_at;
+    f.pipeline->deliver(outcome, f.replanner->plan());
+    EXPECT_EQ(f.pipeline->stats().failed_replans, 1);
+    EXPECT_EQ(f.pipeline->state(),
+              status == PlanStatus::kRefused ? State::kLanding : State::kTracking);
+  }
 }
 
 TEST(FlightPipeline, NoThrowInTimeReturnsToHovering) {

@@ -1,8 +1,10 @@
-// The control tick, replans included, must not touch the heap: it is the 100 Hz path.
+// The control tick and the replans it asks for must not touch the heap: the 100 Hz path and
+// the planner's solve are real-time paths.
 
 #include <gtest/gtest.h>
 
 #include "core/flight/flight_pipeline.hpp"
+#include "core/flight/replanner.hpp"
 #include "tests/core/slq/slq_fixtures.hpp"
 #include "tests/counting_allocator.hpp"
 
@@ -13,6 +15,8 @@ TEST(PipelineAllocation, TicksAndReplansAllocateNothing) {
   PipelineSettings s;
   s.planner = slq::testing::sim_settings();
   FlightPipeline pipeline(s);
+  Replanner replanner(s);
+  std::optional<PlanOutcome> answered;
   const double g = 9.81, vz = 5.2;  // a throw from 1.1 m, seen by perfect mocap
   auto frame = [&](double t, double thrown_at) {
     MocapFrame f;
@@ -33,7 +37,10 @@ TEST(PipelineAllocation, TicksAndReplansAllocateNothing) {
   for (int i = 2; i < 300; ++i) {
     const double t = i * 0.01;
     pipeline.on_mocap(frame(t, thrown_at));
+    if (answered) pipeline.deliver(*answered, replanner.plan());
+    answered.reset();
     (void)pipeline.tick(t);
+    if (const auto request = pipeline.take_plan_request()) answered = replanner.solve(*request);
     if (pipeline.state() == trial::State::kHovering) {
       (void)pipeline.command(trial::Event::kTrigger);
       thrown_at = t;

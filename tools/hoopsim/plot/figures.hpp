@@ -9,7 +9,7 @@
 
 #include "core/sim/scenario.hpp"
 #include "core/sim/trial_recording.hpp"
-#include "core/sim/trial_runner.hpp"
+#include "core/sim/trial_result.hpp"
 #include "tools/hoopsim/plot/axes.hpp"
 #include "tools/hoopsim/plot/image.hpp"
 #include "tools/hoopsim/trial_report.hpp"

@@ -1,19 +1,14 @@
 #pragma once
-// One simulated thrown-hoop trial, reproducible from (scenario, seed, index): the simulated
-// Crazyflie and hoop, mocap with the scenario's rate, latency, noise and dropouts, a radio with
-// its latency and loss, and the flight pipeline flying it, stepped in virtual time (1 ms
-// physics, the pipeline's 100 Hz ticks, mocap frames as they arrive). Nothing here sleeps or
-// reads a clock, except the optional one that times the planner for the statistics.
+// What one simulated thrown-hoop trial drew and how it ended. A trial is reproducible from
+// (scenario, seed, index): trial_rng() gives each trial its own stream.
 
 #include <array>
 #include <cstdint>
 
 #include "core/flight/flight_pipeline.hpp"
-#include "core/sim/crazyflie_plant.hpp"
 #include "core/sim/crossing_scorer.hpp"
 #include "core/sim/hoop.hpp"
 #include "core/sim/scenario.hpp"
-#include "core/sim/trial_recording.hpp"
 
 namespace hoop::sim {
 
@@ -40,9 +35,5 @@ struct TrialResult {
 
 // The generator of trial `index` of a run seeded with `seed`: independent streams per trial.
 Rng trial_rng(std::uint64_t seed, int index);
-
-TrialResult run_trial(const Scenario& scenario, const flight::PipelineSettings& settings,
-                      const RotorParams& rotors, std::uint64_t seed, int index,
-                      slq::SlqSolver::Clock clock = nullptr, TrialRecording* recording = nullptr);
 
 }  // namespace hoop::sim

@@ -1,0 +1,45 @@
+#include "core/flight/replanner.hpp"
+
+#include <cmath>
+
+namespace hoop::flight {
+
+estimation::HoopPredictorSettings predictor_settings(const PipelineSettings& s) {
+  estimation::HoopPredictorSettings p;
+  p.gravity = s.vehicle.gravity;
+  p.horizontal_velocity_factor = s.horizontal_velocity_factor;
+  p.passage_height = s.passage_height;
+  p.pass_speed = s.pass_speed;
+  p.velocity_match = s.hoop_velocity_match;
+  p.velocity_lag = 1.0 / (2.0 * M_PI * s.observer_cutoff_hz);
+  p.travel_direction = s.goal - s.start;
+  if (p.travel_direction.head<2>().norm() < 1e-6) p.travel_direction = {1, 0, 0};
+  return p;
+}
+
+Replanner::Replanner(const PipelineSettings& s, slq::SlqSolver::Clock clock)
+    : goal_(model::QuadModel::hover_state(s.goal)),
+      predictor_(predictor_settings(s)),
+      solver_(s.vehicle, s.planner) {
+  solver_.set_clock(clock);
+}
+
+PlanOutcome Replanner::solve(const PlanRequest& request) {
+  PlanOutcome out;
+  out.requested_at = request.t;
+  const auto predicted = predictor_.predict(request.hoop);
+  if (!predicted) return out;  // kNoCrossing
+  out.waypoint = *predicted;
+  waypoint_.emplace(*predicted);
+  slq::SlqProblem problem;
+  problem.x0 = request.x0;
+  problem.t0 = request.t;
+  problem.goal = goal_;
+  problem.waypoint = &*waypoint_;
+  const auto report = solver_.solve(problem, request.cold ? slq::Start::kCold : slq::Start::kWarm);
+  out.status = report ? PlanStatus::kSolved : PlanStatus::kRefused;
+  if (report) out.solve_ns = report->total_ns;
+  return out;
+}
+
+}  // namespace hoop::flight

@@ -1,0 +1,74 @@
+#pragma once
+// The simulated world of one trial, stepped in virtual time (1 ms physics): the simulated
+// Crazyflie and the thrown hoop, cameras at the scenario's rate with latency, noise and
+// dropouts, a radio with its latency and loss, and the crossing scorer. Everything random is
+// drawn from the trial's generator in a fixed order, so a trial is reproducible from
+// (scenario, seed, index). The flight software is not here: daemon/virtual_trial.cpp runs it
+// against this world through mocap frames in and setpoints out.
+
+#include <deque>
+#include <optional>
+
+#include "core/control/legacy_setpoint.hpp"
+#include "core/flight/mocap_frame.hpp"
+#include "core/sim/crazyflie_plant.hpp"
+#include "core/sim/crossing_scorer.hpp"
+#include "core/sim/hoop.hpp"
+#include "core/sim/scenario.hpp"
+#include "core/sim/trial_result.hpp"
+
+namespace hoop::sim {
+
+class SimWorld {
+ public:
+  // Draws the trial (throw, latencies, noise) from `rng`, which the world keeps using.
+  SimWorld(const Scenario& scenario, const model::QuadParams& vehicle, const RotorParams& rotors,
+           Rng rng);
+
+  // Physics up to t: setpoints that arrived, the plant, the scorer, and the camera frames
+  // captured by t (they arrive later, by the mocap latency).
+  void step(double t);
+  // The next frame that has arrived by t, if any.
+  std::optional<flight::MocapFrame> arrived_frame(double t);
+  // A setpoint sent at t: lost with the radio's probability, else received after its latency.
+  void send(double t, const control::LegacySetpoint& setpoint);
+  // The hoop leaves the hand at t (once).
+  void throw_hoop_at(double t);
+  // After the flight software's turn at t: releases the hoop when due.
+  void finish_step(double t);
+
+  const TrialDraw& draw() const { return draw_; }
+  const CrazyfliePlant& plant() const { return plant_; }
+  const std::optional<FlyingHoop>& hoop() const { return hoop_; }
+  const CrossingScorer& scorer() const { return scorer_; }
+  double release_time() const { return release_; }
+  bool thrown() const { return release_ > 0.0; }
+  double hoop_down() const { return hoop_down_; }
+
+ private:
+  struct Delivery {
+    double at;
+    flight::MocapFrame frame;
+  };
+  struct Radioed {
+    double at;
+    control::LegacySetpoint setpoint;
+  };
+
+  const Scenario& sc_;
+  Rng rng_;
+  TrialDraw draw_;
+  CrazyfliePlant plant_;
+  CrossingScorer scorer_;
+  FlyingHoop held_;  // in the hand until thrown
+  std::optional<FlyingHoop> hoop_;
+  double gravity_;
+  double release_ = -1.0;
+  double hoop_down_ = 1e9;
+  long next_frame_ = 0;
+  std::deque<Delivery> mocap_;
+  std::deque<Radioed> radio_;
+  std::uniform_real_distribution<double> chance_{0.0, 1.0};
+};
+
+}  // namespace hoop::sim

@@ -1,0 +1,122 @@
+#include "daemon/virtual_trial.hpp"
+
+#include <algorithm>
+
+#include "core/sim/sim_world.hpp"
+#include "daemon/virtual_scheduler.hpp"
+
+namespace hoop::daemon {
+
+namespace {
+
+constexpr double kArmAt = 0.1;              // s: mocap has been flowing for a while
+constexpr double kSettleBeforeThrow = 0.5;  // s of hovering before the hoop is thrown
+constexpr double kAfterCrossing = 1.0;      // s flown after the crossing
+constexpr double kMaxTrial = 20.0;          // s, whatever happens
+
+// A new flying plan, and the true paths, every control tick.
+void record(sim::TrialRecording& rec, const flight::FlightPipeline& pipeline, double& plan_t0,
+            double t, const sim::SimWorld& world) {
+  rec.quad.push_back({t, world.plant().position()});
+  if (world.hoop()) rec.hoop.push_back({t, world.hoop()->centre(t)});
+  const slq::Plan& plan = pipeline.flying_plan();
+  if (!plan.valid || plan.t0 == plan_t0 || !pipeline.waypoint()) return;
+  plan_t0 = plan.t0;
+  sim::ReplanRecord r;
+  r.t = t;
+  r.t_wp = pipeline.waypoint()->crossing_time();
+  r.predicted_hoop = pipeline.waypoint()->at(r.t_wp).segment<3>(model::kPos);
+  for (int k = 0; k <= plan.knots(); ++k) {
+    r.path.push_back(
+        {plan.time(k), plan.states[static_cast<std::size_t>(k)].segment<3>(model::kPos)});
+  }
+  rec.replans.push_back(std::move(r));
+}
+
+// The control task's setpoints go out over the simulated radio.
+class WorldRadio final : public SetpointSink {
+ public:
+  WorldRadio(sim::SimWorld& world, const flight::FlightPipeline& pipeline,
+             sim::TrialRecording* recording)
+      : world_(world), pipeline_(pipeline), recording_(recording) {}
+  void send(double t, const control::LegacySetpoint& setpoint) override {
+    world_.send(t, setpoint);
+    if (recording_) record(*recording_, pipeline_, plan_t0_, t, world_);
+  }
+
+ private:
+  sim::SimWorld& world_;
+  const flight::FlightPipeline& pipeline_;
+  sim::TrialRecording* recording_;
+  double plan_t0_ = -1.0;
+};
+
+}  // namespace
+
+sim::TrialResult run_trial(const sim::Scenario& sc, const flight::PipelineSettings& settings,
+                           const sim::RotorParams& rotors, std::uint64_t seed, int index,
+                           const TrialOptions& options) {
+  flight::PipelineSettings s = settings;
+  s.start = sc.quad.start;
+  s.goal = sc.quad.goal;
+  s.start_threshold = sc.task.start_threshold;
+  s.passage_height = sc.task.passage_height;
+
+  sim::SimWorld world(sc, s.vehicle, rotors, sim::trial_rng(seed, index));
+  flight::FlightPipeline pipeline(s);
+  flight::Replanner replanner(s, options.clock);
+  PlanExchange exchange;
+  WorldRadio radio(world, pipeline, options.recording);
+  ControlTask control(pipeline, exchange, radio);
+  PlannerTask planner(replanner, exchange, options.compute_delay, s.control_period);
+  VirtualScheduler scheduler;
+  scheduler.add(control);  // the order of a tick: control first, then the planner
+  scheduler.add(planner);
+
+  sim::TrialResult result;
+  result.index = index;
+  result.draw = world.draw();
+  double end = kMaxTrial;
+  bool armed = false;
+  for (long step = 1;; ++step) {
+    const double t = static_cast<double>(step) * sim::CrazyfliePlant::kPhysicsDt;
+    world.step(t);
+    while (const auto frame = world.arrived_frame(t)) pipeline.on_mocap(*frame);
+
+    // The operator: arm and take off once (a trial that lands on a failsafe stays down),
+    // trigger once hovering, and throw the hoop a little later.
+    if (!armed && t >= kArmAt && pipeline.command(trial::Event::kArm)) {
+      armed = true;
+      (void)pipeline.command(trial::Event::kTakeoff);
+    }
+    scheduler.run_due(t);
+    if (pipeline.state() == trial::State::kHovering && !world.thrown()) {
+      (void)pipeline.command(trial::Event::kTrigger);
+      world.throw_hoop_at(t + kSettleBeforeThrow);
+    }
+    world.finish_step(t);
+
+    const sim::CrossingScorer& scorer = world.scorer();
+    if (scorer.crossed() && end == kMaxTrial) end = scorer.score().time + kAfterCrossing;
+    if (world.hoop() && t > world.hoop_down() + 0.2 && end == kMaxTrial) end = t;
+    // Touching the floor in flight, other than by landing, is a crash.
+    if (trial::is_flying(pipeline.state()) && pipeline.state() != trial::State::kLanding &&
+        world.plant().on_ground() && t > 0.5) {
+      result.crashed = true;
+      end = std::min(end, t);
+    }
+    if (t >= end) break;
+  }
+
+  result.score = world.scorer().score();
+  const flight::PipelineStats& stats = pipeline.stats();
+  result.replans = stats.replans;
+  result.t_wp = stats.t_wp;
+  result.solve_ms = stats.solve_ms;
+  result.release_time = world.thrown() && world.hoop() ? world.release_time() : 0.0;
+  result.simulated_seconds = end;
+  result.final_state = pipeline.state();
+  return result;
+}
+
+}  // namespace hoop::daemon

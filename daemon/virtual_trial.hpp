@@ -1,0 +1,29 @@
+#pragma once
+// One simulated thrown-hoop trial in virtual time: the simulated world (core/sim) and the
+// flight software's tasks (the control and planner tasks of the real daemon) on the virtual
+// scheduler, with an operator that arms, takes off and triggers the throw. Reproducible from
+// (scenario, seed, index) unless the compute delay is the measured one.
+
+#include <cstdint>
+
+#include "core/flight/pipeline_settings.hpp"
+#include "core/sim/crazyflie_plant.hpp"
+#include "core/sim/scenario.hpp"
+#include "core/sim/trial_recording.hpp"
+#include "core/sim/trial_result.hpp"
+#include "core/slq/slq_solver.hpp"
+#include "daemon/flight_tasks.hpp"
+
+namespace hoop::daemon {
+
+struct TrialOptions {
+  slq::SlqSolver::Clock clock = nullptr;  // times the planner (the statistics; a measured delay)
+  ComputeDelay compute_delay;
+  sim::TrialRecording* recording = nullptr;  // filled when given (it allocates)
+};
+
+sim::TrialResult run_trial(const sim::Scenario& scenario, const flight::PipelineSettings& settings,
+                           const sim::RotorParams& rotors, std::uint64_t seed, int index,
+                           const TrialOptions& options = {});
+
+}  // namespace hoop::daemon

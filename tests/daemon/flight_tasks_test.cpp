@@ -1,0 +1,97 @@
+#include "daemon/flight_tasks.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/core/slq/slq_fixtures.hpp"
+
+namespace hoop::daemon {
+namespace {
+
+flight::PipelineSettings settings() {
+  flight::PipelineSettings s;
+  s.planner = slq::testing::sim_settings();
+  return s;
+}
+
+flight::PlanRequest rising_hoop_request(double t) {
+  flight::PlanRequest r;
+  r.t = t;
+  r.x0 = model::QuadModel::hover_state({-1, 0, 2});
+  r.hoop = {t, {0, 0, 1.6}, {0, 0, 4.0}, {1, 0, 0}};
+  r.cold = true;
+  return r;
+}
+
+std::int64_t fake_ns = 0;
+std::int64_t fake_clock() {
+  return fake_ns += 1'000'000;  // every reading 1 ms later
+}
+
+TEST(PlannerTask, HoldsTheAnswerBackByTheConfiguredDelay) {
+  const auto s = settings();
+  flight::Replanner replanner(s);
+  PlanExchange x;
+  PlannerTask planner(replanner, x, {0.004, false}, 0.01);
+  planner.run(1.0);
+  EXPECT_FALSE(x.outcome) << "nothing was asked";
+  x.request = rising_hoop_request(1.0);
+  planner.run(1.0);
+  EXPECT_FALSE(x.request);
+  ASSERT_TRUE(x.outcome);
+  EXPECT_EQ(x.outcome->status, flight::PlanStatus::kSolved);
+  EXPECT_DOUBLE_EQ(x.ready_at, 1.004);
+  EXPECT_EQ(x.plan, &replanner.plan());
+  EXPECT_TRUE(x.plan->valid);
+}
+
+TEST(PlannerTask, AMeasuredDelayIsTheSolvesOwnTime) {
+  const auto s = settings();
+  flight::Replanner replanner(s, &fake_clock);
+  PlanExchange x;
+  PlannerTask planner(replanner, x, {0.004, true}, 0.01);
+  x.request = rising_hoop_request(2.0);
+  planner.run(2.0);
+  ASSERT_TRUE(x.outcome);
+  EXPECT_GT(x.outcome->solve_ns, 0);
+  EXPECT_DOUBLE_EQ(x.ready_at, 2.0 + static_cast<double>(x.outcome->solve_ns) * 1e-9);
+}
+
+TEST(PlannerTask, RefusesANegativeDelay) {
+  const auto s = settings();
+  flight::Replanner replanner(s);
+  PlanExchange x;
+  EXPECT_THROW(PlannerTask(replanner, x, {-0.001, false}, 0.01), std::invalid_argument);
+}
+
+class CountingSink final : public SetpointSink {
+ public:
+  void send(double t, const control::LegacySetpoint&) override {
+    ++sent;
+    last = t;
+  }
+  int sent = 0;
+  double last = -1.0;
+};
+
+TEST(ControlTask, SendsEveryTickAndTakesAnAnswerOnlyOnceItIsReady) {
+  const auto s = settings();
+  flight::FlightPipeline pipeline(s);
+  flight::Replanner replanner(s);
+  PlanExchange x;
+  CountingSink sink;
+  ControlTask control(pipeline, x, sink);
+  EXPECT_DOUBLE_EQ(control.period(), s.control_period);
+  x.outcome = flight::PlanOutcome{};
+  x.plan = &replanner.plan();
+  x.ready_at = 0.015;
+  control.run(0.01);
+  EXPECT_TRUE(x.outcome) << "not ready before 0.015";
+  control.run(0.02);
+  EXPECT_FALSE(x.outcome) << "delivered (and dropped: the pipeline is not tracking)";
+  EXPECT_EQ(sink.sent, 2);
+  EXPECT_DOUBLE_EQ(sink.last, 0.02);
+  EXPECT_FALSE(x.request) << "a disarmed pipeline asks for no plan";
+}
+
+}  // namespace
+}  // namespace hoop::daemon
