@@ -85,7 +85,7 @@ TEST_F(Trials, AnIdealThrowInAPerfectWorldIsACleanCentredPass) {
 
 // The targets are 95 % clean and 5 cm; these bounds guard what the loop does today
 // (1000 trials measured 97.6 % clean, 8.9 cm) and that it beats the paper's schedule flown by
-// the same pipeline (config/paper_baseline.yaml: 58.8 %, 31.9 cm).
+// the same pipeline (config/paper_baseline.yaml: 58.8 %, 31.5 cm).
 TEST_F(Trials, FiftyPaperTrialsBeatThePapersOwnSchedule) {
   const RunStats ours = fly(config::pipeline_settings(config), 50);
   EXPECT_GE(ours.clean_rate(), 0.9);
