@@ -5,9 +5,10 @@
 //
 // It is driven from outside: on_mocap() for every frame, tick() every control period. When a
 // replan is due, tick() leaves a PlanRequest for the planner task (take_plan_request()), which
-// solves it with a Replanner and hands back the outcome and plan (deliver()) — at once in
-// virtual time, after the modelled compute delay (daemon/virtual_scheduler.hpp), or from its
-// own thread in the real-time daemon. Sized at construction; nothing here allocates.
+// solves it with a Replanner and hands back the outcome and plan (deliver()): in virtual time
+// from the same thread, the answer held back by the modelled compute delay
+// (daemon/flight_tasks.hpp), in the real-time daemon from the planner's own thread. Sized at
+// construction; nothing here allocates.
 
 #include <array>
 #include <optional>

@@ -21,7 +21,8 @@ namespace hoop::sim {
 
 class SimWorld {
  public:
-  // Draws the trial (throw, latencies, noise) from `rng`, which the world keeps using.
+  // Draws the trial (throw, latencies, noise) from `rng`, which the world keeps using. The
+  // scenario must outlive the world.
   SimWorld(const Scenario& scenario, const model::QuadParams& vehicle, const RotorParams& rotors,
            Rng rng);
 

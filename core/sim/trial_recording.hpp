@@ -1,7 +1,7 @@
 #pragma once
 // What a trial leaves behind for plotting and diagnosis (the paper's Fig. 10): every plan the
 // quad flew with the hoop prediction it was made for, and the true paths of the quad and the
-// hoop. Recording allocates, so a trial records only when asked (run_trial's last argument);
+// hoop. Recording allocates, so a trial records only when asked (daemon::TrialOptions::recording);
 // the Monte Carlo statistics never do.
 
 #include <Eigen/Core>
