@@ -12,10 +12,11 @@
 namespace hoop::estimation {
 
 struct HoopObservation {
-  double t = 0.0;            // s
-  Eigen::Vector3d position;  // hoop centre, world (Z-up)
-  Eigen::Vector3d velocity;  // from the observer
-  Eigen::Vector3d normal;    // hoop plane normal (either sign), world; need not be unit
+  double t = 0.0;                                      // s
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // hoop centre, world (Z-up)
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // from the observer
+  Eigen::Vector3d normal =
+      Eigen::Vector3d::UnitX();  // plane normal (either sign); need not be unit
 };
 
 struct HoopPredictorSettings {

@@ -39,8 +39,8 @@ class StaticWaypoint final : public WaypointTrajectory {
 class ProjectileWaypoint final : public WaypointTrajectory {
  public:
   struct Params {
-    Eigen::Vector3d position;  // hoop centre at t_anchor
-    Eigen::Vector3d velocity;  // hoop centre velocity at t_anchor
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();  // hoop centre at t_anchor
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // hoop centre velocity at t_anchor
     double t_anchor = 0.0;
     double gravity = 9.81;
     Eigen::Vector3d normal{1, 0, 0};  // direction the quad should fly through
