@@ -65,7 +65,7 @@ struct PlannerWeights {
   StateWeights q{{0.5, 0.5, 0.5}, {0.1, 0.1, 0.1}, {0.2, 0.2, 0.2}, {0.01, 0.01, 0.01}};
   InputWeights r{10.0, {2e4, 2e4, 2e4}};
   StateWeights h{{200, 200, 200}, {10, 10, 10}, {50, 50, 50}, {1, 1, 1}};
-  StateWeights w_p{{2000, 2000, 2000}, {0, 0, 0}, {50, 50, 50}, {0, 0, 0}};
+  StateWeights w_p{{2000, 2000, 2000}, {0, 0, 0}, {5, 5, 5}, {0, 0, 0}};
   bool operator==(const PlannerWeights&) const = default;
 };
 
@@ -83,7 +83,7 @@ struct PlannerConfig {
   double replan_period = 0.05;  // s (the paper: 0.2)
   double rho = 1000.0;          // 1/s², sharpness of the waypoint's Gaussian time window
   // Fraction of the hoop's in-plane velocity (its fall) the quad matches at the crossing.
-  double hoop_velocity_match = 0.4;
+  double hoop_velocity_match = 0.6;
   // Virtual time: a plan requested at t is flown from the first control tick at or after
   // t + this (hoopsim trials --measured-delay uses each solve's measured time instead).
   double compute_delay = 0.003;  // s

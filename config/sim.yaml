@@ -32,7 +32,7 @@ planner:
   tolerance: 0.0001               # stop iterating when the relative cost change falls below this
   replan_period: 0.05             # s between replans (the paper: 0.2)
   rho: 1000                       # 1/s^2, sharpness of the waypoint's Gaussian time window
-  hoop_velocity_match: 0.4        # 0..1, share of the hoop's in-plane velocity (its fall) the quad
+  hoop_velocity_match: 0.6        # 0..1, share of the hoop's in-plane velocity (its fall) the quad
                                   # matches at the crossing: timing errors then miss by less
   compute_delay: 0.003            # s; simulation only: a replan is flown this long after it
                                   # was asked for (hoopsim trials --measured-delay: its solve time)
@@ -54,7 +54,7 @@ planner:
     W_p:                          # waypoint cost, about the predicted hoop state
       position: [2000, 2000, 2000]  # x y z
       attitude: [0, 0, 0]         # roll pitch yaw
-      velocity: [50, 50, 50]      # desired velocity along the hoop normal
+      velocity: [5, 5, 5]         # desired velocity along the hoop normal
       rates: [0, 0, 0]            # Euler rates
   commit:                         # when to stop replanning and fly the last plan
     after_replans: 20             # after this many replans (the paper: 3 to 4)
@@ -72,7 +72,7 @@ tracking:                         # the 100 Hz position loop
   yaw_kp: 2                       # 1/s, yaw-rate command per rad of yaw error
   lookahead: 0                    # s ahead in the trajectory for the position and velocity tracked
   feedforward_lookahead: 0.03     # s ahead for the feed-forward attitude and thrust (attitude lag)
-  max_tilt_deg: 45                # deg, roll and pitch command limit
+  max_tilt_deg: 60                # deg, roll and pitch command limit
 
 trial:
   hoop_radius: 0.44               # m, radius of the hoop's centre line

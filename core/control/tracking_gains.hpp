@@ -26,7 +26,7 @@ struct TrackingGains {
   // onboard attitude loop takes time to realize.
   double lookahead = 0.0;               // s
   double feedforward_lookahead = 0.03;  // s
-  double max_tilt_deg = 45.0;           // roll and pitch command limit
+  double max_tilt_deg = 60.0;           // roll and pitch command limit
   bool operator==(const TrackingGains&) const = default;
 };
 

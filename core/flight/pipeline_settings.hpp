@@ -24,7 +24,7 @@ struct PipelineSettings {
   double observer_max_gap = 0.1;
   double horizontal_velocity_factor = 1.0;
   double pass_speed = 1.5;           // m/s along the hoop normal at the crossing
-  double hoop_velocity_match = 0.4;  // fraction of the hoop's in-plane velocity matched there
+  double hoop_velocity_match = 0.6;  // fraction of the hoop's in-plane velocity matched there
   double start_threshold = 1.5;
   double passage_height = 2.0;
   Eigen::Vector3d start{-1, 0, 2};

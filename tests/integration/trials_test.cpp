@@ -32,10 +32,14 @@ class Trials : public ::testing::Test {
     scenario = *s;
   }
   RunStats fly(const flight::PipelineSettings& settings, int count, std::uint64_t seed = 1) const {
+    return fly_scenario(scenario, settings, count, seed);
+  }
+  RunStats fly_scenario(const sim::Scenario& sc, const flight::PipelineSettings& settings,
+                        int count, std::uint64_t seed = 1) const {
     RunStats r;
     for (int i = 0; i < count; ++i) {
       const sim::TrialResult t =
-          daemon::run_trial(scenario, settings, config::rotor_params(config.vehicle), seed, i);
+          daemon::run_trial(sc, settings, config::rotor_params(config.vehicle), seed, i);
       ++r.trials;
       if (t.score.outcome == sim::Outcome::kClean) ++r.clean;
       if (t.score.crossed) {
@@ -83,13 +87,13 @@ TEST_F(Trials, AnIdealThrowInAPerfectWorldIsACleanCentredPass) {
   EXPECT_FALSE(t.crashed);
 }
 
-// The targets are 95 % clean and 5 cm; these bounds guard what the loop does today
-// (1000 trials measured 97.6 % clean, 8.9 cm) and that it beats the paper's schedule flown by
-// the same pipeline (config/paper_baseline.yaml: 58.8 %, 31.5 cm).
+// The targets, 95 % clean and a 5 cm mean error (1000 trials measured 99.9 % and
+// 4.4 cm), with room for a 50-trial sample; and the paper's schedule flown by the same pipeline
+// (config/paper_baseline.yaml: 58.8 %, 31.5 cm) must do worse.
 TEST_F(Trials, FiftyPaperTrialsBeatThePapersOwnSchedule) {
   const RunStats ours = fly(config::pipeline_settings(config), 50);
-  EXPECT_GE(ours.clean_rate(), 0.9);
-  EXPECT_LE(ours.mean_error(), 0.12);
+  EXPECT_GE(ours.clean_rate(), 0.95);
+  EXPECT_LE(ours.mean_error(), 0.06);
 
   const auto paper_config =
       config::load_config_file(std::string(HOOP_SOURCE_DIR) + "/config/paper_baseline.yaml");
@@ -114,6 +118,20 @@ TEST_F(Trials, ALongComputeDelayMeansFewerPlans) {
   ASSERT_GT(quick.replans, 6);
   EXPECT_LT(late.replans, quick.replans - 3);
   EXPECT_EQ(late.draw.hoop.position, quick.draw.hoop.position) << "the same trial";
+}
+
+// Tuned for the task, not for the file: the same throws with the quad flying along y through a
+// hoop facing y (start and goal, and the hoop's yaw, turned by 90 degrees) must do as well.
+TEST_F(Trials, TheSameTaskTurnedNinetyDegreesDoesAsWell) {
+  sim::Scenario turned = scenario;
+  turned.quad.start = {0, -1, 2};
+  turned.quad.goal = {0, 1, 2};
+  auto& r = turned.hoop.release;
+  r.yaw_deg = sim::Distribution::normal(90.0, scenario.hoop.release.yaw_deg.std);
+  std::swap(r.position[0], r.position[1]);  // the spread across the hoop stays across it
+  const RunStats turned_stats = fly_scenario(turned, config::pipeline_settings(config), 50);
+  EXPECT_GE(turned_stats.clean_rate(), 0.95);
+  EXPECT_LE(turned_stats.mean_error(), 0.06);
 }
 
 }  // namespace

@@ -21,7 +21,7 @@ inline SlqWeights sim_weights() {
   w.q = diagonal(0.5, 0.1, 0.2, 0.01);
   w.r << 10, 2e4, 2e4, 2e4;
   w.h = diagonal(200, 10, 50, 1);
-  w.w_p = diagonal(2000, 0, 50, 0);
+  w.w_p = diagonal(2000, 0, 5, 0);
   w.rho = 1000;
   return w;
 }

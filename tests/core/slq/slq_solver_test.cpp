@@ -77,7 +77,11 @@ TEST(SlqSolver, Rk4DiscretizationSolvesFig2Too) {
 
 TEST(SlqSolver, MeetsAFallingHoopInPositionAndAlongItsNormal) {
   const FallingHoop hoop;
-  SlqSolver solver(model::QuadParams{}, testing::sim_settings(1));
+  // The shipped velocity weight is light (5: the quad may follow some of the hoop's fall);
+  // weighted like a hard target, the velocity must come out along the normal.
+  SlqSettings settings = testing::sim_settings(1);
+  settings.weights.w_p.segment<3>(kVel).setConstant(50.0);
+  SlqSolver solver(model::QuadParams{}, settings);
   const auto report = solver.solve(hoop.problem(), Start::kCold);
   ASSERT_TRUE(report) << report.error().describe();
   const double t_wp = FallingHoop::crossing_time();
