@@ -1,6 +1,12 @@
 # hoop_daemon: time, threads and the process shell. hoopd is its executable.
 find_package(CLI11 REQUIRED)
 
+# Lock-free channels and the real-time executor; the control socket; the service shell
+# (sd_notify, signals). Each is its own library so its tests link only what they use.
+add_subdirectory(rt)
+add_subdirectory(control)
+add_subdirectory(service)
+
 add_library(hoop_daemon STATIC
   config_commands.cpp
   flight_tasks.cpp

@@ -73,6 +73,10 @@ if(HOOP_BUILD_TESTS)
   )
   target_link_libraries(hoop_daemon_tests PRIVATE hoop_daemon)
 
+  add_subdirectory(daemon/rt)
+  add_subdirectory(daemon/control)
+  add_subdirectory(daemon/service)
+
   add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.sh ${PROJECT_SOURCE_DIR})
 
   # The shipped executable, end to end: exit codes and output of the documented flags.
