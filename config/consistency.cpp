@@ -175,6 +175,11 @@ void check_consistency(const Config& c, const std::string& file,
                " V must be below the arming limit " + format_number(c.failsafes.battery.arm_min) +
                " V");
   }
+  // sockaddr_un holds 108 bytes including the terminating zero.
+  if (c.control.socket.empty() || c.control.socket.size() > 107) {
+    report({"control.socket"}, "socket path must be 1..107 bytes (a Unix socket's limit), found " +
+                                   std::to_string(c.control.socket.size()) + " bytes");
+  }
 }
 
 }  // namespace hoop::config

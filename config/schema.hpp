@@ -167,6 +167,15 @@ struct LoggingConfig {
   bool operator==(const LoggingConfig&) const = default;
 };
 
+// The control socket that hoopctl talks to (daemon/control). `hoopd --socket PATH` overrides the
+// path, so tests and a second daemon need no root.
+struct ControlConfig {
+  std::string socket = "/run/hoopd/control.sock";
+  std::string group = "hoop";  // may connect, with root and the daemon's own user
+  int max_clients = 8;
+  bool operator==(const ControlConfig&) const = default;
+};
+
 struct Config {
   VehicleConfig vehicle;
   EstimationConfig estimation;
@@ -177,6 +186,7 @@ struct Config {
   FailsafeConfig failsafes;
   SchedulerConfig scheduler;
   LoggingConfig logging;
+  ControlConfig control;
   bool operator==(const Config&) const = default;
 };
 

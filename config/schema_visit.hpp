@@ -213,6 +213,13 @@ void visit(V& v, LoggingConfig& c) {
 }
 
 template <class V>
+void visit(V& v, ControlConfig& c) {
+  v.text("socket", c.socket);
+  v.name("group", c.group);
+  v.integer("max_clients", c.max_clients, between(1, 64), kOptional);
+}
+
+template <class V>
 void visit(V& v, Config& c) {
   v.section("vehicle", c.vehicle, kOptional);
   v.section("estimation", c.estimation, kOptional);
@@ -223,6 +230,7 @@ void visit(V& v, Config& c) {
   v.section("failsafes", c.failsafes, kOptional);
   v.section("scheduler", c.scheduler, kOptional);
   v.section("logging", c.logging, kOptional);
+  v.section("control", c.control, kOptional);
 }
 
 }  // namespace hoop::config

@@ -119,3 +119,8 @@ logging:
   level: info                     # trace, debug, info, warn or error
   directory: "logs"               # trial CSVs, relative to the working directory; "" = none
   telemetry_rate_hz: 50           # Hz, rows per second in the trial log
+
+control:                          # the socket hoopctl talks to (hoopd --socket PATH overrides it)
+  socket: "/run/hoopd/control.sock"  # its directory is created with mode 0770
+  group: "hoop"                   # members may connect (and root, and hoopd's own user)
+  max_clients: 8                  # connections at once; more are refused

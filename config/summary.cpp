@@ -72,6 +72,8 @@ std::string summarize(const Config& c, const std::string& source) {
                      name_of(c.logging.level, kLogLevels),
                      c.logging.directory.empty() ? "off" : "in " + c.logging.directory + "/",
                      c.logging.telemetry_rate_hz);
+  out += fmt::format("  control     socket {} (group {}), at most {} clients\n", c.control.socket,
+                     c.control.group, c.control.max_clients);
   return out;
 }
 

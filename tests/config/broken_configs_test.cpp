@@ -162,6 +162,13 @@ const BrokenConfig kCases[] = {
      "  start: [-1, 0, 2]\n  goal: [1, 0, 2]\n  geofence: {min: [-3, -3, 0], max: [3, 3, 3.5]}\n",
      {"t.yaml:4:3: transports.quad_body: quad_body and hoop_body are both 'hoop': they must name "
       "two different rigid bodies"}},
+    {"SocketPathTooLong",
+     kBase + "control:\n  socket: \"/run/" + std::string(110, 'x') + "\"\n",
+     {"t.yaml:9:3: control.socket: socket path must be 1..107 bytes (a Unix socket's limit), "
+      "found 115 bytes"}},
+    {"TooManyClients",
+     kBase + "control:\n  max_clients: 100\n",
+     {"t.yaml:9:16: control.max_clients: expected an integer in [1, 64], found 100"}},
     {"EmptyDocument",
      "",
      {"t.yaml:1:1: expected a mapping of the config's sections, found an "
