@@ -1,9 +1,10 @@
 #pragma once
 // The flight software as scheduler tasks: the 100 Hz control task (the pipeline's tick, the
 // setpoint out, plans in) and the planner task (answers the control task's replan requests).
-// They meet only in a PlanExchange. Under the virtual scheduler both run in one thread and the
-// planner's answer is held back by the modelled compute delay; the real-time daemon (issue 5)
-// puts the same exchange behind lock-free boards.
+// They meet only in a PlanChannel. Under the virtual scheduler both run in one thread and meet
+// in a PlanExchange, which holds the planner's answer back by the modelled compute delay; the
+// real-time daemon runs the same tasks in two threads that meet in a LockFreePlanChannel
+// (daemon/lockfree_plan_channel.hpp).
 
 #include <optional>
 
@@ -14,11 +15,33 @@
 
 namespace hoop::daemon {
 
-struct PlanExchange {
+class PlanChannel {
+ public:
+  virtual ~PlanChannel() = default;
+  // Control side: a replan request (at most one is unanswered, by the pipeline's protocol).
+  virtual void post_request(const flight::PlanRequest& request) = 0;
+  // Control side: the answer to fly from `now`, if one is ready. `plan` stays valid until
+  // the next call.
+  virtual bool take_answer(double now, flight::PlanOutcome& outcome, const slq::Plan*& plan) = 0;
+  // Planner side: the request to answer, once.
+  virtual std::optional<flight::PlanRequest> take_request() = 0;
+  // Planner side: the answer, to be flown from `ready_at` on (virtual time; real time is
+  // already past the solve when it is posted).
+  virtual void post_answer(const flight::PlanOutcome& outcome, const slq::Plan& plan,
+                           double ready_at) = 0;
+};
+
+// The virtual-time channel: one value slot each way, in one thread.
+struct PlanExchange final : PlanChannel {
   std::optional<flight::PlanRequest> request;  // control → planner
   std::optional<flight::PlanOutcome> outcome;  // planner → control, from `ready_at` on
   double ready_at = 0.0;
   const slq::Plan* plan = nullptr;  // the planner's plan, valid with `outcome`
+
+  void post_request(const flight::PlanRequest& r) override { request = r; }
+  bool take_answer(double now, flight::PlanOutcome& o, const slq::Plan*& p) override;
+  std::optional<flight::PlanRequest> take_request() override;
+  void post_answer(const flight::PlanOutcome& o, const slq::Plan& p, double ready) override;
 };
 
 // Where setpoints go: the radio link, or the simulated world's radio.
@@ -28,19 +51,31 @@ class SetpointSink {
   virtual void send(double t, const control::LegacySetpoint& setpoint) = 0;
 };
 
+// What the real-time daemon adds around a tick, in the control thread: mocap frames and
+// operator commands in before it, the state published after it. In virtual time the trial
+// loop does these itself.
+class ControlHooks {
+ public:
+  virtual ~ControlHooks() = default;
+  virtual void before_tick(double now) = 0;
+  virtual void after_tick(double now, const control::LegacySetpoint& setpoint) = 0;
+};
+
 class ControlTask final : public Task {
  public:
-  ControlTask(flight::FlightPipeline& pipeline, PlanExchange& exchange, SetpointSink& sink);
+  ControlTask(flight::FlightPipeline& pipeline, PlanChannel& channel, SetpointSink& sink,
+              ControlHooks* hooks = nullptr);
   const char* name() const override { return "control"; }
   double period() const override { return period_; }
   // A plan that is ready is flown from this tick; then the tick, its setpoint, and its
-  // replan request, if any.
+  // replan request, if any (with the hooks, if any, before and after).
   void run(double now) override;
 
  private:
   flight::FlightPipeline& pipeline_;
-  PlanExchange& exchange_;
+  PlanChannel& channel_;
   SetpointSink& sink_;
+  ControlHooks* hooks_;
   double period_;
 };
 
@@ -54,7 +89,7 @@ struct ComputeDelay {
 class PlannerTask final : public Task {
  public:
   // Polls for requests every `period` (the control period: a request waits at most that).
-  PlannerTask(flight::Replanner& replanner, PlanExchange& exchange, ComputeDelay delay,
+  PlannerTask(flight::Replanner& replanner, PlanChannel& channel, ComputeDelay delay,
               double period);
   const char* name() const override { return "planner"; }
   double period() const override { return period_; }
@@ -62,7 +97,7 @@ class PlannerTask final : public Task {
 
  private:
   flight::Replanner& replanner_;
-  PlanExchange& exchange_;
+  PlanChannel& channel_;
   ComputeDelay delay_;
   double period_;
 };

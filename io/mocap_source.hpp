@@ -1,0 +1,27 @@
+#pragma once
+// Where motion-capture frames come from (DESIGN.md "The loop"): the simulated world in-process
+// (sim://) today; NatNet and DDS sources arrive with the transports issue. A source is used by
+// one thread, the daemon's ingest thread, which blocks in receive().
+
+#include <cstdint>
+#include <optional>
+
+#include "core/flight/mocap_frame.hpp"
+
+namespace hoop::io {
+
+struct MocapSourceStats {
+  std::uint64_t frames = 0;  // delivered to the caller
+  std::uint64_t late = 0;    // arrived out of order or older than the last one delivered
+};
+
+class MocapSource {
+ public:
+  virtual ~MocapSource() = default;
+  // The next frame, waiting at most `timeout_s`; nothing on timeout. Every frame is returned,
+  // in arrival order: a source never skips to the newest.
+  virtual std::optional<flight::MocapFrame> receive(double timeout_s) = 0;
+  virtual MocapSourceStats stats() const = 0;
+};
+
+}  // namespace hoop::io

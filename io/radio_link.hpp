@@ -1,0 +1,34 @@
+#pragma once
+// The link to the vehicle (DESIGN.md "The loop"): the simulated world's radio in-process
+// (sim://) today; Crazyradio, UDP and SocketCAN links arrive with the transports issue. A link
+// is used by one thread, the daemon's radio thread.
+
+#include <cmath>
+#include <cstdint>
+
+#include "core/control/legacy_setpoint.hpp"
+
+namespace hoop::io {
+
+struct LinkStatus {
+  bool alive = false;      // the vehicle answered within the link-loss time
+  double quality = 0.0;    // share of packets acknowledged, 0..1
+  std::uint64_t sent = 0;  // packets sent
+  std::uint64_t lost = 0;  // packets known lost (no ack after retries)
+  double battery_v = NAN;  // last reported battery voltage; NaN when not known
+  bool operator==(const LinkStatus&) const = default;
+};
+
+class RadioLink {
+ public:
+  virtual ~RadioLink() = default;
+  // One attitude setpoint at time `t` (daemon seconds).
+  virtual void send(double t, const control::LegacySetpoint& setpoint) = 0;
+  // Motors off at once: the stop setpoint (and, on hardware, the supervisor's emergency stop).
+  virtual void send_stop(double t) = 0;
+  // Called by the radio thread about every millisecond: acks, polling, link supervision.
+  virtual void service(double t) = 0;
+  virtual LinkStatus status(double t) const = 0;
+};
+
+}  // namespace hoop::io
