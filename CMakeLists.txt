@@ -3,6 +3,7 @@ project(hoopd VERSION 0.1.0 LANGUAGES CXX)
 
 option(HOOP_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(HOOP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(HOOP_SANITIZE_THREAD "Build with -fsanitize=thread (the concurrency tests)" OFF)
 option(HOOP_BUILD_TESTS "Build the unit tests" ON)
 option(HOOP_NATIVE "Tune for this machine's CPU (-march=native); the release preset turns it on" OFF)
 option(HOOP_BUILD_BENCH "Build the Google Benchmark suite (tests/bench)" ON)
@@ -37,6 +38,18 @@ if(HOOP_SANITIZE)
                                                 -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(hoop_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(HOOP_SANITIZE_THREAD)
+  if(HOOP_SANITIZE)
+    message(FATAL_ERROR "HOOP_SANITIZE and HOOP_SANITIZE_THREAD cannot be combined: "
+                        "ThreadSanitizer and AddressSanitizer each need the address space")
+  endif()
+  # GCC warns that TSan does not model std::atomic_thread_fence. Our fences only order relaxed
+  # atomics (daemon/rt/latest_value.hpp), which TSan never reports as races, so the warning
+  # says nothing about them and would only break -Werror.
+  target_compile_options(hoop_options INTERFACE -fsanitize=thread -fno-omit-frame-pointer
+                                                $<$<CXX_COMPILER_ID:GNU>:-Wno-tsan>)
+  target_link_options(hoop_options INTERFACE -fsanitize=thread)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
@@ -45,6 +58,7 @@ add_subdirectory(io)
 add_subdirectory(config)
 add_subdirectory(daemon)
 add_subdirectory(tools)
+add_subdirectory(systemd)
 
 if(HOOP_BUILD_TESTS OR HOOP_BUILD_BENCH)
   enable_testing()

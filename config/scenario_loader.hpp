@@ -17,4 +17,7 @@ using ScenarioResult = Result<sim::Scenario, ConfigErrors>;
 ScenarioResult load_scenario_text(std::string_view yaml, const std::string& name);
 ScenarioResult load_scenario_file(const std::string& path);
 
+// config/sim_world.yaml, compiled in: the world sim:// transports fly against by default.
+std::string_view embedded_sim_world();
+
 }  // namespace hoop::config

@@ -8,6 +8,7 @@
 // required: transports.mocap, transports.link, trial.start, trial.goal and trial.geofence.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 
 #include "core/control/tracking_gains.hpp"
@@ -176,6 +177,14 @@ struct ControlConfig {
   bool operator==(const ControlConfig&) const = default;
 };
 
+// The in-process simulated world that sim:// transports fly against.
+struct SimConfig {
+  std::string scenario;      // scenario file; "" = the built-in config/sim_world.yaml
+  int seed = 1;              // the world's random draws (throw, latencies, noise)
+  double throw_delay = 0.5;  // s from an accepted trigger to the simulated throw
+  bool operator==(const SimConfig&) const = default;
+};
+
 struct Config {
   VehicleConfig vehicle;
   EstimationConfig estimation;
@@ -187,6 +196,7 @@ struct Config {
   SchedulerConfig scheduler;
   LoggingConfig logging;
   ControlConfig control;
+  SimConfig sim;
   bool operator==(const Config&) const = default;
 };
 

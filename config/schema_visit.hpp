@@ -220,6 +220,13 @@ void visit(V& v, ControlConfig& c) {
 }
 
 template <class V>
+void visit(V& v, SimConfig& c) {
+  v.text("scenario", c.scenario);
+  v.integer("seed", c.seed, between(0, 2147483647), kOptional);
+  v.number("throw_delay", c.throw_delay, between(0.0, 60.0), "s", kOptional);
+}
+
+template <class V>
 void visit(V& v, Config& c) {
   v.section("vehicle", c.vehicle, kOptional);
   v.section("estimation", c.estimation, kOptional);
@@ -231,6 +238,7 @@ void visit(V& v, Config& c) {
   v.section("scheduler", c.scheduler, kOptional);
   v.section("logging", c.logging, kOptional);
   v.section("control", c.control, kOptional);
+  v.section("sim", c.sim, kOptional);
 }
 
 }  // namespace hoop::config

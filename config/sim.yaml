@@ -124,3 +124,8 @@ control:                          # the socket hoopctl talks to (hoopd --socket 
   socket: "/run/hoopd/control.sock"  # its directory is created with mode 0770
   group: "hoop"                   # members may connect (and root, and hoopd's own user)
   max_clients: 8                  # connections at once; more are refused
+
+sim:                              # the in-process world that sim:// transports fly against
+  scenario: ""                    # scenario file (../shared/scenarios/README.md); "" = built in
+  seed: 1                         # the world's random draws: throw, latencies, noise
+  throw_delay: 0.5                # s from an accepted trigger to the simulated throw

@@ -74,6 +74,9 @@ std::string summarize(const Config& c, const std::string& source) {
                      c.logging.telemetry_rate_hz);
   out += fmt::format("  control     socket {} (group {}), at most {} clients\n", c.control.socket,
                      c.control.group, c.control.max_clients);
+  out += fmt::format("  sim         world {}, seed {}, throw {:g} s after the trigger\n",
+                     c.sim.scenario.empty() ? "built in" : c.sim.scenario, c.sim.seed,
+                     c.sim.throw_delay);
   return out;
 }
 

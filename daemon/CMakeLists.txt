@@ -9,12 +9,22 @@ add_subdirectory(service)
 
 add_library(hoop_daemon STATIC
   config_commands.cpp
+  daemon_commands.cpp
+  flight_runtime.cpp
   flight_tasks.cpp
+  logging.cpp
+  service_loop.cpp
+  session.cpp
+  sim_world_task.cpp
+  status_json.cpp
   virtual_scheduler.cpp
   virtual_trial.cpp
 )
-target_link_libraries(hoop_daemon PUBLIC hoop_core hoop_io hoop_config)
+find_package(spdlog REQUIRED)
+target_link_libraries(hoop_daemon PUBLIC hoop_core hoop_io hoop_config hoop_rt hoop_control
+                                         hoop_service PRIVATE spdlog::spdlog)
 
 add_executable(hoopd main.cpp)
 target_link_libraries(hoopd PRIVATE hoop_daemon CLI11::CLI11)
 target_compile_definitions(hoopd PRIVATE HOOP_VERSION="${PROJECT_VERSION}")
+install(TARGETS hoopd DESTINATION bin)

@@ -1,5 +1,8 @@
-# hoop_io: bytes in and out (wire codecs, MocapSource and RadioLink transports, DDS telemetry).
-# It has no sources yet; the transports issue fills it. Until then it is an interface target so
-# that the layering (io above core, below daemon) is already fixed in the build.
-add_library(hoop_io INTERFACE)
-target_link_libraries(hoop_io INTERFACE hoop_core)
+# hoop_io: bytes in and out. Today the wire codecs: the JSON of the control socket (io/wire/).
+# The transports (MocapSource, RadioLink) and DDS telemetry arrive with their issues.
+add_library(hoop_io STATIC
+  wire/json.cpp
+  wire/json_parser.cpp
+  wire/utf8.cpp
+)
+target_link_libraries(hoop_io PUBLIC hoop_core)

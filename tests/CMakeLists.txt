@@ -35,8 +35,9 @@ if(HOOP_BUILD_TESTS)
     counting_allocator.cpp
     core/flight/pipeline_allocation_test.cpp
     core/slq/solver_allocation_test.cpp
+    daemon/realtime_allocation_test.cpp
   )
-  target_link_libraries(hoop_allocation_tests PRIVATE hoop_core)
+  target_link_libraries(hoop_allocation_tests PRIVATE hoop_core hoop_daemon)
 
   hoop_test(hoop_config_tests
     config/broken_configs_test.cpp
@@ -53,6 +54,15 @@ if(HOOP_BUILD_TESTS)
   )
   target_link_libraries(hoop_integration_tests PRIVATE hoop_daemon)
 
+  # hoopd and hoopctl as processes, through whole simulated trials in real time.
+  hoop_test(hoop_daemon_process_tests
+    integration/daemon_process_test.cpp
+  )
+  target_link_libraries(hoop_daemon_process_tests PRIVATE hoop_control hoop_io)
+  target_compile_definitions(hoop_daemon_process_tests PRIVATE HOOPD="$<TARGET_FILE:hoopd>"
+                                                               HOOPCTL="$<TARGET_FILE:hoopctl>")
+  add_dependencies(hoop_daemon_process_tests hoopd hoopctl)
+
   hoop_test(hoop_tools_tests
     tools/plot/axes_test.cpp
     tools/plot/canvas_test.cpp
@@ -68,6 +78,7 @@ if(HOOP_BUILD_TESTS)
 
   hoop_test(hoop_daemon_tests
     daemon/config_commands_test.cpp
+    daemon/flight_runtime_test.cpp
     daemon/flight_tasks_test.cpp
     daemon/virtual_scheduler_test.cpp
   )
@@ -76,6 +87,7 @@ if(HOOP_BUILD_TESTS)
   add_subdirectory(daemon/rt)
   add_subdirectory(daemon/control)
   add_subdirectory(daemon/service)
+  add_subdirectory(io)
 
   add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.sh ${PROJECT_SOURCE_DIR})
 

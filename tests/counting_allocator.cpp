@@ -6,9 +6,11 @@
 
 namespace {
 std::atomic<std::size_t> g_allocations{0};
+thread_local std::size_t t_allocations = 0;
 
 void* counted(std::size_t size, std::size_t alignment) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
+  ++t_allocations;
   if (size == 0) size = 1;
   void* p = alignment <= alignof(std::max_align_t)
                 ? std::malloc(size)
@@ -20,6 +22,10 @@ void* counted(std::size_t size, std::size_t alignment) {
 
 std::size_t hoop::testing::allocation_count() {
   return g_allocations.load(std::memory_order_relaxed);
+}
+
+std::size_t hoop::testing::thread_allocation_count() {
+  return t_allocations;
 }
 
 void* operator new(std::size_t size) {

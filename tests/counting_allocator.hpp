@@ -9,6 +9,8 @@ namespace hoop::testing {
 
 // Allocations made since the program started (all threads).
 std::size_t allocation_count();
+// Allocations made by the calling thread since it started.
+std::size_t thread_allocation_count();
 
 // Counts the allocations made while it lives.
 class AllocationCounter {

@@ -20,6 +20,7 @@ constexpr double kPassedAfter = 0.15;      // s after t_wp the crossing is behin
 constexpr double kGoalSettleFor = 1.0;     // s at the goal after the plan ends
 constexpr double kLandingSpeed = 0.4;      // m/s down
 constexpr double kLandedHeight = 0.06;     // m
+constexpr double kFenceSlack = 0.02;       // m beyond the geofence before it is a fault
 
 }  // namespace
 
@@ -41,6 +42,11 @@ Result<State, trial::Refusal> FlightPipeline::command(Event e) {
     return trial::Refusal{state_, e, "the quad is not tracked by mocap"};
   }
   return event(e);
+}
+
+Result<State, trial::Refusal> FlightPipeline::fault(std::string_view why) {
+  stats_.last_fault = why;
+  return event(Event::kFault);
 }
 
 Result<State, trial::Refusal> FlightPipeline::event(Event e) {
@@ -152,6 +158,7 @@ void FlightPipeline::deliver(const PlanOutcome& o, const slq::Plan& plan) {
     // is not a fault: the next observation may say otherwise.
     ++stats_.failed_replans;
     if (o.status == PlanStatus::kRefused && !flying_.valid) {
+      stats_.last_fault = "the planner refused the trial's first plan";
       (void)event(Event::kFault);
       return;
     }
@@ -220,11 +227,16 @@ control::Reference FlightPipeline::reference(double t) {
 control::LegacySetpoint FlightPipeline::tick(double t) {
   last_tick_ = t;
   if (trial::is_flying(state_)) {
-    const bool fenced = quad_position_.has_sample() &&
-                        ((quad_position_.value().array() < settings_.geofence_min.array()).any() ||
-                         (quad_position_.value().array() > settings_.geofence_max.array()).any());
+    // The slack keeps a quad standing on the fence's floor (often z = 0) inside it despite
+    // mocap noise.
+    const Eigen::Array3d lo = settings_.geofence_min.array() - kFenceSlack;
+    const Eigen::Array3d hi = settings_.geofence_max.array() + kFenceSlack;
+    const bool fenced =
+        quad_position_.has_sample() && ((quad_position_.value().array() < lo).any() ||
+                                        (quad_position_.value().array() > hi).any());
     if (!quad_fresh(t) || fenced) {
       if (state_ != State::kLanding || settings_.failsafe == trial::FailsafeAction::kStop) {
+        stats_.last_fault = fenced ? "the quad left the geofence" : "the quad's mocap is stale";
         (void)event(Event::kFault);
       }
     }

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <optional>
+#include <string_view>
 
 #include "core/control/legacy_setpoint.hpp"
 #include "core/control/position_controller.hpp"
@@ -33,7 +34,8 @@ struct PipelineStats {
   static constexpr int kMaxSolves = 16;
   std::array<double, kMaxSolves> solve_ms{};  // per replan of the current trial
   int faults = 0;
-  int planner_busy = 0;  // replan slots skipped because the last request had no answer yet
+  std::string_view last_fault;  // why the last fault was raised (static text)
+  int planner_busy = 0;         // replan slots skipped because the last request had no answer yet
 };
 
 class FlightPipeline {
@@ -42,6 +44,9 @@ class FlightPipeline {
 
   // An operator command (arm, disarm, takeoff, trigger, land, kill).
   Result<trial::State, trial::Refusal> command(trial::Event event);
+  // A fault the caller found (the link, the battery): the failsafe, with `why` (static text)
+  // kept as stats().last_fault.
+  Result<trial::State, trial::Refusal> fault(std::string_view why);
   void on_mocap(const MocapFrame& frame);
   // One control period at time t: the trial logic, a replan when one is due, and the setpoint.
   control::LegacySetpoint tick(double t);

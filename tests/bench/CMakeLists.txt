@@ -5,3 +5,8 @@ add_executable(hoop_bench
   core/slq_bench.cpp
 )
 target_link_libraries(hoop_bench PRIVATE hoop_core benchmark::benchmark_main)
+
+# A soak beside cyclictest rather than a benchmark: `tools/dev latency` runs the two together.
+find_package(CLI11 REQUIRED)
+add_executable(wakeup_latency wakeup_latency.cpp)
+target_link_libraries(wakeup_latency PRIVATE hoop_rt CLI11::CLI11)

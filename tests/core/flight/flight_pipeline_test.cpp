@@ -86,6 +86,21 @@ TEST(FlightPipeline, LeavingTheGeofenceIsAFault) {
   EXPECT_EQ(pipeline.state(), State::kLanding);
 }
 
+TEST(FlightPipeline, MocapNoiseOnTheFencesFloorIsNoFault) {
+  PipelineSettings s = settings();
+  ASSERT_EQ(s.geofence_min[2], 0.0) << "the test stands the quad on the fence's floor";
+  FlightPipeline pipeline{s};
+  pipeline.on_mocap(frame(0.0, {-1, 0, -0.001}));
+  pipeline.on_mocap(frame(0.01, {-1, 0, -0.001}));
+  ASSERT_TRUE(pipeline.command(Event::kArm));
+  ASSERT_TRUE(pipeline.command(Event::kTakeoff));
+  (void)pipeline.tick(0.02);
+  EXPECT_EQ(pipeline.state(), State::kTakingOff);
+  pipeline.on_mocap(frame(0.03, {-1, 0, -0.05}));  // 5 cm below the floor is out
+  (void)pipeline.tick(0.04);
+  EXPECT_NE(pipeline.state(), State::kTakingOff);
+}
+
 }  // namespace
 }  // namespace hoop::flight
 

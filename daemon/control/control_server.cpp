@@ -1,0 +1,195 @@
+#include "daemon/control/control_server.hpp"
+
+#include <poll.h>
+#include <sys/eventfd.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+
+#include "daemon/control/server_client.hpp"
+
+namespace hoop::control {
+
+using server_detail::Clock;
+using server_detail::describe;
+using server_detail::seconds_text;
+
+namespace {
+
+constexpr int kMaxPollWaitMs = 100;
+
+}  // namespace
+
+Result<std::unique_ptr<ControlServer>> ControlServer::open(const ControlServerOptions& options,
+                                                           CommandHandler& handler, Logger log) {
+  if (options.max_clients < 1) return Error{"control socket: max_clients must be at least 1"};
+  if (options.max_line < 16) return Error{"control socket: max_line must be at least 16 bytes"};
+  if (options.max_pending_output < options.max_line) {
+    return Error{"control socket: max_pending_output must be at least max_line"};
+  }
+  if (!(options.idle_timeout_s > 0)) return Error{"control socket: idle_timeout_s must be > 0"};
+
+  const SocketGroup group = resolve_group(options.group, log);
+  const auto socket = listen_on(options.path, group, std::max(16, 2 * options.max_clients), log);
+  if (!socket) return socket.error();
+  const int wake_fd = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
+  if (wake_fd < 0) {
+    const std::string why = std::strerror(errno);
+    ::close(socket->fd);
+    remove_socket_file(options.path, *socket);
+    return Error{"control socket: cannot create an eventfd: " + why};
+  }
+  AccessPolicy policy{::geteuid(), group.gid, group.name, &system_groups};
+  if (log) {
+    log(LogLevel::kInfo,
+        "control socket listening on " + options.path + " (mode 0660, group " + group.name + ")");
+  }
+  return std::unique_ptr<ControlServer>(
+      new ControlServer(options, handler, std::move(log), *socket, wake_fd, std::move(policy)));
+}
+
+ControlServer::ControlServer(const ControlServerOptions& options, CommandHandler& handler,
+                             Logger log, ListeningSocket socket, int wake_fd, AccessPolicy policy)
+    : options_(options),
+      handler_(handler),
+      log_(std::move(log)),
+      socket_(socket),
+      wake_fd_(wake_fd),
+      policy_(std::move(policy)),
+      idle_text_(seconds_text(options.idle_timeout_s)) {}
+
+ControlServer::~ControlServer() {
+  for (const auto& client : clients_) {
+    if (!client->dead) ::close(client->fd);
+  }
+  ::close(socket_.fd);
+  remove_socket_file(options_.path, socket_);
+  ::close(wake_fd_);
+}
+
+void ControlServer::wake() {
+  const std::uint64_t one = 1;
+  if (::write(wake_fd_, &one, sizeof one) < 0) {
+    // Full counter (EAGAIN): a wake-up is already pending, which is all we want.
+  }
+}
+
+void ControlServer::say(LogLevel level, const std::string& text) const {
+  if (log_) log_(level, text);
+}
+
+int ControlServer::poll_timeout_ms() const {
+  const auto now = Clock::now();
+  auto wait = std::chrono::milliseconds(kMaxPollWaitMs);
+  const auto seconds = [](double s) {
+    return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+  };
+  const auto until = [&](Clock::time_point deadline) {
+    const auto ms = std::chrono::ceil<std::chrono::milliseconds>(deadline - now);
+    wait = std::clamp(ms, std::chrono::milliseconds(0), wait);
+  };
+  for (const auto& client : clients_) {
+    until(client->last_input + seconds(options_.idle_timeout_s));
+    if (!client->out.empty()) until(client->last_output + seconds(options_.unread_timeout_s));
+  }
+  return static_cast<int>(wait.count());
+}
+
+void ControlServer::run(const std::atomic<bool>& stop) {
+  std::vector<pollfd> fds;
+  while (!stop.load()) {
+    fds.clear();
+    fds.push_back({socket_.fd, POLLIN, 0});
+    fds.push_back({wake_fd_, POLLIN, 0});
+    for (const auto& client : clients_) {
+      // A client whose replies back up is not read: its requests wait in its socket.
+      short events = client->closing || backed_up(*client) ? 0 : POLLIN;
+      if (!client->out.empty()) events |= POLLOUT;
+      fds.push_back({client->fd, events, 0});
+    }
+    const int ready = ::poll(fds.data(), fds.size(), poll_timeout_ms());
+    if (ready < 0 && errno != EINTR) {
+      say(LogLevel::kError, std::string("control socket: poll: ") + std::strerror(errno));
+      return;
+    }
+    if (ready > 0) {
+      if (fds[1].revents & POLLIN) {
+        std::uint64_t count = 0;
+        if (::read(wake_fd_, &count, sizeof count) < 0) {
+          // EAGAIN: another thread's wake-up was already consumed.
+        }
+      }
+      // Clients first: accepting appends to clients_, past the entries fds describes.
+      const std::size_t polled = clients_.size();
+      for (std::size_t i = 0; i < polled; ++i) serve(*clients_[i], fds[i + 2].revents);
+      if (fds[0].revents & POLLIN) accept_clients();
+    }
+    for (const auto& client : clients_) close_stale(*client);
+    std::erase_if(clients_, [](const auto& client) { return client->dead; });
+  }
+}
+
+void ControlServer::accept_clients() {
+  while (true) {
+    const int fd = ::accept4(socket_.fd, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
+    if (fd < 0) {
+      if (errno == EINTR || errno == ECONNABORTED) continue;
+      if (errno != EAGAIN && errno != EWOULDBLOCK) {
+        // Out of descriptors, most likely: the connection waits in the backlog; retried on the
+        // next wake-up, which comes within 100 ms.
+        say(LogLevel::kError, std::string("control socket: accept: ") + std::strerror(errno));
+      }
+      return;
+    }
+    const auto peer = peer_credentials(fd);
+    if (!peer) {
+      say(LogLevel::kWarning, "control socket: dropped a connection: " + peer.error().message);
+      ::close(fd);
+      continue;
+    }
+    if (!authorised(*peer, policy_)) {
+      turn_away(fd, *peer, refusal_message(*peer, policy_, user_name(peer->uid)), true);
+      continue;
+    }
+    if (clients_.size() >= static_cast<std::size_t>(options_.max_clients)) {
+      turn_away(fd, *peer, "too many clients (" + std::to_string(options_.max_clients) + ")",
+                false);
+      continue;
+    }
+    clients_.push_back(std::make_unique<Client>(fd, *peer, options_.max_line));
+    say(LogLevel::kDebug, "control: connection from " + clients_.back()->name);
+  }
+}
+
+void ControlServer::turn_away(int fd, const PeerCredentials& peer, const std::string& error,
+                              bool refused) {
+  // Best effort: a fresh socket's buffer takes one short line, and nobody waits for it.
+  const std::string line = encode_reply(error_reply(error), std::nullopt) + "\n";
+  if (::send(fd, line.data(), line.size(), MSG_NOSIGNAL | MSG_DONTWAIT) < 0) {
+    // The peer is gone already; there is no one left to tell.
+  }
+  ::close(fd);
+  say(LogLevel::kWarning, std::string("control: ") + (refused ? "refused " : "turned away ") +
+                              describe(peer) + ": " + error);
+}
+
+void ControlServer::close_stale(Client& client) {
+  if (client.dead) return;
+  const auto now = Clock::now();
+  const auto since = [&](Clock::time_point t) {
+    return std::chrono::duration<double>(now - t).count();
+  };
+  if (!client.out.empty() && since(client.last_output) >= options_.unread_timeout_s) {
+    close_client(client, LogLevel::kWarning,
+                 "does not read its replies (" + std::to_string(client.out.size()) +
+                     " bytes unsent for " + seconds_text(options_.unread_timeout_s) +
+                     "); disconnected");
+  } else if (since(client.last_input) >= options_.idle_timeout_s) {
+    close_client(client, LogLevel::kInfo, "no request for " + idle_text_ + "; closed");
+  }
+}
+
+}  // namespace hoop::control

@@ -1,0 +1,94 @@
+#pragma once
+// The daemon's control socket server (protocol.hpp): a single thread that multiplexes a few
+// operator connections with poll(). It parses, authorises and hands each command to a
+// CommandHandler; what a command means is the handler's business.
+//
+// Nothing a client does can stall the loop or grow memory without bound: sockets are
+// non-blocking, a request line is bounded (over-long ones are answered and skipped), unsent
+// output is bounded (at max_pending_output the server stops reading that client's requests
+// until it takes its replies, so a client may pipeline as deep as it likes; one that takes
+// none for unread_timeout_s is disconnected), clients are bounded (one too many is told so and
+// closed), and idle clients are closed.
+
+#include <atomic>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/util/result.hpp"
+#include "daemon/control/log.hpp"
+#include "daemon/control/peer.hpp"
+#include "daemon/control/protocol.hpp"
+#include "daemon/control/socket_file.hpp"
+
+namespace hoop::control {
+
+struct ControlServerOptions {
+  std::string path = "/run/hoopd/control.sock";
+  std::string group = "hoop";
+  int max_clients = 8;
+  std::size_t max_line = kMaxRequestBytes;
+  std::size_t max_pending_output = kMaxReplyBytes;
+  double idle_timeout_s = 300;   // no request for this long: closed
+  double unread_timeout_s = 10;  // replies waiting, none taken for this long: closed
+};
+
+class CommandHandler {
+ public:
+  virtual ~CommandHandler() = default;
+  // Called on the server thread, one command at a time. Should answer quickly: every client
+  // waits while it runs. An exception becomes an "internal error" reply.
+  virtual Reply handle(Command command, const PeerCredentials& peer) = 0;
+};
+
+class ControlServer {
+ public:
+  // Binds the socket (see listen_on() for what happens to the path); the handler and the server
+  // must outlive run(). `log` may be empty.
+  static Result<std::unique_ptr<ControlServer>> open(const ControlServerOptions& options,
+                                                     CommandHandler& handler, Logger log);
+  ~ControlServer();  // closes every connection and unlinks the socket file
+  ControlServer(const ControlServer&) = delete;
+  ControlServer& operator=(const ControlServer&) = delete;
+
+  // Serves until `stop` is true, which is noticed within 100 ms, or at once after wake().
+  // Call from one thread at a time.
+  void run(const std::atomic<bool>& stop);
+
+  // Makes run() look at `stop` now. Safe from any thread and from a signal handler.
+  void wake();
+
+  const std::string& path() const { return options_.path; }
+
+ private:
+  struct Client;
+  ControlServer(const ControlServerOptions& options, CommandHandler& handler, Logger log,
+                ListeningSocket socket, int wake_fd, AccessPolicy policy);
+
+  void accept_clients();
+  void turn_away(int fd, const PeerCredentials& peer, const std::string& error, bool refused);
+  void serve(Client& client, short revents);
+  void read_from(Client& client);
+  void pump(Client& client, std::string bytes);
+  bool handle_line(Client& client, std::string_view line);
+  bool reject(Client& client, const std::string& error, std::optional<std::uint64_t> id);
+  bool queue(Client& client, const std::string& line);
+  bool flush(Client& client);
+  bool backed_up(const Client& client) const;
+  void close_stale(Client& client);
+  void close_client(Client& client, LogLevel level, const std::string& why);
+  int poll_timeout_ms() const;
+  void say(LogLevel level, const std::string& text) const;
+
+  ControlServerOptions options_;
+  CommandHandler& handler_;
+  Logger log_;
+  ListeningSocket socket_;
+  int wake_fd_;
+  AccessPolicy policy_;
+  std::string idle_text_;  // "300 s", for the log
+  std::vector<std::unique_ptr<Client>> clients_;
+};
+
+}  // namespace hoop::control

@@ -1,0 +1,176 @@
+#include "daemon/control/protocol.hpp"
+
+#include <cmath>
+
+namespace hoop::control {
+
+namespace {
+
+constexpr std::array<std::string_view, kCommands.size()> kNames{
+    "status", "arm", "disarm", "takeoff", "trigger", "land", "kill", "stats", "trial"};
+
+// A value as it appears in a message: its JSON text, cut short so that a hostile line cannot
+// make the reply (or the log) long.
+std::string quote_value(const io::Json& value) {
+  std::string text = value.dump();
+  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  return text;
+}
+
+// "an array", "a number", "null": the type as a message names it.
+std::string with_article(io::Json::Type type) {
+  switch (type) {
+    case io::Json::Type::kNull:
+      return "null";
+    case io::Json::Type::kArray:
+      return "an array";
+    case io::Json::Type::kObject:
+      return "an object";
+    default:
+      return std::string("a ") + io::to_string(type);
+  }
+}
+
+std::string shorten(std::string_view s) {
+  return s.size() > 40 ? std::string(s.substr(0, 37)) + "..." : std::string(s);
+}
+
+// An integer in [0, 2^53], the ids that survive a trip through a double.
+std::optional<std::uint64_t> as_id(const io::Json& value) {
+  if (!value.is_number()) return std::nullopt;
+  const double x = value.as_number();
+  if (!(x >= 0) || x > static_cast<double>(kMaxId) || std::floor(x) != x) return std::nullopt;
+  return static_cast<std::uint64_t>(x);
+}
+
+}  // namespace
+
+std::string_view to_string(Command command) {
+  return kNames[static_cast<std::size_t>(command)];
+}
+
+std::optional<Command> parse_command(std::string_view name) {
+  for (std::size_t i = 0; i < kNames.size(); ++i) {
+    if (kNames[i] == name) return kCommands[i];
+  }
+  return std::nullopt;
+}
+
+std::string command_list() {
+  std::string list;
+  for (const auto name : kNames) {
+    if (!list.empty()) list += ", ";
+    list += name;
+  }
+  return list;
+}
+
+Result<Request, RequestError> parse_request(std::string_view line) {
+  const auto json = io::parse_json(line);
+  if (!json) {
+    return RequestError{std::nullopt, "malformed JSON " + json.error().to_string()};
+  }
+  if (!json->is_object()) {
+    return RequestError{std::nullopt, std::string("a request must be a JSON object like "
+                                                  "{\"v\":1,\"cmd\":\"status\"}, found ") +
+                                          with_article(json->type())};
+  }
+  Request request;
+  if (const io::Json* id = json->find("id"); id && !id->is_null()) {
+    request.id = as_id(*id);
+    if (!request.id) {
+      return RequestError{std::nullopt, "\"id\" must be a non-negative integer up to 2^53, found " +
+                                            quote_value(*id)};
+    }
+  }
+  const io::Json* v = json->find("v");
+  if (!v) {
+    return RequestError{request.id, "missing \"v\": this daemon speaks protocol version " +
+                                        std::to_string(kProtocolVersion)};
+  }
+  if (!v->is_number() || v->as_number() != kProtocolVersion) {
+    return RequestError{request.id, "unsupported protocol version " + quote_value(*v) +
+                                        "; this daemon speaks " + std::to_string(kProtocolVersion)};
+  }
+  const io::Json* cmd = json->find("cmd");
+  if (!cmd) return RequestError{request.id, "missing \"cmd\"; commands: " + command_list()};
+  if (!cmd->is_string()) {
+    return RequestError{request.id, "\"cmd\" must be a string, found " + quote_value(*cmd) +
+                                        "; commands: " + command_list()};
+  }
+  const auto command = parse_command(cmd->as_string());
+  if (!command) {
+    return RequestError{request.id, "unknown command '" + shorten(cmd->as_string()) +
+                                        "'; commands: " + command_list()};
+  }
+  request.command = *command;
+  return request;
+}
+
+std::string encode_request(const Request& request) {
+  io::Json line = io::Json::object();
+  line.set("v", kProtocolVersion);
+  if (request.id) line.set("id", *request.id);
+  line.set("cmd", to_string(request.command));
+  return line.dump();
+}
+
+std::string encode_reply(const Reply& reply, std::optional<std::uint64_t> id) {
+  io::Json line = io::Json::object();
+  line.set("v", kProtocolVersion);
+  line.set("id", id ? io::Json(*id) : io::Json());
+  line.set("ok", reply.ok);
+  if (!reply.state.empty()) line.set("state", reply.state);
+  if (!reply.message.empty()) line.set("message", reply.message);
+  // A refusal always says why, even when the handler forgot to.
+  if (!reply.ok || !reply.error.empty()) {
+    line.set("error", reply.error.empty() ? std::string("refused") : reply.error);
+  }
+  if (!reply.data.is_null()) line.set("data", reply.data);
+  return line.dump();
+}
+
+Reply error_reply(std::string error) {
+  Reply reply;
+  reply.ok = false;
+  reply.error = std::move(error);
+  return reply;
+}
+
+Result<ReceivedReply, std::string> parse_reply(std::string_view line) {
+  auto json = io::parse_json(line, {.max_depth = 16, .max_bytes = kMaxReplyBytes});
+  if (!json) return "malformed reply: " + json.error().to_string();
+  if (!json->is_object()) return std::string("malformed reply: not a JSON object");
+  const io::Json* v = json->find("v");
+  if (!v || !v->is_number() || v->as_number() != kProtocolVersion) {
+    return "unsupported protocol version " + (v ? quote_value(*v) : std::string("(none)")) +
+           " in the reply; this hoopctl speaks " + std::to_string(kProtocolVersion);
+  }
+  ReceivedReply received;
+  if (const io::Json* id = json->find("id"); id && !id->is_null()) {
+    received.id = as_id(*id);
+    if (!received.id) return "malformed reply: bad \"id\" " + quote_value(*id);
+  }
+  const io::Json* ok = json->find("ok");
+  if (!ok || !ok->is_bool()) return std::string("malformed reply: \"ok\" must be true or false");
+  Reply& reply = received.reply;
+  reply.ok = ok->as_bool();
+  for (auto [key, field] : {std::pair{"state", &reply.state}, std::pair{"message", &reply.message},
+                            std::pair{"error", &reply.error}}) {
+    const io::Json* value = json->find(key);
+    if (!value) continue;
+    if (!value->is_string())
+      return std::string("malformed reply: \"") + key + "\" must be a string";
+    *field = value->as_string();
+  }
+  if (!reply.ok && !json->find("error")) {
+    return std::string("malformed reply: a refusal without an \"error\"");
+  }
+  if (const io::Json* data = json->find("data"); data && !data->is_null()) {
+    if (!data->is_object()) return std::string("malformed reply: \"data\" must be an object");
+    reply.data = *data;
+  }
+  return received;
+}
+
+}  // namespace hoop::control

@@ -1,0 +1,123 @@
+#include "daemon/daemon_commands.hpp"
+
+#include <string>
+
+namespace hoop::daemon {
+
+namespace {
+
+constexpr double kAnswerTimeout = 0.25;  // s: 25 control periods
+
+std::optional<trial::Event> event_of(control::Command c) {
+  using control::Command;
+  switch (c) {
+    case Command::kArm:
+      return trial::Event::kArm;
+    case Command::kDisarm:
+      return trial::Event::kDisarm;
+    case Command::kTakeoff:
+      return trial::Event::kTakeoff;
+    case Command::kTrigger:
+      return trial::Event::kTrigger;
+    case Command::kLand:
+      return trial::Event::kLand;
+    case Command::kKill:
+      return trial::Event::kKill;
+    default:
+      return std::nullopt;
+  }
+}
+
+const char* accepted_message(control::Command c) {
+  using control::Command;
+  switch (c) {
+    case Command::kArm:
+      return "armed";
+    case Command::kDisarm:
+      return "disarmed";
+    case Command::kTakeoff:
+      return "taking off";
+    case Command::kTrigger:
+      return "waiting for the throw";
+    case Command::kLand:
+      return "landing";
+    default:
+      return "ok";
+  }
+}
+
+}  // namespace
+
+DaemonCommands::DaemonCommands(FlightRuntime& runtime, const rt::RealtimeScheduler& scheduler,
+                               const rt::DaemonClock& clock, const SimWorldTask* world,
+                               DaemonFacts facts)
+    : runtime_(runtime),
+      scheduler_(scheduler),
+      clock_(clock),
+      world_(world),
+      facts_(std::move(facts)) {}
+
+std::vector<rt::TaskStatsSummary> DaemonCommands::tasks() const {
+  std::vector<rt::TaskStatsSummary> out;
+  for (std::size_t i = 0; i < scheduler_.size(); ++i) out.push_back(scheduler_.stats(i));
+  return out;
+}
+
+std::optional<SimTruth> DaemonCommands::truth() const {
+  if (!world_) return std::nullopt;
+  return world_->truth();
+}
+
+control::Reply DaemonCommands::handle(control::Command command, const control::PeerCredentials&) {
+  using control::Command;
+  control::Reply reply;
+  if (command == Command::kKill) {
+    runtime_.kill();
+    reply.ok = true;
+    reply.state = std::string(trial::to_string(trial::State::kEmergency));
+    reply.message = "motors stopped";
+    return reply;
+  }
+  if (const auto event = event_of(command)) {
+    const CommandAck ack = runtime_.command(*event, kAnswerTimeout);
+    reply.ok = ack.ok;
+    reply.state = std::string(trial::to_string(ack.state));
+    if (ack.ok) {
+      reply.message = accepted_message(command);
+    } else {
+      // As the state machine words it: "trigger is refused in TakingOff: it is accepted ...".
+      reply.error = std::string(control::to_string(command)) + " is refused in " + reply.state +
+                    ": " + std::string(ack.reason);
+    }
+    return reply;
+  }
+  const ControlSnapshot snap = runtime_.snapshot();
+  reply.state = std::string(trial::to_string(snap.state));
+  switch (command) {
+    case Command::kStatus:
+      reply.ok = true;
+      reply.data = status_json(facts_, clock_.now(), snap, runtime_.link_status(),
+                               runtime_.kill_to_stop_ms(), tasks(), truth());
+      break;
+    case Command::kStats: {
+      reply.ok = true;
+      io::Json data = io::Json::object();
+      data.set("tasks", tasks_json(tasks()));
+      reply.data = std::move(data);
+      break;
+    }
+    case Command::kTrial:
+      if (snap.last_trial.number == 0) {
+        reply.error = "no trial has been flown yet";
+      } else {
+        reply.ok = true;
+        reply.data = trial_json(snap.last_trial, truth());
+      }
+      break;
+    default:
+      reply.error = "unhandled command";
+  }
+  return reply;
+}
+
+}  // namespace hoop::daemon

@@ -1,0 +1,229 @@
+#include "daemon/flight_runtime.hpp"
+
+#include <time.h>
+
+#include <cmath>
+
+namespace hoop::daemon {
+
+namespace {
+
+using trial::Event;
+using trial::State;
+
+bool in_trial(State s) {
+  return s == State::kWaitingForThrow || s == State::kTracking || s == State::kCommitted ||
+         s == State::kGoalHover;
+}
+
+void nap(long ns) {
+  const timespec t{0, ns};
+  nanosleep(&t, nullptr);
+}
+
+}  // namespace
+
+FlightRuntime::FlightRuntime(const flight::PipelineSettings& settings, const RuntimeLimits& limits,
+                             io::RadioLink& link, TrialHooks* hooks)
+    : settings_(settings),
+      limits_(limits),
+      link_(link),
+      hooks_(hooks),
+      pipeline_(settings),
+      replanner_(settings, &rt::monotonic_ns),
+      channel_(settings.planner.knots),
+      control_(pipeline_, channel_, *this, this),
+      // Real time has already passed when the answer is posted: no modelled delay.
+      planner_(replanner_, channel_, ComputeDelay{0.0, false}, kPlannerPoll),
+      radio_(*this),
+      scorer_(limits.hoop_radius, limits.tube_radius, limits.quad_radius) {}
+
+void FlightRuntime::ingest(io::MocapSource& source, const std::atomic<bool>& stop) {
+  while (!stop.load(std::memory_order_acquire)) {
+    const auto frame = source.receive(0.05);
+    if (frame) frames_.push(to_record(*frame, rt::monotonic_ns()));
+  }
+}
+
+void FlightRuntime::kill() {
+  kill_requested_ns_.store(rt::monotonic_ns(), std::memory_order_release);
+  stop_now_.store(true, std::memory_order_release);
+  kill_pending_.store(true, std::memory_order_release);
+}
+
+CommandAck FlightRuntime::command(Event event, double timeout_s) {
+  const std::uint64_t seq = ++next_seq_;
+  if (!commands_.push({seq, event})) {
+    return {seq, false, snapshot().state, "the control loop's command queue is full"};
+  }
+  const std::int64_t give_up = rt::monotonic_ns() + static_cast<std::int64_t>(timeout_s * 1e9);
+  CommandAck ack;
+  for (;;) {
+    while (acks_.pop(ack)) {
+      if (ack.seq == seq) return ack;  // older ones answered commands that timed out
+    }
+    if (rt::monotonic_ns() >= give_up) {
+      return {seq, false, snapshot().state, "the control loop did not answer in time"};
+    }
+    nap(200'000);
+  }
+}
+
+void FlightRuntime::before_tick(double now) {
+  // A kill goes before anything queued.
+  if (kill_pending_.exchange(false, std::memory_order_acq_rel)) {
+    (void)pipeline_.command(Event::kKill);
+  }
+  CommandMsg m;
+  while (commands_.pop(m)) acks_.push(apply(m.seq, m.event, now));
+
+  FrameRecord r;
+  while (frames_.pop(r)) {
+    newest_received_ns_ = r.received_ns;
+    const flight::MocapFrame frame = from_record(r);
+    pipeline_.on_mocap(frame);
+    observe(frame);
+  }
+
+  // The link's and the battery's faults; the pipeline sees the mocap's and the plan's.
+  const io::LinkStatus link = link_status_.load();
+  const State s = pipeline_.state();
+  if (trial::is_flying(s) && s != State::kLanding && s != State::kEmergency) {
+    if (!link.alive) {
+      (void)pipeline_.fault("the link to the vehicle is lost");
+    } else if (!std::isnan(link.battery_v) && link.battery_v < limits_.battery_land) {
+      (void)pipeline_.fault("the battery is below failsafes.battery.land");
+    }
+  }
+}
+
+CommandAck FlightRuntime::apply(std::uint64_t seq, Event event, double now) {
+  const State state = pipeline_.state();
+  auto refuse = [&](std::string_view why) { return CommandAck{seq, false, state, why}; };
+  if (event == Event::kArm) {
+    // Preflight (DESIGN.md "The trial state machine"); the pipeline checks the quad.
+    if (!view_.hoop.tracked) return refuse("the hoop is not tracked by mocap");
+    const io::LinkStatus link = link_status_.load();
+    if (!link.alive) return refuse("the link to the vehicle is down");
+    if (!std::isnan(link.battery_v) && link.battery_v < limits_.battery_arm_min) {
+      return refuse("the battery is below failsafes.battery.arm_min");
+    }
+  }
+  if (event == Event::kTrigger && hooks_ && state == State::kHovering) {
+    const std::string_view why = hooks_->trigger_refusal();
+    if (!why.empty()) return refuse(why);
+  }
+  const auto next = pipeline_.command(event);
+  if (!next) return refuse(next.error().reason);
+  if (event == Event::kTrigger) {
+    scorer_ = sim::CrossingScorer(limits_.hoop_radius, limits_.tube_radius, limits_.quad_radius);
+    trial_active_ = true;
+    trial_flew_ = false;
+    if (hooks_) hooks_->on_trigger(now);
+  }
+  return {seq, true, *next, {}};
+}
+
+void FlightRuntime::observe(const flight::MocapFrame& f) {
+  if (f.quad.valid) {
+    quad_seen_ = f.capture_time;
+    for (int i = 0; i < 3; ++i) view_.quad.position[i] = f.quad.position[i];
+  }
+  if (f.hoop.valid) {
+    hoop_seen_ = f.capture_time;
+    for (int i = 0; i < 3; ++i) view_.hoop.position[i] = f.hoop.position[i];
+  }
+  if (trial_active_ && f.quad.valid && f.hoop.valid) {
+    scorer_.update(f.capture_time, f.quad.position, f.hoop.position,
+                   f.hoop.attitude * Eigen::Vector3d::UnitX());
+  }
+}
+
+void FlightRuntime::send(double t, const control::LegacySetpoint& setpoint) {
+  setpoints_.push({t, setpoint});
+}
+
+// A trial runs from an accepted trigger until the pipeline leaves the trial's states; it is
+// recorded when the quad flew for the hoop (a throw that never came is not a trial).
+void FlightRuntime::follow_trial(double now) {
+  const State s = pipeline_.state();
+  if (s == State::kTracking || s == State::kCommitted) trial_flew_ = true;
+  if (!trial_active_ || in_trial(s)) return;
+  trial_active_ = false;
+  if (!trial_flew_) return;
+  const sim::Score score = scorer_.score();
+  TrialRecord& t = view_.last_trial;
+  ++t.number;
+  t.outcome = static_cast<int>(score.outcome);
+  t.error = score.error;
+  t.crossed = score.crossed;
+  t.contact = score.contact;
+  t.replans = pipeline_.stats().replans;
+  t.ended_at = now;
+}
+
+void FlightRuntime::after_tick(double now, const control::LegacySetpoint&) {
+  const std::int64_t handed = rt::monotonic_ns();
+  if (newest_received_ns_ != consumed_received_ns_) {
+    frame_to_setpoint_.record(handed - newest_received_ns_);
+    consumed_received_ns_ = newest_received_ns_;
+  }
+  follow_trial(now);
+
+  auto body = [&](BodyStatus& b, double seen) {
+    b.age = seen < 0.0 ? -1.0 : now - seen;
+    b.tracked = seen >= 0.0 && now - seen <= limits_.body_fresh;
+  };
+  body(view_.quad, quad_seen_);
+  body(view_.hoop, hoop_seen_);
+  if (pipeline_.state() != view_.state) {
+    const bool faulted = pipeline_.stats().faults != view_.faults;
+    transitions_.push(
+        {now, view_.state, pipeline_.state(), faulted ? pipeline_.stats().last_fault : ""});
+  }
+  view_.t = now;
+  view_.state = pipeline_.state();
+  ++view_.ticks;
+  view_.frames = frames_.popped();
+  view_.frames_dropped = frames_.dropped();
+  view_.setpoints_dropped = setpoints_.dropped();
+  view_.replans = pipeline_.stats().replans;
+  view_.faults = pipeline_.stats().faults;
+  if (view_.ticks % 10 == 1) view_.frame_to_setpoint = rt::summarize(frame_to_setpoint_);
+  snapshot_.store(view_);
+  disarmed_.store(view_.state == State::kDisarmed, std::memory_order_release);
+  last_tick_.store(now, std::memory_order_release);
+  heartbeat_.fetch_add(1, std::memory_order_acq_rel);
+}
+
+void FlightRuntime::RadioTask::run(double now) {
+  io::RadioLink& link = r_.link_;
+  if (r_.stop_now_.exchange(false, std::memory_order_acq_rel)) {
+    link.send_stop(now);
+    const std::int64_t asked = r_.kill_requested_ns_.load(std::memory_order_acquire);
+    r_.kill_to_stop_ms_.store(static_cast<double>(rt::monotonic_ns() - asked) * 1e-6,
+                              std::memory_order_release);
+    stopped_ = true;
+    stopped_at_ = now;
+    last_stop_ = now;
+  }
+  Sent s;
+  while (r_.setpoints_.pop(s)) {
+    // After a kill nothing but stops goes out, so that a setpoint computed before it cannot
+    // start the motors again; it ends once the operator has disarmed.
+    if (!stopped_) link.send(s.t, s.setpoint);
+  }
+  // A tick that began after the stop and found the vehicle disarmed: the operator disarmed.
+  // (The tick's time is read first: the control thread stores the state before it.)
+  const double last_tick = r_.last_tick_.load(std::memory_order_acquire);
+  if (stopped_ && last_tick > stopped_at_ && r_.disarmed_.load(std::memory_order_acquire)) {
+    stopped_ = false;
+  } else if (stopped_ && now - last_stop_ >= 0.01) {
+    link.send_stop(now);
+    last_stop_ = now;
+  }
+  link.service(now);
+  if (++runs_ % 10 == 0) r_.link_status_.store(link.status(now));
+}
+
+}  // namespace hoop::daemon

@@ -1,0 +1,189 @@
+#pragma once
+// The flight software of the real-time daemon, wired for threads (DESIGN.md "The loop"): the
+// control task (pipeline tick, operator commands, trial scoring, state published), the planner
+// task, the radio task and the ingest loop, and everything that passes between them: frames
+// through a ring (ingest → control), plans through a LockFreePlanChannel, setpoints through a
+// ring (control → radio), commands and their answers through rings (control socket ↔
+// control), the state on a latest-value board. The schedulers and threads that run them are
+// the caller's (daemon/daemon_main.cpp); nothing here allocates after construction.
+
+#include <atomic>
+#include <cstdint>
+#include <string_view>
+
+#include "core/flight/flight_pipeline.hpp"
+#include "core/flight/replanner.hpp"
+#include "core/sim/crossing_scorer.hpp"
+#include "daemon/flight_tasks.hpp"
+#include "daemon/frame_record.hpp"
+#include "daemon/lockfree_plan_channel.hpp"
+#include "daemon/rt/clock.hpp"
+#include "daemon/rt/histogram.hpp"
+#include "daemon/rt/latest_value.hpp"
+#include "daemon/rt/spsc_ring.hpp"
+#include "daemon/rt/task_stats.hpp"
+#include "io/mocap_source.hpp"
+#include "io/radio_link.hpp"
+
+namespace hoop::daemon {
+
+struct BodyStatus {
+  bool tracked = false;  // a valid pose within RuntimeLimits::body_fresh
+  double age = -1.0;     // s since the last valid pose was captured; -1 = never seen
+  double position[3] = {0, 0, 0};
+};
+
+// The last trial's result by the daemon's own scoring: the crossing seen by mocap.
+struct TrialRecord {
+  std::uint64_t number = 0;  // 0 = no trial yet
+  int outcome = 3;           // sim::Outcome
+  double error = 0.0;        // m from the hoop's centre, in its plane
+  bool crossed = false;
+  bool contact = false;
+  int replans = 0;
+  double ended_at = 0.0;  // s (daemon clock)
+};
+
+struct ControlSnapshot {
+  double t = 0.0;
+  trial::State state = trial::State::kDisarmed;
+  std::uint64_t ticks = 0;
+  BodyStatus quad, hoop;
+  std::uint64_t frames = 0, frames_dropped = 0, setpoints_dropped = 0;
+  int replans = 0, faults = 0;
+  TrialRecord last_trial;
+  // Ingest took a frame → the first setpoint computed with it handed to the radio thread.
+  rt::DurationSummary frame_to_setpoint;
+};
+
+struct CommandAck {
+  std::uint64_t seq = 0;
+  bool ok = false;
+  trial::State state = trial::State::kDisarmed;
+  std::string_view reason;  // static text
+};
+
+// A change of the trial state, as the control task saw it (for the log).
+struct Transition {
+  double t = 0.0;
+  trial::State from = trial::State::kDisarmed, to = trial::State::kDisarmed;
+  std::string_view fault;  // why, when a fault caused it (static text)
+};
+
+struct RuntimeLimits {
+  double body_fresh = 0.1;  // s: a body is tracked when its last pose is younger
+  double battery_arm_min = 3.8;
+  double battery_land = 3.4;
+  double hoop_radius = 0.44;
+  double tube_radius = 0.01;
+  double quad_radius = 0.065;
+};
+
+// What a trigger does beyond the state machine: in simulation, the simulated thrower throws.
+class TrialHooks {
+ public:
+  virtual ~TrialHooks() = default;
+  // Non-empty: why a trigger is refused (static text).
+  virtual std::string_view trigger_refusal() const { return {}; }
+  virtual void on_trigger(double /*now*/) {}
+};
+
+class FlightRuntime final : private ControlHooks, private SetpointSink {
+ public:
+  static constexpr double kPlannerPoll = 0.002;  // s: a request waits at most this
+  static constexpr double kRadioPeriod = 0.001;  // s: a setpoint waits at most this
+
+  FlightRuntime(const flight::PipelineSettings& settings, const RuntimeLimits& limits,
+                io::RadioLink& link, TrialHooks* hooks);
+
+  Task& control_task() { return control_; }
+  Task& planner_task() { return planner_; }
+  Task& radio_task() { return radio_; }
+  // The ingest thread's body: every frame from `source` into the control task's ring.
+  void ingest(io::MocapSource& source, const std::atomic<bool>& stop);
+
+  // Any thread: motors off now. The radio thread sends the stop within its next period and
+  // sends nothing else until the vehicle is disarmed; the control task enters Emergency.
+  void kill();
+  // One thread only (the control socket's): an operator command, answered by the control
+  // task within `timeout_s`.
+  CommandAck command(trial::Event event, double timeout_s);
+
+  ControlSnapshot snapshot() const { return snapshot_.load(); }
+  io::LinkStatus link_status() const { return link_status_.load(); }
+  // The control loop's health, for the watchdog: ticks so far and the last tick's time.
+  std::uint64_t heartbeat() const { return heartbeat_.load(std::memory_order_acquire); }
+  double last_tick() const { return last_tick_.load(std::memory_order_acquire); }
+  // One thread only (the log's): the next state change, in order; a full ring drops and
+  // counts (transitions_dropped()).
+  bool take_transition(Transition& t) { return transitions_.pop(t); }
+  std::uint64_t transitions_dropped() const { return transitions_.dropped(); }
+  // From the last kill() to the stop handed to the link (ms); -1 before any kill.
+  double kill_to_stop_ms() const { return kill_to_stop_ms_.load(std::memory_order_acquire); }
+
+ private:
+  struct CommandMsg {
+    std::uint64_t seq;
+    trial::Event event;
+  };
+  struct Sent {
+    double t;
+    control::LegacySetpoint setpoint;
+  };
+  class RadioTask final : public Task {
+   public:
+    explicit RadioTask(FlightRuntime& r) : r_(r) {}
+    const char* name() const override { return "radio"; }
+    double period() const override { return kRadioPeriod; }
+    void run(double now) override;
+
+   private:
+    FlightRuntime& r_;
+    bool stopped_ = false;  // after a kill, until the vehicle is disarmed
+    double stopped_at_ = 0.0, last_stop_ = 0.0;
+    int runs_ = 0;
+  };
+
+  void before_tick(double now) override;
+  void after_tick(double now, const control::LegacySetpoint& setpoint) override;
+  void send(double t, const control::LegacySetpoint& setpoint) override;
+  CommandAck apply(std::uint64_t seq, trial::Event event, double now);
+  void observe(const flight::MocapFrame& frame);
+  void follow_trial(double now);
+
+  flight::PipelineSettings settings_;
+  RuntimeLimits limits_;
+  io::RadioLink& link_;
+  TrialHooks* hooks_;
+  flight::FlightPipeline pipeline_;
+  flight::Replanner replanner_;
+  LockFreePlanChannel channel_;
+  ControlTask control_;
+  PlannerTask planner_;
+  RadioTask radio_;
+
+  rt::SpscRing<FrameRecord, 256> frames_;
+  rt::SpscRing<Sent, 64> setpoints_;
+  rt::SpscRing<CommandMsg, 16> commands_;
+  rt::SpscRing<CommandAck, 16> acks_;
+  rt::SpscRing<Transition, 64> transitions_;
+  rt::LatestValue<ControlSnapshot> snapshot_;
+  rt::LatestValue<io::LinkStatus> link_status_;
+  std::atomic<bool> kill_pending_{false}, stop_now_{false};
+  std::atomic<std::int64_t> kill_requested_ns_{0};
+  std::atomic<double> kill_to_stop_ms_{-1.0};
+  std::atomic<std::uint64_t> heartbeat_{0};
+  std::atomic<double> last_tick_{0.0};
+  std::atomic<bool> disarmed_{true};  // the radio thread's view of the state
+  std::uint64_t next_seq_ = 0;        // the command thread's
+
+  // The control thread's own.
+  ControlSnapshot view_;
+  double quad_seen_ = -1.0, hoop_seen_ = -1.0;
+  std::int64_t newest_received_ns_ = 0, consumed_received_ns_ = 0;
+  rt::Histogram frame_to_setpoint_;
+  sim::CrossingScorer scorer_;
+  bool trial_active_ = false, trial_flew_ = false;
+};
+
+}  // namespace hoop::daemon

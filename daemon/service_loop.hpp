@@ -1,0 +1,21 @@
+#pragma once
+// hoopd in the foreground, as systemd runs it (Type=notify): start a session from the config,
+// say READY=1 once it is up, ping the watchdog only while the control loop ticks, keep
+// STATUS= current, and handle signals: SIGTERM/SIGINT stop (disarmed: at once; flying: land
+// first, with a bounded wait, then stop the motors if it has not landed), SIGHUP reloads the
+// config when disarmed and is refused while flying.
+
+#include <string>
+
+namespace hoop::daemon {
+
+struct ServiceOptions {
+  std::string config_path;  // "" = the embedded sim.yaml
+  std::string socket;       // "" = the config's control.socket
+  double landing_timeout_s = 20.0;
+};
+
+// The process's exit code.
+int run_service(const ServiceOptions& options);
+
+}  // namespace hoop::daemon

@@ -1,0 +1,189 @@
+#include "daemon/session.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+
+#include "config/planner_settings.hpp"
+#include "config/scenario_loader.hpp"
+#include "core/uri/endpoint.hpp"
+#include "daemon/rt/rt_setup.hpp"
+
+namespace hoop::daemon {
+
+namespace {
+
+// With sim://, a trigger makes the simulated thrower throw; the world throws once.
+class SimThrower final : public TrialHooks {
+ public:
+  SimThrower(SimWorldTask& world, double delay) : world_(world), delay_(delay) {}
+  std::string_view trigger_refusal() const override {
+    return world_.thrown() ? "the simulated hoop was thrown already: each simulated world "
+                             "throws once (restart hoopd, or send SIGHUP when disarmed)"
+                           : std::string_view{};
+  }
+  void on_trigger(double now) override { world_.throw_at(now + delay_); }
+
+ private:
+  SimWorldTask& world_;
+  double delay_;
+};
+
+rt::ThreadPolicy policy(const config::TaskSchedule& s) {
+  return {s.priority, s.cpu};
+}
+
+control::Logger server_log() {
+  return [](control::LogLevel level, std::string_view text) {
+    switch (level) {
+      case control::LogLevel::kDebug:
+        spdlog::debug("control socket: {}", text);
+        break;
+      case control::LogLevel::kInfo:
+        spdlog::info("control socket: {}", text);
+        break;
+      case control::LogLevel::kWarning:
+        spdlog::warn("control socket: {}", text);
+        break;
+      case control::LogLevel::kError:
+        spdlog::error("control socket: {}", text);
+        break;
+    }
+  };
+}
+
+}  // namespace
+
+Result<sim::Scenario> sim_world_scenario(const config::Config& c) {
+  const auto loaded =
+      c.sim.scenario.empty()
+          ? config::load_scenario_text(config::embedded_sim_world(), "<built-in sim_world.yaml>")
+          : config::load_scenario_file(c.sim.scenario);
+  if (!loaded) {
+    std::string text = "the simulated world's scenario is not valid:";
+    for (const auto& e : loaded.error()) text += "\n  " + e.to_string();
+    return Error{text};
+  }
+  sim::Scenario s = *loaded;
+  s.quad.start = c.trial.start;
+  s.quad.goal = c.trial.goal;
+  s.quad.radius = c.vehicle.radius;
+  s.hoop.radius = c.trial.hoop_radius;
+  s.task.start_threshold = c.trial.start_threshold;
+  s.task.passage_height = c.trial.passage_height;
+  return s;
+}
+
+Session::Session(const config::Config& config, const SessionOptions& options)
+    : config_(config), options_(options) {}
+
+Result<std::unique_ptr<Session>> Session::start(const config::Config& config,
+                                                const SessionOptions& options) {
+  std::unique_ptr<Session> s(new Session(config, options));
+  const auto opened = s->open(options.socket);
+  if (!opened) {
+    s->shut_down();
+    return opened.error();
+  }
+  return s;
+}
+
+Result<bool> Session::open(const std::string& socket) {
+  const config::SchedulerConfig& sc = config_.scheduler;
+  const int top = std::max(
+      {sc.ingest.priority, sc.planner.priority, sc.control.priority, sc.radio.priority, 1});
+  const auto rt = rt::prepare_realtime({sc.lock_memory, sc.require_realtime, top});
+  if (!rt) return Error{"scheduler.require_realtime is set, but " + rt.error().message};
+  rt_ = *rt;
+  for (const auto& w : rt_.warnings) spdlog::warn("{}", w);
+
+  const auto mocap_uri = uri::parse_mocap_uri(config_.transports.mocap);
+  const auto link_uri = uri::parse_link_uri(config_.transports.link);
+  if (!mocap_uri) return Error{"transports.mocap: " + mocap_uri.error().message};
+  if (!link_uri) return Error{"transports.link: " + link_uri.error().message};
+  const bool sim_mocap = std::holds_alternative<uri::SimEndpoint>(*mocap_uri);
+  const bool sim_link = std::holds_alternative<uri::SimEndpoint>(*link_uri);
+  if (!sim_mocap || !sim_link) {
+    return Error{"this build of hoopd has only the sim:// transports (transports.mocap is " +
+                 std::string(uri::scheme_name(*mocap_uri)) + "://, transports.link is " +
+                 std::string(uri::scheme_name(*link_uri)) +
+                 "://); NatNet, DDS, Crazyradio, UDP and SocketCAN arrive with the transports "
+                 "work. Use config/sim.yaml to fly the simulated world."};
+  }
+
+  const auto scenario = sim_world_scenario(config_);
+  if (!scenario) return scenario.error();
+  scenario_ = *scenario;
+  world_ = std::make_unique<SimWorldTask>(scenario_, config_.vehicle.model,
+                                          config::rotor_params(config_.vehicle),
+                                          static_cast<std::uint64_t>(config_.sim.seed));
+  mocap_ = std::make_unique<SimMocapSource>(*world_);
+  link_ = std::make_unique<SimRadioLink>(*world_);
+  hooks_ = std::make_unique<SimThrower>(*world_, config_.sim.throw_delay);
+
+  RuntimeLimits limits;
+  limits.body_fresh = config_.failsafes.mocap_stale;
+  limits.battery_arm_min = config_.failsafes.battery.arm_min;
+  limits.battery_land = config_.failsafes.battery.land;
+  limits.hoop_radius = config_.trial.hoop_radius;
+  limits.quad_radius = config_.vehicle.radius;
+  runtime_ = std::make_unique<FlightRuntime>(config::pipeline_settings(config_), limits, *link_,
+                                             hooks_.get());
+
+  scheduler_ = std::make_unique<rt::RealtimeScheduler>(clock_, rt_.fifo_permitted);
+  scheduler_->add(runtime_->control_task(), policy(sc.control));
+  scheduler_->add(runtime_->planner_task(), policy(sc.planner));
+  scheduler_->add(runtime_->radio_task(), policy(sc.radio));
+  // The world stands in for the room: it runs beside the flight threads, below the control
+  // task, and its lateness is the world's own (it catches up in physics steps).
+  scheduler_->add(*world_, policy(sc.ingest));
+
+  DaemonFacts facts;
+  facts.config = options_.config_name;
+  facts.mocap_uri = config_.transports.mocap;
+  facts.link_uri = config_.transports.link;
+  facts.fifo = rt_.fifo_permitted;
+  facts.memory_locked = rt_.memory_locked;
+  facts.warnings = rt_.warnings;
+  commands_ = std::make_unique<DaemonCommands>(*runtime_, *scheduler_, clock_, world_.get(),
+                                               std::move(facts));
+
+  control::ControlServerOptions so;
+  so.path = socket;
+  so.group = config_.control.group;
+  so.max_clients = config_.control.max_clients;
+  auto server = control::ControlServer::open(so, *commands_, server_log());
+  if (!server) return Error{"control socket: " + server.error().message};
+  server_ = std::move(server).value();
+
+  const auto started = scheduler_->start();
+  if (!started) return Error{"scheduler: " + started.error().message};
+  for (const auto& w : *started) spdlog::warn("{}", w);
+
+  auto ingest = rt::start_thread("ingest", policy(sc.ingest), rt_.fifo_permitted,
+                                 [this] { runtime_->ingest(*mocap_, stop_); });
+  if (!ingest) return Error{"ingest thread: " + ingest.error().message};
+  if (!ingest->warning.empty()) spdlog::warn("{}", ingest->warning);
+  ingest_ = std::move(ingest.value().thread);
+  auto sock = rt::start_thread("control-socket", {}, false, [this] { server_->run(stop_); });
+  if (!sock) return Error{"control socket thread: " + sock.error().message};
+  control_socket_ = std::move(sock.value().thread);
+
+  spdlog::info("flying {} with mocap {} and link {}; control socket {}", options_.config_name,
+               config_.transports.mocap, config_.transports.link, socket);
+  return true;
+}
+
+void Session::shut_down() {
+  stop_.store(true, std::memory_order_release);
+  if (server_) server_->wake();
+  if (control_socket_.joinable()) control_socket_.join();
+  if (ingest_.joinable()) ingest_.join();
+  if (scheduler_) scheduler_->stop();
+}
+
+Session::~Session() {
+  shut_down();
+}
+
+}  // namespace hoop::daemon

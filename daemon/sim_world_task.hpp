@@ -1,0 +1,96 @@
+#pragma once
+// The simulated world in real time (sim:// transports): core/sim's world stepped by a 1 kHz
+// task of its own, with the daemon's mocap source and radio link as its only contact. Frames
+// leave through one ring (world → ingest thread), setpoints arrive through another (radio
+// thread → world), and the simulated thrower throws when the daemon asks it to. The world is
+// not the flight software: it stands in for the room, so it may allocate (its queues) while
+// the flight threads may not.
+
+#include <atomic>
+#include <cstdint>
+
+#include "core/sim/sim_world.hpp"
+#include "daemon/frame_record.hpp"
+#include "daemon/rt/latest_value.hpp"
+#include "daemon/rt/spsc_ring.hpp"
+#include "daemon/task.hpp"
+#include "io/mocap_source.hpp"
+#include "io/radio_link.hpp"
+
+namespace hoop::daemon {
+
+// What the world knows and the daemon does not: the true crossing score (for `hoopctl trial`
+// in simulation, beside the daemon's own mocap-based score).
+struct SimTruth {
+  double t = 0.0;
+  bool thrown = false;
+  bool hoop_down = false;  // the hoop has landed: the trial's truth is final
+  bool crossed = false;
+  bool contact = false;
+  int outcome = 3;  // sim::Outcome
+  double error = 0.0;
+  double crossing_time = 0.0;
+};
+
+class SimWorldTask final : public Task {
+ public:
+  static constexpr double kPeriod = 0.001;  // the world's physics step
+
+  // The scenario must outlive the task.
+  SimWorldTask(const sim::Scenario& scenario, const model::QuadParams& vehicle,
+               const sim::RotorParams& rotors, std::uint64_t seed);
+  const char* name() const override { return "world"; }
+  double period() const override { return kPeriod; }
+  void run(double now) override;
+
+  // The thrower releases the hoop at `t` (once per world: later calls are ignored).
+  void throw_at(double t);
+  bool thrown() const { return throw_requested_.load(std::memory_order_acquire); }
+  SimTruth truth() const { return truth_.load(); }
+
+  // The sim:// transports' ends of the rings.
+  bool take_frame(FrameRecord& frame) { return frames_.pop(frame); }
+  void radio(double t, const control::LegacySetpoint& setpoint) { setpoints_.push({t, setpoint}); }
+  std::uint64_t frames_dropped() const { return frames_.dropped(); }
+
+ private:
+  struct Sent {
+    double t;
+    control::LegacySetpoint setpoint;
+  };
+  sim::SimWorld world_;
+  rt::SpscRing<FrameRecord, 256> frames_;
+  rt::SpscRing<Sent, 256> setpoints_;
+  std::atomic<double> throw_at_{-1.0};
+  std::atomic<bool> throw_requested_{false};
+  rt::LatestValue<SimTruth> truth_;
+};
+
+// sim:// mocap: the world's frames, in order.
+class SimMocapSource final : public io::MocapSource {
+ public:
+  explicit SimMocapSource(SimWorldTask& world) : world_(world) {}
+  std::optional<flight::MocapFrame> receive(double timeout_s) override;
+  io::MocapSourceStats stats() const override { return {frames_.load(), 0}; }
+
+ private:
+  SimWorldTask& world_;
+  std::atomic<std::uint64_t> frames_{0};
+};
+
+// sim:// link: the world's radio (its latency and loss are the world's). It is always alive
+// and reports no battery: the simulated vehicle has none.
+class SimRadioLink final : public io::RadioLink {
+ public:
+  explicit SimRadioLink(SimWorldTask& world) : world_(world) {}
+  void send(double t, const control::LegacySetpoint& setpoint) override;
+  void send_stop(double t) override;
+  void service(double) override {}
+  io::LinkStatus status(double t) const override;
+
+ private:
+  SimWorldTask& world_;
+  std::uint64_t sent_ = 0;
+};
+
+}  // namespace hoop::daemon

@@ -1,0 +1,277 @@
+// The server against clients that misbehave: floods, endless lines, clients that never read,
+// too many clients, clients that die mid-line, and peers it must not let in.
+
+#include <grp.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/un.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <random>
+
+#include "daemon/control/control_server.hpp"
+#include "tests/daemon/control/fake_handler.hpp"
+#include "tests/daemon/control/test_support.hpp"
+
+namespace hoop::control::testing {
+namespace {
+
+// Lines that are not requests, of every kind the protocol names.
+std::string bad_line(int i, std::mt19937& rng) {
+  switch (i % 6) {
+    case 0:
+      return R"({"v":1,"cmd":"fly"})";
+    case 1:
+      return R"({"v":2,"cmd":"arm"})";
+    case 2:
+      return "[1,2,3]";
+    case 3:
+      return R"({"v":1})";
+    case 4:
+      return "{\"v\":1,\"cmd\":\"arm\"";  // cut short
+    default: {
+      std::string junk(1 + rng() % 60, ' ');
+      for (char& c : junk) {
+        do c = static_cast<char>(rng() % 256);
+        while (c == '\n');
+      }
+      return junk;
+    }
+  }
+}
+
+TEST(ControlServerAbuse, AFloodOfBadLinesIsAnsweredAndTheConnectionStaysUsable) {
+  TempDir dir;
+  FakeHandler handler;
+  LogCapture log;
+  ServerThread running(options_in(dir), handler, log);
+  TestClient client(dir.file("c.sock"));
+  constexpr int kLines = 5000;
+  std::mt19937 rng(11);
+  std::string flood;
+  int expected = 0;
+  for (int i = 0; i < kLines; ++i) {
+    const std::string line = bad_line(i, rng);
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank: no reply
+    flood += line + "\n";
+    ++expected;
+  }
+  // One writer, one reader, as a client that pipelines would be.
+  std::thread writer([&] { EXPECT_TRUE(client.send(flood)); });
+  int errors = 0;
+  for (; errors < expected; ++errors) {
+    const auto line = client.read_line(10s);
+    if (!line) break;
+    const auto reply = parse_reply(*line);
+    ASSERT_TRUE(reply.ok()) << *line;
+    ASSERT_FALSE(reply->reply.ok) << *line;
+    ASSERT_FALSE(reply->reply.error.empty());
+  }
+  writer.join();
+  EXPECT_EQ(errors, expected);
+  const auto good = client.call(R"({"v":1,"id":99,"cmd":"arm"})");
+  ASSERT_TRUE(good);
+  EXPECT_EQ(good->id, 99u);
+  EXPECT_TRUE(good->reply.ok);
+  EXPECT_EQ(handler.calls(), std::vector{Command::kArm});
+  // The log has the first few and not thousands of lines.
+  EXPECT_LT(log.lines().size(), 20u);
+}
+
+TEST(ControlServerAbuse, AnOverlongLineIsAnsweredAtOnceAndSkipped) {
+  TempDir dir;
+  FakeHandler handler;
+  LogCapture log;
+  ServerThread running(options_in(dir), handler, log);
+  TestClient client(dir.file("c.sock"));
+  ASSERT_TRUE(client.send(std::string(5000, 'x')));  // no newline yet
+  const auto early = client.read_line();
+  ASSERT_TRUE(early) << "answered before the newline arrives";
+  EXPECT_EQ(*early, R"({"v":1,"id":null,"ok":false,"error":"request too long: more than 1024 )"
+                    R"(bytes without a newline; the line is skipped"})");
+  ASSERT_TRUE(
+      client.send(std::string(100000, 'y') + R"({"v":1,"cmd":"arm"})" + "\n"));  // still that line
+  const auto next = client.call(R"({"v":1,"id":2,"cmd":"status"})");
+  ASSERT_TRUE(next);
+  EXPECT_EQ(next->id, 2u) << "nothing in between: the tail of the long line was skipped";
+  EXPECT_EQ(handler.calls(), std::vector{Command::kStatus});
+
+  // Exactly 1024 bytes is a line, and a request.
+  std::string padded = R"({"v":1,"id":3,"cmd":"status"})";
+  padded += std::string(1024 - padded.size(), ' ');
+  const auto at_limit = client.call(padded);
+  ASSERT_TRUE(at_limit);
+  EXPECT_TRUE(at_limit->reply.ok);
+}
+
+TEST(ControlServerAbuse, AClientThatNeverReadsDoesNotDelayOthers) {
+  TempDir dir;
+  FakeHandler handler(8000);  // stats replies of about 8 kB
+  LogCapture log;
+  ControlServerOptions options = options_in(dir);
+  options.unread_timeout_s = 1;
+  ServerThread running(options, handler, log);
+  TestClient hog(options.path);
+  std::string requests;
+  for (int i = 0; i < 2000; ++i)
+    requests += R"({"v":1,"cmd":"stats"})"
+                "\n";
+  std::thread writer([&] { hog.send(requests); });  // may block: the server stops reading it
+
+  TestClient other(options.path);
+  for (int i = 0; i < 20; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto reply = other.call(R"({"v":1,"cmd":"status"})");
+    ASSERT_TRUE(reply);
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, 1s);
+  }
+  EXPECT_TRUE(log.wait_for("does not read its replies", 10s));
+  EXPECT_TRUE(hog.closed_by_server(10s));
+  writer.join();
+  EXPECT_TRUE(other.call(R"({"v":1,"cmd":"status"})"));
+}
+
+TEST(ControlServerAbuse, AClientMayPipelineMoreThanTheBuffersHold) {
+  TempDir dir;
+  FakeHandler handler(8000);
+  LogCapture log;
+  ServerThread running(options_in(dir), handler, log);
+  TestClient client(dir.file("c.sock"));
+  constexpr int kRequests = 200;  // 1.6 MB of replies, asked for before reading any
+  std::string requests;
+  for (int i = 0; i < kRequests; ++i) requests += encode_request({i, Command::kStats}) + "\n";
+  ASSERT_TRUE(client.send(requests));
+  for (std::uint64_t i = 0; i < kRequests; ++i) {
+    const auto line = client.read_line(10s);
+    ASSERT_TRUE(line) << "reply " << i;
+    ASSERT_EQ(parse_reply(*line)->id, i);
+  }
+}
+
+TEST(ControlServerAbuse, OneClientTooManyIsToldSo) {
+  TempDir dir;
+  FakeHandler handler;
+  LogCapture log;
+  ControlServerOptions options = options_in(dir);
+  options.max_clients = 2;
+  ServerThread running(options, handler, log);
+  auto first = std::make_unique<TestClient>(options.path);
+  TestClient second(options.path);
+  ASSERT_TRUE(first->call(R"({"v":1,"cmd":"status"})"));  // both accepted by now
+  ASSERT_TRUE(second.call(R"({"v":1,"cmd":"status"})"));
+  TestClient third(options.path);
+  EXPECT_EQ(third.read_line(), R"j({"v":1,"id":null,"ok":false,"error":"too many clients (2)"})j");
+  EXPECT_TRUE(third.closed_by_server());
+  EXPECT_TRUE(log.wait_for("control: turned away pid " + std::to_string(::getpid())));
+
+  first.reset();  // a place frees up
+  for (int attempt = 0;; ++attempt) {
+    TestClient fourth(options.path);
+    const auto reply = fourth.call(R"({"v":1,"cmd":"status"})");
+    ASSERT_TRUE(reply);
+    if (reply->reply.ok) break;
+    ASSERT_LT(attempt, 100) << "the server never noticed the first client leave";
+    std::this_thread::sleep_for(20ms);
+  }
+}
+
+// Connects and writes `bytes` from a child process that is then killed. The child calls only
+// async-signal-safe functions, as a child of a threaded process must.
+void from_a_killed_child(const std::string& path, const std::string& bytes) {
+  sockaddr_un address{};
+  address.sun_family = AF_UNIX;
+  std::strncpy(address.sun_path, path.c_str(), sizeof address.sun_path - 1);
+  int ready[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+    if (::connect(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0) _exit(1);
+    if (::write(fd, bytes.data(), bytes.size()) < 0) _exit(1);
+    if (::write(ready[1], "k", 1) < 0) _exit(1);
+    ::pause();
+    _exit(0);
+  }
+  ::close(ready[1]);
+  char c = 0;
+  EXPECT_EQ(::read(ready[0], &c, 1), 1);
+  ::close(ready[0]);
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status));
+}
+
+TEST(ControlServerAbuse, AClientKilledMidLineRunsNothing) {
+  TempDir dir;
+  FakeHandler handler;
+  LogCapture log;
+  ServerThread running(options_in(dir), handler, log);
+  from_a_killed_child(dir.file("c.sock"), R"({"v":1,"cmd":"ar)");
+  from_a_killed_child(dir.file("c.sock"), R"({"v":1,"cmd":"arm"})");  // whole, but no newline
+  EXPECT_TRUE(log.wait_for("hung up in the middle of a line; that request does not run"));
+  TestClient client(dir.file("c.sock"));
+  EXPECT_TRUE(client.call(R"({"v":1,"cmd":"status"})"));
+  EXPECT_EQ(handler.calls(), std::vector{Command::kStatus});
+}
+
+TEST(ControlServerAbuse, APeerOutsideTheGroupIsRefusedEvenWhenTheFileLetsItIn) {
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root to become another user";
+  TempDir dir;
+  FakeHandler handler;
+  LogCapture log;
+  ServerThread running(options_in(dir), handler, log);  // the group: root's primary group
+  // A mistake an operator could make: the file opened to everyone.
+  ASSERT_EQ(::chmod(dir.path().c_str(), 0755), 0);
+  ASSERT_EQ(::chmod(dir.file("c.sock").c_str(), 0666), 0);
+  sockaddr_un address{};
+  address.sun_family = AF_UNIX;
+  std::strncpy(address.sun_path, dir.file("c.sock").c_str(), sizeof address.sun_path - 1);
+  int out[2];
+  ASSERT_EQ(::pipe(out), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    // nobody:nogroup, without root's supplementary groups; then report the reply line.
+    if (::setgroups(0, nullptr) != 0 || ::setgid(65534) != 0 || ::setuid(65534) != 0) _exit(2);
+    const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+    if (::connect(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0) _exit(3);
+    const char request[] = "{\"v\":1,\"cmd\":\"kill\"}\n";
+    if (::write(fd, request, sizeof request - 1) < 0) _exit(4);
+    char reply[512];
+    ssize_t n = 0, got = 0;
+    while ((n = ::read(fd, reply + got, sizeof reply - 1 - static_cast<std::size_t>(got))) > 0) {
+      got += n;
+    }
+    if (::write(out[1], reply, static_cast<std::size_t>(got)) < 0) _exit(5);
+    _exit(0);
+  }
+  ::close(out[1]);
+  std::string reply;
+  char buffer[512];
+  for (ssize_t n; (n = ::read(out[0], buffer, sizeof buffer)) > 0;) {
+    reply.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(out[0]);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_EQ(reply.rfind(R"({"v":1,"id":null,"ok":false,"error":"not authorised: uid 65534 is )"
+                        R"(not in group )",
+                        0),
+            0u)
+      << reply;
+  EXPECT_NE(reply.find("(sudo usermod -aG "), std::string::npos) << reply;
+  EXPECT_NE(reply.find(" nobody)\"}\n"), std::string::npos) << reply;
+  EXPECT_TRUE(handler.calls().empty()) << "the kill never reached the handler";
+  EXPECT_TRUE(log.wait_for("control: refused pid "));
+}
+
+}  // namespace
+}  // namespace hoop::control::testing

@@ -1,0 +1,104 @@
+#pragma once
+// A scripted CommandHandler, shared by the server tests and the fake daemon that the hoopctl
+// command-line tests talk to: arm is accepted, trigger refused (as in TakingOff), status and
+// stats carry data, land throws. It records what it was asked, under a lock, because the
+// server calls it on its own thread.
+
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "daemon/control/control_server.hpp"
+
+namespace hoop::control::testing {
+
+inline io::Json example_task() {
+  const auto stats = [](double min, double mean, double p50, double p99, double max) {
+    io::Json s = io::Json::object();
+    s.set("min", min).set("mean", mean).set("p50", p50).set("p99", p99).set("max", max);
+    return s;
+  };
+  io::Json task = io::Json::object();
+  task.set("name", "control").set("period_ms", 10).set("runs", 1234).set("overruns", 0);
+  task.set("run_us", stats(1, 2, 2, 5, 9)).set("wake_us", stats(1, 2, 2, 5, 9));
+  task.set("interval_ms", stats(9.9, 10, 10, 10.1, 10.3));
+  return task;
+}
+
+class FakeHandler : public CommandHandler {
+ public:
+  // Bytes of padding in every stats reply, to make replies big enough to fill buffers.
+  explicit FakeHandler(std::size_t stats_padding = 0) : stats_padding_(stats_padding) {}
+
+  Reply handle(Command command, const PeerCredentials& peer) override {
+    {
+      std::lock_guard lock(mutex_);
+      calls_.push_back(command);
+      peers_.push_back(peer);
+    }
+    Reply reply;
+    reply.ok = true;
+    reply.state = "Hovering";
+    switch (command) {
+      case Command::kArm:
+        reply.state = "Armed";
+        reply.message = "armed";
+        break;
+      case Command::kTrigger:
+        reply.ok = false;
+        reply.state = "TakingOff";
+        reply.error = "trigger is refused in TakingOff: it is accepted only in Hovering";
+        break;
+      case Command::kLand:
+        throw std::runtime_error("the landing planner fell over");
+      case Command::kStatus: {
+        io::Json data = io::Json::object();
+        io::Json position = io::Json::array();
+        position.push(0.5).push(-1).push(1.25);
+        io::Json quad = io::Json::object();
+        quad.set("tracked", true).set("age_ms", 3.1).set("position", position);
+        io::Json tasks = io::Json::array();
+        tasks.push(example_task());
+        data.set("state", "Hovering").set("uptime_s", 12.3).set("quad", quad);
+        data.set("tasks", tasks).set("last_trial", nullptr);
+        reply.data = data;
+        break;
+      }
+      case Command::kStats: {
+        io::Json tasks = io::Json::array();
+        tasks.push(example_task());
+        io::Json data = io::Json::object();
+        data.set("tasks", tasks);
+        if (stats_padding_ > 0) data.set("padding", std::string(stats_padding_, 'p'));
+        reply.data = data;
+        break;
+      }
+      case Command::kKill:
+        reply.state = "Emergency";
+        reply.message = "motors stopped";
+        break;
+      default:
+        reply.message = std::string(to_string(command)) + " done";
+        break;
+    }
+    return reply;
+  }
+
+  std::vector<Command> calls() const {
+    std::lock_guard lock(mutex_);
+    return calls_;
+  }
+  std::vector<PeerCredentials> peers() const {
+    std::lock_guard lock(mutex_);
+    return peers_;
+  }
+
+ private:
+  std::size_t stats_padding_;
+  mutable std::mutex mutex_;
+  std::vector<Command> calls_;
+  std::vector<PeerCredentials> peers_;
+};
+
+}  // namespace hoop::control::testing

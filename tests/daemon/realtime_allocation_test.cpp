@@ -1,0 +1,120 @@
+// A whole simulated trial in real time, on the real-time scheduler's threads: the control,
+// planner, radio and ingest threads allocate nothing on the heap from their first run to the
+// last (the counting allocator counts per thread). The simulated world's thread stands in for
+// the room and is not counted.
+
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "config/loader.hpp"
+#include "config/planner_settings.hpp"
+#include "daemon/flight_runtime.hpp"
+#include "daemon/rt/realtime_scheduler.hpp"
+#include "daemon/session.hpp"
+#include "daemon/sim_world_task.hpp"
+#include "tests/counting_allocator.hpp"
+
+namespace hoop::daemon {
+namespace {
+
+using trial::Event;
+using trial::State;
+
+// Counts the heap allocations of the wrapped task's runs, in its own thread.
+class Counted final : public Task {
+ public:
+  explicit Counted(Task& inner) : inner_(inner) {}
+  const char* name() const override { return inner_.name(); }
+  double period() const override { return inner_.period(); }
+  void run(double now) override {
+    const std::size_t before = testing::thread_allocation_count();
+    inner_.run(now);
+    allocations += testing::thread_allocation_count() - before;
+    ++runs;
+  }
+  std::atomic<std::size_t> allocations{0};
+  std::atomic<std::size_t> runs{0};
+
+ private:
+  Task& inner_;
+};
+
+class Thrower final : public TrialHooks {
+ public:
+  explicit Thrower(SimWorldTask& w) : world_(w) {}
+  void on_trigger(double now) override { world_.throw_at(now + 0.3); }
+
+ private:
+  SimWorldTask& world_;
+};
+
+bool wait_for(FlightRuntime& rt, State s, double seconds) {
+  for (int i = 0; i < static_cast<int>(seconds * 100); ++i) {
+    if (rt.snapshot().state == s) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+TEST(RealtimeAllocation, AWholeTrialAllocatesNothingInTheFlightThreads) {
+  const auto config = config::load_embedded_sim_config();
+  ASSERT_TRUE(config);
+  const auto scenario = sim_world_scenario(*config);
+  ASSERT_TRUE(scenario) << scenario.error().message;
+  SimWorldTask world(*scenario, config->vehicle.model, config::rotor_params(config->vehicle), 3);
+  SimMocapSource mocap(world);
+  SimRadioLink link(world);
+  Thrower thrower(world);
+  // A shared CI machine can stall the whole process for 100 ms (tests/integration/sim_ci.yaml):
+  // the failsafe would end the trial that the test needs to see through.
+  flight::PipelineSettings settings = config::pipeline_settings(*config);
+  settings.mocap_stale = 0.5;
+  FlightRuntime runtime(settings, RuntimeLimits{}, link, &thrower);
+
+  Counted control(runtime.control_task()), planner(runtime.planner_task()),
+      radio(runtime.radio_task()), room(world);
+  const rt::DaemonClock clock;
+  rt::RealtimeScheduler scheduler(clock, false);
+  scheduler.add(control);
+  scheduler.add(planner);
+  scheduler.add(radio);
+  scheduler.add(room);
+  std::atomic<bool> stop{false};
+  std::atomic<std::size_t> ingest_allocations{0};
+  ASSERT_TRUE(scheduler.start());
+  std::thread ingest([&] {
+    const std::size_t before = testing::thread_allocation_count();
+    runtime.ingest(mocap, stop);
+    ingest_allocations = testing::thread_allocation_count() - before;
+  });
+
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // mocap flowing
+  EXPECT_TRUE(runtime.command(Event::kArm, 1.0).ok);
+  EXPECT_TRUE(runtime.command(Event::kTakeoff, 1.0).ok);
+  EXPECT_TRUE(wait_for(runtime, State::kHovering, 20.0)) << "never hovered";
+  EXPECT_TRUE(runtime.command(Event::kTrigger, 1.0).ok);
+  for (int i = 0; i < 2000 && runtime.snapshot().last_trial.number == 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  const ControlSnapshot s = runtime.snapshot();
+  stop = true;
+  ingest.join();
+  scheduler.stop();
+
+  ASSERT_EQ(s.last_trial.number, 1u)
+      << "the trial did not finish; state " << trial::to_string(s.state);
+  EXPECT_GT(s.replans, 0);
+  EXPECT_GT(control.runs.load(), 500u);
+  EXPECT_GT(planner.runs.load(), 2000u);
+  EXPECT_EQ(control.allocations.load(), 0u);
+  EXPECT_EQ(planner.allocations.load(), 0u);
+  EXPECT_EQ(radio.allocations.load(), 0u);
+  EXPECT_EQ(ingest_allocations.load(), 0u);
+  // The world's queues do allocate: the count sees the scheduler's threads.
+  EXPECT_GT(room.allocations.load(), 0u);
+  EXPECT_GT(s.frames, 1000u);
+}
+
+}  // namespace
+}  // namespace hoop::daemon

@@ -1,0 +1,279 @@
+// hoopd and hoopctl as real processes over a real control socket, through whole simulated
+// trials in real time: the state sequence and the result, a kill, and clients that misbehave
+// (killed mid-line, a flood of malformed requests, a peer that may not connect) while a trial
+// is flown.
+
+#include <fcntl.h>
+#include <grp.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "daemon/control/protocol.hpp"
+#include "io/wire/json.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+
+struct Output {
+  int rc = -1;
+  std::string text;
+};
+
+Output run(const std::string& command) {
+  Output out;
+  FILE* p = popen((command + " 2>&1").c_str(), "r");
+  if (!p) return out;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.text.append(buf, n);
+  const int status = pclose(p);
+  out.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return out;
+}
+
+class Daemon {
+ public:
+  Daemon() {
+    char dir[] = "/tmp/hoopd-it-XXXXXX";
+    dir_ = mkdtemp(dir);
+    socket_ = dir_ + "/c.sock";
+    log_ = dir_ + "/hoopd.log";
+    pid_ = fork();
+    if (pid_ == 0) {
+      const int fd = open(log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      dup2(fd, 2);
+      dup2(fd, 1);
+      execl(HOOPD, HOOPD, "--config", HOOP_SOURCE_DIR "/tests/integration/sim_ci.yaml", "--socket",
+            socket_.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+  }
+  ~Daemon() {
+    if (pid_ > 0) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  bool wait_up() {
+    for (int i = 0; i < 100; ++i) {
+      if (ctl("status").rc == 0) return true;
+      std::this_thread::sleep_for(100ms);
+    }
+    return false;
+  }
+  Output ctl(const std::string& args) const {
+    return run(std::string(HOOPCTL) + " --socket " + socket_ + " " + args);
+  }
+  // The `data` of a status reply.
+  hoop::io::Json status() const {
+    const Output o = ctl("--json status");
+    const auto reply = hoop::control::parse_reply(o.text.substr(0, o.text.find('\n')));
+    if (!reply) return {};
+    return reply->reply.data;
+  }
+  std::string state() const {
+    const hoop::io::Json s = status();
+    const hoop::io::Json* st = s.find("state");
+    return st && st->is_string() ? st->as_string() : "";
+  }
+  bool wait_state(const std::string& want, double seconds) const {
+    for (int i = 0; i < static_cast<int>(seconds * 10); ++i) {
+      if (state() == want) return true;
+      std::this_thread::sleep_for(100ms);
+    }
+    return false;
+  }
+  bool wait_trial(double seconds) const {
+    for (int i = 0; i < static_cast<int>(seconds * 10); ++i) {
+      if (ctl("trial").rc == 0) return true;
+      std::this_thread::sleep_for(100ms);
+    }
+    return false;
+  }
+  // SIGTERM, then the exit status.
+  int stop() {
+    kill(pid_, SIGTERM);
+    int status = 0;
+    for (int i = 0; i < 300; ++i) {
+      if (waitpid(pid_, &status, WNOHANG) == pid_) {
+        pid_ = -1;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      }
+      std::this_thread::sleep_for(100ms);
+    }
+    return -2;
+  }
+  std::string log() const {
+    std::ifstream in(log_);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+  // The "state A -> B" lines of the log, as "A>B".
+  std::vector<std::string> transitions() const {
+    std::vector<std::string> out;
+    std::istringstream in(log());
+    std::string line;
+    while (std::getline(in, line)) {
+      const auto at = line.find("state ");
+      const auto arrow = line.find(" -> ");
+      if (at == std::string::npos || arrow == std::string::npos) continue;
+      const std::string from = line.substr(at + 6, arrow - at - 6);
+      const std::string rest = line.substr(arrow + 4);
+      out.push_back(from + ">" + rest.substr(0, rest.find(' ')));
+    }
+    return out;
+  }
+  const std::string& socket() const { return socket_; }
+
+ private:
+  std::string dir_, socket_, log_;
+  pid_t pid_ = -1;
+};
+
+int connect_to(const std::string& path) {
+  const int fd = socket(AF_UNIX, SOCK_STREAM, 0);
+  sockaddr_un a{};
+  a.sun_family = AF_UNIX;
+  path.copy(a.sun_path, sizeof a.sun_path - 1);
+  if (connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+    close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+// Arms, takes off, waits for the hover and triggers: the trial is then under way.
+void start_trial(Daemon& d) {
+  ASSERT_EQ(d.ctl("arm").rc, 0) << d.log();
+  ASSERT_EQ(d.ctl("takeoff").rc, 0);
+  const Output early = d.ctl("trigger");
+  EXPECT_EQ(early.rc, 1) << "trigger is refused until hovering";
+  EXPECT_NE(early.text.find("trigger is refused in TakingOff"), std::string::npos) << early.text;
+  ASSERT_TRUE(d.wait_state("Hovering", 30.0)) << d.log();
+  ASSERT_EQ(d.ctl("trigger").rc, 0);
+}
+
+// The daemon's own score (from mocap) of a trial that crossed the hoop, and the simulated
+// world's true score of it agree. (Whether it is clean depends, on a machine that is not a
+// real-time host, on how the host scheduled the trial; hoopsim trials measures the controller.)
+void expect_result(const Daemon& d) {
+  const Output trial = d.ctl("--json trial");
+  const auto reply = hoop::control::parse_reply(trial.text.substr(0, trial.text.find('\n')));
+  ASSERT_TRUE(reply) << trial.text;
+  const hoop::io::Json& data = reply->reply.data;
+  ASSERT_TRUE(data.find("outcome") && data.find("error_cm") && data.find("sim_truth"))
+      << trial.text;
+  const hoop::io::Json& truth = *data.find("sim_truth");
+  EXPECT_TRUE(data.find("crossed")->as_bool()) << trial.text;
+  EXPECT_TRUE(truth.find("crossed")->as_bool()) << trial.text;
+  EXPECT_EQ(data.find("outcome")->as_string(), truth.find("outcome")->as_string()) << trial.text;
+  EXPECT_NEAR(data.find("error_cm")->as_number(), truth.find("error_cm")->as_number(), 2.0)
+      << trial.text;
+  EXPECT_LT(data.find("error_cm")->as_number(), 44.0) << "through the ring: " << trial.text;
+  EXPECT_GT(data.find("replans")->as_number(), 3.0);
+  std::printf("trial: %s\n", trial.text.c_str());
+}
+
+TEST(DaemonProcess, FliesAWholeTrialThroughHoopctl) {
+  Daemon d;
+  ASSERT_TRUE(d.wait_up()) << d.log();
+  EXPECT_EQ(d.ctl("trial").rc, 1) << "no trial yet";
+  start_trial(d);
+  ASSERT_TRUE(d.wait_trial(30.0)) << d.log();
+  expect_result(d);
+  const Output human = d.ctl("trial");
+  EXPECT_NE(human.text.find(" cm, crossed"), std::string::npos) << human.text;
+
+  ASSERT_EQ(d.ctl("land").rc, 0);
+  ASSERT_TRUE(d.wait_state("Disarmed", 30.0)) << d.log();
+  EXPECT_EQ(d.stop(), 0) << d.log();
+  const std::vector<std::string> expected{"Disarmed>Armed",           "Armed>TakingOff",
+                                          "TakingOff>Hovering",       "Hovering>WaitingForThrow",
+                                          "WaitingForThrow>Tracking", "Tracking>Committed",
+                                          "Committed>GoalHover",      "GoalHover>Hovering",
+                                          "Hovering>Landing",         "Landing>Disarmed"};
+  EXPECT_EQ(d.transitions(), expected) << d.log();
+  EXPECT_NE(access(d.socket().c_str(), F_OK), 0) << "the socket file is removed at exit";
+}
+
+TEST(DaemonProcess, MisbehavingClientsDoNotDisturbATrial) {
+  Daemon d;
+  ASSERT_TRUE(d.wait_up()) << d.log();
+  start_trial(d);
+
+  // A client killed in the middle of a line: nothing runs.
+  const pid_t half = fork();
+  if (half == 0) {
+    const int fd = connect_to(d.socket());
+    const char partial[] = "{\"v\":1,\"cmd\":\"ki";
+    (void)!write(fd, partial, sizeof partial - 1);
+    raise(SIGKILL);
+  }
+  waitpid(half, nullptr, 0);
+
+  // A flood of malformed requests, each answered with an error, the connection still usable.
+  const int fd = connect_to(d.socket());
+  ASSERT_GE(fd, 0);
+  std::string flood;
+  for (int i = 0; i < 300; ++i) flood += "{not json " + std::to_string(i) + "\n";
+  flood += "{\"v\":1,\"id\":9,\"cmd\":\"status\"}\n";
+  ASSERT_EQ(write(fd, flood.data(), flood.size()), static_cast<ssize_t>(flood.size()));
+  std::string replies;
+  char buf[65536];
+  for (int i = 0; i < 200 && replies.find("\"id\":9") == std::string::npos; ++i) {
+    const ssize_t n = read(fd, buf, sizeof buf);
+    if (n <= 0) break;
+    replies.append(buf, static_cast<std::size_t>(n));
+  }
+  close(fd);
+  EXPECT_NE(replies.find("\"id\":9,\"ok\":true"), std::string::npos) << replies.substr(0, 400);
+  EXPECT_GE(std::count(replies.begin(), replies.end(), '\n'), 301);
+
+  // A peer that is neither root, nor the daemon's user, nor in its group.
+  const pid_t stranger = fork();
+  if (stranger == 0) {
+    if (setgroups(0, nullptr) != 0 || setgid(65534) != 0 || setuid(65534) != 0) _exit(3);
+    const Output o = run(std::string(HOOPCTL) + " --socket " + d.socket() + " kill");
+    _exit(o.rc);
+  }
+  int status = 0;
+  waitpid(stranger, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 4) << "permission denied";
+
+  ASSERT_TRUE(d.wait_trial(30.0)) << d.log();
+  expect_result(d);
+  EXPECT_EQ(d.state(), "Hovering") << "neither the stranger's nor the half line's kill ran";
+
+  // A kill goes through at once. (Its latency target, 20 ms, is measured, not asserted:
+  // performance is for benchmarks; this checks that the stop went out because of the kill.)
+  const Output k = d.ctl("kill");
+  EXPECT_EQ(k.rc, 0) << k.text;
+  ASSERT_TRUE(d.wait_state("Emergency", 2.0));
+  const hoop::io::Json s = d.status();
+  const hoop::io::Json* latency = s.find("latency");
+  ASSERT_TRUE(latency && latency->find("kill_to_stop_ms"));
+  const double kill_ms = latency->find("kill_to_stop_ms")->as_number();
+  EXPECT_GE(kill_ms, 0.0);
+  EXPECT_LT(kill_ms, 1000.0);
+  std::printf("kill -> stop on the link: %.3f ms\n", kill_ms);
+  EXPECT_EQ(d.ctl("disarm").rc, 0);
+  EXPECT_EQ(d.stop(), 0) << d.log();
+}
+
+}  // namespace

@@ -1,0 +1,246 @@
+#include "tools/hoopctl/render.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+#include <vector>
+
+namespace hoop::hoopctl {
+
+namespace {
+
+using io::Json;
+
+std::optional<double> number(const Json& j, std::string_view key) {
+  const Json* v = j.find(key);
+  if (!v || !v->is_number()) return std::nullopt;
+  return v->as_number();
+}
+std::optional<bool> flag(const Json& j, std::string_view key) {
+  const Json* v = j.find(key);
+  if (!v || !v->is_bool()) return std::nullopt;
+  return v->as_bool();
+}
+std::optional<std::string> text(const Json& j, std::string_view key) {
+  const Json* v = j.find(key);
+  if (!v || !v->is_string()) return std::nullopt;
+  return v->as_string();
+}
+
+std::string join(const std::vector<std::string>& parts, std::string_view separator) {
+  std::string out;
+  for (const auto& p : parts) {
+    if (!out.empty()) out += separator;
+    out += p;
+  }
+  return out;
+}
+
+// Columns count characters, not bytes: "µ" is two bytes and one column.
+std::size_t display_width(std::string_view s) {
+  return static_cast<std::size_t>(
+      std::count_if(s.begin(), s.end(), [](char c) { return (c & 0xC0) != 0x80; }));
+}
+
+std::string pad(const std::string& s, std::size_t width, bool left) {
+  const std::string fill(width - std::min(width, display_width(s)), ' ');
+  return left ? s + fill : fill + s;
+}
+
+// The first column left-aligned, the others right-aligned, two spaces between.
+std::string table(const std::vector<std::vector<std::string>>& rows, std::string_view indent) {
+  std::vector<std::size_t> widths;
+  for (const auto& row : rows) {
+    widths.resize(std::max(widths.size(), row.size()), 0);
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      widths[i] = std::max(widths[i], display_width(row[i]));
+    }
+  }
+  std::string out;
+  for (const auto& row : rows) {
+    std::string line(indent);
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      if (i > 0) line += "  ";
+      line += pad(row[i], widths[i], i == 0);
+    }
+    line.erase(line.find_last_not_of(' ') + 1);
+    out += line + "\n";
+  }
+  return out;
+}
+
+// "2/5/9" from a statistics object's fields, "-" for each one missing.
+std::string triple(const Json& task, std::string_view key, std::array<std::string_view, 3> fields) {
+  const Json* stats = task.find(key);
+  std::vector<std::string> parts;
+  for (const auto f : fields) parts.push_back(format_number(stats ? stats->find(f) : nullptr));
+  return join(parts, "/");
+}
+
+std::string position(const Json& body) {
+  const Json* p = body.find("position");
+  if (!p || !p->is_array() || p->as_array().size() != 3) return "";
+  std::vector<std::string> xyz;
+  for (const Json& c : p->as_array()) {
+    xyz.push_back(c.is_number() ? fmt::format("{:.2f}", c.as_number()) : "?");
+  }
+  return "at (" + join(xyz, ", ") + ") m";
+}
+
+std::string duration(double s) {
+  if (s < 60) return fmt::format("{:.1f} s", s);
+  const auto total = static_cast<long long>(s);
+  if (total < 3600) return fmt::format("{} min {} s", total / 60, total % 60);
+  if (total < 86400) return fmt::format("{} h {} min", total / 3600, total % 3600 / 60);
+  return fmt::format("{} d {} h", total / 86400, total % 86400 / 3600);
+}
+
+std::string labelled(std::string_view label, const std::vector<std::string>& parts) {
+  std::string line = fmt::format("{:<11}{}", label, join(parts, "  "));
+  line.erase(line.find_last_not_of(' ') + 1);
+  return line + "\n";
+}
+
+std::string body_line(std::string_view label, const Json& body) {
+  std::vector<std::string> parts;
+  if (const auto tracked = flag(body, "tracked")) parts.push_back(*tracked ? "tracked" : "LOST");
+  if (number(body, "age_ms")) parts.push_back(format_number(body.find("age_ms")) + " ms old");
+  if (auto at = position(body); !at.empty()) parts.push_back(std::move(at));
+  return labelled(label, parts);
+}
+
+std::string link_line(const Json& link) {
+  std::vector<std::string> parts;
+  if (auto uri = text(link, "uri")) parts.push_back(std::move(*uri));
+  if (const auto alive = flag(link, "alive")) parts.push_back(*alive ? "alive" : "DOWN");
+  if (const auto q = number(link, "quality"))
+    parts.push_back(fmt::format("quality {:.0f} %", *q * 100));
+  if (link.find("sent")) parts.push_back("sent " + format_number(link.find("sent")));
+  if (link.find("lost")) parts.push_back("lost " + format_number(link.find("lost")));
+  if (const auto v = number(link, "battery_v"))
+    parts.push_back(fmt::format("battery {:.2f} V", *v));
+  return labelled("link", parts);
+}
+
+std::string mocap_line(const Json& mocap) {
+  std::vector<std::string> parts;
+  if (auto uri = text(mocap, "uri")) parts.push_back(std::move(*uri));
+  if (mocap.find("frames")) parts.push_back("frames " + format_number(mocap.find("frames")));
+  if (mocap.find("dropped")) parts.push_back("dropped " + format_number(mocap.find("dropped")));
+  return labelled("mocap", parts);
+}
+
+std::string realtime_lines(const Json& rt) {
+  const auto yes_no = [](bool b) { return b ? "yes" : "no"; };
+  std::vector<std::string> parts;
+  if (const auto fifo = flag(rt, "fifo"))
+    parts.push_back(fmt::format("SCHED_FIFO {}", yes_no(*fifo)));
+  if (const auto locked = flag(rt, "memory_locked")) {
+    parts.push_back(fmt::format("memory locked {}", yes_no(*locked)));
+  }
+  std::string out = labelled("real time", {join(parts, ", ")});
+  if (const Json* warnings = rt.find("warnings"); warnings && warnings->is_array()) {
+    for (const Json& w : warnings->as_array()) {
+      if (w.is_string()) out += "  warning: " + w.as_string() + "\n";
+    }
+  }
+  return out;
+}
+
+std::string tasks_table(const Json& tasks, std::string_view indent) {
+  if (!tasks.is_array() || tasks.as_array().empty()) return std::string(indent) + "no tasks\n";
+  // Two header rows keep the table inside 80 columns.
+  std::vector<std::vector<std::string>> rows{
+      {"task", "period", "runs", "overruns", "run µs", "wake µs", "interval ms"},
+      {"", "", "", "", "p50/p99/max", "p50/p99/max", "min/p99/max"}};
+  for (const Json& task : tasks.as_array()) {
+    if (!task.is_object()) continue;
+    rows.push_back({text(task, "name").value_or("?"), format_number(task.find("period_ms")) + " ms",
+                    format_number(task.find("runs")), format_number(task.find("overruns")),
+                    triple(task, "run_us", {"p50", "p99", "max"}),
+                    triple(task, "wake_us", {"p50", "p99", "max"}),
+                    triple(task, "interval_ms", {"min", "p99", "max"})});
+  }
+  return table(rows, indent);
+}
+
+}  // namespace
+
+std::string format_number(const Json* value) {
+  if (!value || !value->is_number()) return "-";
+  const double x = value->as_number();
+  if (!std::isfinite(x)) return "-";
+  const double a = std::abs(x);
+  if ((x == std::floor(x) && a < 1e15) || a >= 100) return fmt::format("{:.0f}", x);
+  if (a >= 10) return fmt::format("{:.1f}", x);
+  return fmt::format("{:.3g}", x);
+}
+
+std::string render_tasks(const Json& tasks) {
+  return tasks_table(tasks, "");
+}
+
+std::string render_trial(const Json& trial) {
+  if (!trial.is_object()) return "no trial flown yet\n";
+  std::vector<std::string> parts;
+  if (auto outcome = text(trial, "outcome")) parts.push_back(std::move(*outcome));
+  if (trial.find("error_cm")) {
+    parts.push_back("error " + format_number(trial.find("error_cm")) + " cm");
+  }
+  if (const auto crossed = flag(trial, "crossed")) {
+    parts.push_back(*crossed ? "crossed" : "did not cross");
+  }
+  if (const auto contact = flag(trial, "contact")) {
+    parts.push_back(*contact ? "touched the hoop" : "no contact");
+  }
+  if (trial.find("replans")) parts.push_back(format_number(trial.find("replans")) + " replans");
+  if (trial.find("at_s")) parts.push_back("at " + format_number(trial.find("at_s")) + " s");
+  return (parts.empty() ? std::string("a trial (no details)") : join(parts, ", ")) + "\n";
+}
+
+std::string render_status(const Json& data) {
+  if (!data.is_object()) return "no status\n";
+  std::vector<std::string> head{text(data, "state").value_or("?")};
+  if (const auto up = number(data, "uptime_s")) head.push_back("up " + duration(*up));
+  if (auto config = text(data, "config")) head.push_back("config " + *config);
+  std::string out = labelled("hoopd", head);
+  const auto section = [&](std::string_view key) -> const Json* {
+    const Json* v = data.find(key);
+    return v && v->is_object() ? v : nullptr;
+  };
+  if (const Json* rt = section("realtime")) out += realtime_lines(*rt);
+  if (const Json* quad = section("quad")) out += body_line("quad", *quad);
+  if (const Json* hoop = section("hoop")) out += body_line("hoop", *hoop);
+  if (const Json* link = section("link")) out += link_line(*link);
+  if (const Json* mocap = section("mocap")) out += mocap_line(*mocap);
+  if (const Json* tasks = data.find("tasks")) out += "tasks\n" + tasks_table(*tasks, "  ");
+  if (const Json* trial = data.find("last_trial")) {
+    std::string line = render_trial(*trial);
+    line.pop_back();  // labelled() ends the line
+    out += labelled("last trial", {line});
+  }
+  return out;
+}
+
+std::string render_answer(control::Command command, const control::Reply& reply) {
+  using control::Command;
+  switch (command) {
+    case Command::kStatus:
+      if (reply.data.is_object()) return render_status(reply.data);
+      return "hoopd  " + (reply.state.empty() ? std::string("?") : reply.state) + "\n";
+    case Command::kStats: {
+      const Json* tasks = reply.data.find("tasks");
+      return render_tasks(tasks ? *tasks : Json());
+    }
+    case Command::kTrial:
+      return render_trial(reply.data);
+    default:
+      if (!reply.message.empty()) return reply.message + "\n";
+      return reply.state.empty() ? "ok\n" : "ok (" + reply.state + ")\n";
+  }
+}
+
+}  // namespace hoop::hoopctl
