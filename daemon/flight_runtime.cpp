@@ -162,7 +162,7 @@ void FlightRuntime::follow_trial(double now) {
   t.ended_at = now;
 }
 
-void FlightRuntime::after_tick(double now, const control::LegacySetpoint&) {
+void FlightRuntime::after_tick(double now, const control::LegacySetpoint& setpoint) {
   const std::int64_t handed = rt::monotonic_ns();
   if (newest_received_ns_ != consumed_received_ns_) {
     frame_to_setpoint_.record(handed - newest_received_ns_);
@@ -191,6 +191,21 @@ void FlightRuntime::after_tick(double now, const control::LegacySetpoint&) {
   view_.faults = pipeline_.stats().faults;
   if (view_.ticks % 10 == 1) view_.frame_to_setpoint = rt::summarize(frame_to_setpoint_);
   snapshot_.store(view_);
+  if (limits_.telemetry_every > 0 && view_.ticks % limits_.telemetry_every == 0) {
+    TelemetryRow row;
+    row.t = now;
+    row.state = view_.state;
+    row.quad_valid = view_.quad.tracked;
+    row.hoop_valid = view_.hoop.tracked;
+    for (int i = 0; i < 3; ++i) {
+      row.quad[i] = view_.quad.position[i];
+      row.hoop[i] = view_.hoop.position[i];
+    }
+    row.setpoint = setpoint;
+    row.replans = view_.replans;
+    row.plan = pipeline_.has_plan();
+    telemetry_.push(row);
+  }
   disarmed_.store(view_.state == State::kDisarmed, std::memory_order_release);
   last_tick_.store(now, std::memory_order_release);
   heartbeat_.fetch_add(1, std::memory_order_acq_rel);

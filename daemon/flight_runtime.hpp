@@ -70,6 +70,17 @@ struct Transition {
   std::string_view fault;  // why, when a fault caused it (static text)
 };
 
+// One row of the flight log (daemon/log_writer.hpp), taken in the control thread.
+struct TelemetryRow {
+  double t = 0.0;
+  trial::State state = trial::State::kDisarmed;
+  bool quad_valid = false, hoop_valid = false;
+  double quad[3] = {0, 0, 0}, hoop[3] = {0, 0, 0};  // last valid positions
+  control::LegacySetpoint setpoint;
+  int replans = 0;
+  bool plan = false;  // flying a plan
+};
+
 struct RuntimeLimits {
   double body_fresh = 0.1;  // s: a body is tracked when its last pose is younger
   double battery_arm_min = 3.8;
@@ -77,6 +88,7 @@ struct RuntimeLimits {
   double hoop_radius = 0.44;
   double tube_radius = 0.01;
   double quad_radius = 0.065;
+  int telemetry_every = 2;  // control ticks per telemetry row; 0 = none
 };
 
 // What a trigger does beyond the state machine: in simulation, the simulated thrower throws.
@@ -117,6 +129,9 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
   // One thread only (the log's): the next state change, in order; a full ring drops and
   // counts (transitions_dropped()).
   bool take_transition(Transition& t) { return transitions_.pop(t); }
+  // One thread only (the log writer's): the next telemetry row; a full ring drops and counts.
+  bool take_telemetry(TelemetryRow& row) { return telemetry_.pop(row); }
+  std::uint64_t telemetry_dropped() const { return telemetry_.dropped(); }
   std::uint64_t transitions_dropped() const { return transitions_.dropped(); }
   // From the last kill() to the stop handed to the link (ms); -1 before any kill.
   double kill_to_stop_ms() const { return kill_to_stop_ms_.load(std::memory_order_acquire); }
@@ -167,6 +182,7 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
   rt::SpscRing<CommandMsg, 16> commands_;
   rt::SpscRing<CommandAck, 16> acks_;
   rt::SpscRing<Transition, 64> transitions_;
+  rt::SpscRing<TelemetryRow, 1024> telemetry_;
   rt::LatestValue<ControlSnapshot> snapshot_;
   rt::LatestValue<io::LinkStatus> link_status_;
   std::atomic<bool> kill_pending_{false}, stop_now_{false};

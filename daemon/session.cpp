@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "config/planner_settings.hpp"
 #include "config/scenario_loader.hpp"
@@ -127,6 +128,11 @@ Result<bool> Session::open(const std::string& socket) {
   limits.battery_land = config_.failsafes.battery.land;
   limits.hoop_radius = config_.trial.hoop_radius;
   limits.quad_radius = config_.vehicle.radius;
+  const double log_rate = config_.logging.telemetry_rate_hz;
+  limits.telemetry_every =
+      config_.logging.directory.empty() || log_rate <= 0.0
+          ? 0
+          : std::max(1, static_cast<int>(std::lround(sc.control_rate_hz / log_rate)));
   runtime_ = std::make_unique<FlightRuntime>(config::pipeline_settings(config_), limits, *link_,
                                              hooks_.get());
 
@@ -168,6 +174,13 @@ Result<bool> Session::open(const std::string& socket) {
   auto sock = rt::start_thread("control-socket", {}, false, [this] { server_->run(stop_); });
   if (!sock) return Error{"control socket thread: " + sock.error().message};
   control_socket_ = std::move(sock.value().thread);
+  if (limits.telemetry_every > 0) {
+    log_writer_ =
+        std::make_unique<LogWriter>(*runtime_, config_.logging.directory, config_.vehicle.name);
+    auto writer = rt::start_thread("log-writer", {}, false, [this] { log_writer_->run(stop_); });
+    if (!writer) return Error{"log writer thread: " + writer.error().message};
+    log_thread_ = std::move(writer.value().thread);
+  }
 
   spdlog::info("flying {} with mocap {} and link {}; control socket {}", options_.config_name,
                config_.transports.mocap, config_.transports.link, socket);
@@ -180,6 +193,7 @@ void Session::shut_down() {
   if (control_socket_.joinable()) control_socket_.join();
   if (ingest_.joinable()) ingest_.join();
   if (scheduler_) scheduler_->stop();
+  if (log_thread_.joinable()) log_thread_.join();  // after the control task's last rows
 }
 
 Session::~Session() {

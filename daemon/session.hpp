@@ -15,6 +15,7 @@
 #include "daemon/control/control_server.hpp"
 #include "daemon/daemon_commands.hpp"
 #include "daemon/flight_runtime.hpp"
+#include "daemon/log_writer.hpp"
 #include "daemon/rt/clock.hpp"
 #include "daemon/rt/realtime_scheduler.hpp"
 #include "daemon/rt/rt_setup.hpp"
@@ -63,8 +64,9 @@ class Session {
   std::unique_ptr<rt::RealtimeScheduler> scheduler_;
   std::unique_ptr<DaemonCommands> commands_;
   std::unique_ptr<control::ControlServer> server_;
+  std::unique_ptr<LogWriter> log_writer_;
   std::atomic<bool> stop_{false};
-  std::thread ingest_, control_socket_;
+  std::thread ingest_, control_socket_, log_thread_;
 };
 
 }  // namespace hoop::daemon

@@ -3,8 +3,9 @@ find_package(benchmark REQUIRED)
 add_executable(hoop_bench
   core/model_bench.cpp
   core/slq_bench.cpp
+  daemon/control_tick_bench.cpp
 )
-target_link_libraries(hoop_bench PRIVATE hoop_core benchmark::benchmark_main)
+target_link_libraries(hoop_bench PRIVATE hoop_core hoop_daemon benchmark::benchmark_main)
 
 # A soak beside cyclictest rather than a benchmark: `tools/dev latency` runs the two together.
 find_package(CLI11 REQUIRED)

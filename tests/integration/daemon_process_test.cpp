@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -54,6 +55,7 @@ class Daemon {
     log_ = dir_ + "/hoopd.log";
     pid_ = fork();
     if (pid_ == 0) {
+      if (chdir(dir_.c_str()) != 0) _exit(126);  // flight logs go to ./logs
       const int fd = open(log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       dup2(fd, 2);
       dup2(fd, 1);
@@ -139,6 +141,7 @@ class Daemon {
     return out;
   }
   const std::string& socket() const { return socket_; }
+  const std::string& dir() const { return dir_; }
 
  private:
   std::string dir_, socket_, log_;
@@ -209,6 +212,28 @@ TEST(DaemonProcess, FliesAWholeTrialThroughHoopctl) {
                                           "Hovering>Landing",         "Landing>Disarmed"};
   EXPECT_EQ(d.transitions(), expected) << d.log();
   EXPECT_NE(access(d.socket().c_str(), F_OK), 0) << "the socket file is removed at exit";
+
+  // One flight log, from take-off to the disarm after landing.
+  std::vector<std::filesystem::path> logs;
+  for (const auto& e : std::filesystem::directory_iterator(d.dir() + "/logs")) {
+    logs.push_back(e.path());
+  }
+  ASSERT_EQ(logs.size(), 1u);
+  EXPECT_EQ(logs[0].filename().string().rfind("cf1-", 0), 0u) << logs[0];
+  std::ifstream csv(logs[0]);
+  std::string line, first, last;
+  std::getline(csv, line);
+  EXPECT_EQ(line.rfind("t,state,quad_tracked,", 0), 0u) << line;
+  int rows = 0, tracking = 0;
+  while (std::getline(csv, line)) {
+    if (rows++ == 0) first = line;
+    if (line.find(",Tracking,") != std::string::npos) ++tracking;
+    last = line;
+  }
+  EXPECT_GT(rows, 300) << "50 rows a second over a flight of more than 6 s";
+  EXPECT_GT(tracking, 5);
+  EXPECT_NE(first.find(",TakingOff,"), std::string::npos) << first;
+  EXPECT_NE(last.find(",Disarmed,"), std::string::npos) << last;
 }
 
 TEST(DaemonProcess, MisbehavingClientsDoNotDisturbATrial) {

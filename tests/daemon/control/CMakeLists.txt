@@ -11,11 +11,12 @@ add_executable(hoop_control_tests
 target_link_libraries(hoop_control_tests PRIVATE hoop_control GTest::gtest_main Threads::Threads)
 gtest_discover_tests(hoop_control_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS concurrency)
 
-hoop_test(hoopctl_tests
+add_executable(hoopctl_tests
   ${PROJECT_SOURCE_DIR}/tests/tools/hoopctl/exit_status_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/tools/hoopctl/render_test.cpp
 )
-target_link_libraries(hoopctl_tests PRIVATE hoop_tools_hoopctl)
+target_link_libraries(hoopctl_tests PRIVATE hoop_tools_hoopctl GTest::gtest_main)
+gtest_discover_tests(hoopctl_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "hoopctl.")
 
 # The real hoopctl binary against nothing, a locked directory and a fake daemon.
 add_executable(hoopctl_fake_daemon fake_daemon.cpp)

@@ -1,0 +1,79 @@
+// The real-time daemon's 100 Hz control tick as the control thread runs it: a mocap frame
+// through the ingest ring, operator commands and frames drained, the pipeline's tick (here
+// hovering: the position loop), the setpoint into the radio ring, the state published; and
+// the radio task's run that sends it. The target is p99 ≤ 20 µs in the daemon (its own
+// statistics, `hoopctl stats`); this is the compute without the scheduler's noise.
+
+#include <benchmark/benchmark.h>
+
+#include <future>
+
+#include "config/loader.hpp"
+#include "config/planner_settings.hpp"
+#include "daemon/flight_runtime.hpp"
+
+namespace {
+
+using hoop::daemon::FlightRuntime;
+
+class NullLink final : public hoop::io::RadioLink {
+ public:
+  void send(double, const hoop::control::LegacySetpoint& s) override { last = s.thrust; }
+  void send_stop(double) override {}
+  void service(double) override {}
+  hoop::io::LinkStatus status(double) const override {
+    hoop::io::LinkStatus s;
+    s.alive = true;
+    return s;
+  }
+  int last = 0;
+};
+
+class OneFrame final : public hoop::io::MocapSource {
+ public:
+  OneFrame(const hoop::flight::MocapFrame& f, std::atomic<bool>& stop) : f_(f), stop_(stop) {}
+  std::optional<hoop::flight::MocapFrame> receive(double) override {
+    stop_ = true;
+    return f_;
+  }
+  hoop::io::MocapSourceStats stats() const override { return {}; }
+
+ private:
+  hoop::flight::MocapFrame f_;
+  std::atomic<bool>& stop_;
+};
+
+hoop::flight::MocapFrame frame(double t) {
+  hoop::flight::MocapFrame f;
+  f.capture_time = t;
+  f.quad.valid = f.hoop.valid = true;
+  f.quad.position = {-1, 0, 2};
+  f.hoop.position = {0, 0, 1.1};
+  return f;
+}
+
+void BM_ControlTick(benchmark::State& state) {
+  const auto config = hoop::config::load_embedded_sim_config();
+  NullLink link;
+  FlightRuntime runtime(hoop::config::pipeline_settings(*config), {}, link, nullptr);
+  double t = 0.0;
+  auto step = [&] {
+    std::atomic<bool> stop{false};
+    OneFrame source(frame(t), stop);
+    runtime.ingest(source, stop);
+    runtime.control_task().run(t);
+    runtime.radio_task().run(t);
+    t += 0.01;
+  };
+  for (const auto e : {hoop::trial::Event::kArm, hoop::trial::Event::kTakeoff}) {
+    auto answer = std::async(std::launch::async, [&] { return runtime.command(e, 2.0); });
+    while (answer.wait_for(std::chrono::milliseconds(1)) != std::future_status::ready) step();
+    if (!answer.get().ok) state.SkipWithError("could not take off");
+  }
+  for (int i = 0; i < 100; ++i) step();  // at the hover point
+  for (auto _ : state) step();
+  benchmark::DoNotOptimize(link.last);
+}
+BENCHMARK(BM_ControlTick);
+
+}  // namespace
