@@ -1,8 +1,9 @@
 // The real-time daemon's 100 Hz control tick as the control thread runs it: a mocap frame
 // through the ingest ring, operator commands and frames drained, the pipeline's tick (here
 // hovering: the position loop), the setpoint into the radio ring, the state published; and
-// the radio task's run that sends it. The target is p99 ≤ 20 µs in the daemon (its own
-// statistics, `hoopctl stats`); this is the compute without the scheduler's noise.
+// the radio task's ten runs (1 kHz) that send it and supervise the link. The target is p99 ≤ 20 µs
+// in the daemon (its own statistics, `hoopctl stats`); this is the compute without the scheduler's
+// noise.
 
 #include <benchmark/benchmark.h>
 
@@ -62,13 +63,15 @@ void BM_ControlTick(benchmark::State& state) {
     OneFrame source(frame(t), stop);
     runtime.ingest(source, stop);
     runtime.control_task().run(t);
-    runtime.radio_task().run(t);
+    for (int i = 0; i < 10; ++i) runtime.radio_task().run(t + 0.001 * i);  // 1 kHz
     t += 0.01;
   };
+  for (int i = 0; i < 5; ++i) step();  // both bodies tracked, the link up
   for (const auto e : {hoop::trial::Event::kArm, hoop::trial::Event::kTakeoff}) {
     auto answer = std::async(std::launch::async, [&] { return runtime.command(e, 2.0); });
     while (answer.wait_for(std::chrono::milliseconds(1)) != std::future_status::ready) step();
-    if (!answer.get().ok) state.SkipWithError("could not take off");
+    const auto ack = answer.get();
+    if (!ack.ok) state.SkipWithError(std::string(ack.reason).c_str());
   }
   for (int i = 0; i < 100; ++i) step();  // at the hover point
   for (auto _ : state) step();
