@@ -106,6 +106,7 @@ class Daemon {
     }
     return false;
   }
+  void signal(int sig) const { kill(pid_, sig); }
   // SIGTERM, then the exit status.
   int stop() {
     kill(pid_, SIGTERM);
@@ -299,6 +300,47 @@ TEST(DaemonProcess, MisbehavingClientsDoNotDisturbATrial) {
   std::printf("kill -> stop on the link: %.3f ms\n", kill_ms);
   EXPECT_EQ(d.ctl("disarm").rc, 0);
   EXPECT_EQ(d.stop(), 0) << d.log();
+}
+
+TEST(DaemonProcess, SighupReloadsWhenDisarmedAndSigtermLandsFirst) {
+  Daemon d;
+  ASSERT_TRUE(d.wait_up()) << d.log();
+  d.signal(SIGHUP);
+  for (int i = 0; i < 50 && d.log().find("config reloaded") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(100ms);
+  }
+  EXPECT_NE(d.log().find("config reloaded"), std::string::npos) << d.log();
+  ASSERT_TRUE(d.wait_up()) << "a new session answers on the same socket";
+
+  ASSERT_EQ(d.ctl("arm").rc, 0) << d.log();
+  ASSERT_EQ(d.ctl("takeoff").rc, 0);
+  ASSERT_TRUE(d.wait_state("Hovering", 30.0)) << d.log();
+  d.signal(SIGHUP);
+  for (int i = 0; i < 50 && d.log().find("SIGHUP refused") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(100ms);
+  }
+  EXPECT_NE(d.log().find("SIGHUP refused: the config is reloaded only when disarmed (now "
+                         "Hovering)"),
+            std::string::npos)
+      << d.log();
+  EXPECT_EQ(d.state(), "Hovering");
+
+  EXPECT_EQ(d.stop(), 0) << d.log();  // lands, then exits
+  const std::vector<std::string> t = d.transitions();
+  ASSERT_GE(t.size(), 2u) << d.log();
+  EXPECT_EQ(t[t.size() - 2], "Hovering>Landing") << d.log();
+  EXPECT_EQ(t.back(), "Landing>Disarmed") << d.log();
+  EXPECT_NE(d.log().find("SIGTERM while Hovering: landing before exit"), std::string::npos);
+}
+
+TEST(DaemonProcess, RefusesTransportsThisBuildDoesNotHave) {
+  const Output o = run(std::string(HOOPD) + " --config " HOOP_SOURCE_DIR
+                                            "/config/hoopd.yaml --socket /tmp/hoopd-no-such.sock");
+  EXPECT_EQ(o.rc, 1) << o.text;
+  EXPECT_NE(o.text.find("this build of hoopd has only the sim:// transports (transports.mocap is "
+                        "natnet://, transports.link is radio://)"),
+            std::string::npos)
+      << o.text;
 }
 
 }  // namespace
