@@ -48,7 +48,8 @@ Output run(const std::string& command) {
 
 class Daemon {
  public:
-  Daemon() {
+  // `notify`: a NOTIFY_SOCKET path for sd_notify, with a watchdog of `watchdog_usec`.
+  explicit Daemon(const std::string& notify = "", int watchdog_usec = 0) {
     char dir[] = "/tmp/hoopd-it-XXXXXX";
     dir_ = mkdtemp(dir);
     socket_ = dir_ + "/c.sock";
@@ -56,6 +57,11 @@ class Daemon {
     pid_ = fork();
     if (pid_ == 0) {
       if (chdir(dir_.c_str()) != 0) _exit(126);  // flight logs go to ./logs
+      if (!notify.empty()) {
+        setenv("NOTIFY_SOCKET", notify.c_str(), 1);
+        setenv("WATCHDOG_USEC", std::to_string(watchdog_usec).c_str(), 1);
+        setenv("WATCHDOG_PID", std::to_string(getpid()).c_str(), 1);
+      }
       const int fd = open(log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       dup2(fd, 2);
       dup2(fd, 1);
@@ -341,6 +347,40 @@ TEST(DaemonProcess, RefusesTransportsThisBuildDoesNotHave) {
                         "natnet://, transports.link is radio://)"),
             std::string::npos)
       << o.text;
+}
+
+// What a service manager sees: READY=1 once up, STATUS= with the state, and WATCHDOG=1 at a
+// fraction of the watchdog interval while the control loop ticks.
+TEST(DaemonProcess, TellsTheServiceManagerReadyStatusAndWatchdog) {
+  char dir[] = "/tmp/hoopd-nfy-XXXXXX";
+  ASSERT_NE(mkdtemp(dir), nullptr);
+  const std::string path = std::string(dir) + "/notify";
+  const int fd = socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  sockaddr_un a{};
+  a.sun_family = AF_UNIX;
+  path.copy(a.sun_path, sizeof a.sun_path - 1);
+  ASSERT_EQ(bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+  const timeval wait{0, 100'000};
+  setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &wait, sizeof wait);
+
+  Daemon d(path, 400'000);  // 0.4 s
+  std::vector<std::string> messages;
+  const auto until = std::chrono::steady_clock::now() + 3s;
+  while (std::chrono::steady_clock::now() < until) {
+    char buf[512];
+    const ssize_t n = recv(fd, buf, sizeof buf, 0);
+    if (n > 0) messages.emplace_back(buf, static_cast<std::size_t>(n));
+  }
+  close(fd);
+  auto count = [&](const std::string& m) {
+    return std::count_if(messages.begin(), messages.end(),
+                         [&](const std::string& x) { return x.rfind(m, 0) == 0; });
+  };
+  ASSERT_EQ(count("READY=1"), 1) << d.log();
+  EXPECT_GE(count("STATUS=state Disarmed"), 1);
+  // Every ~0.05 s (at most a quarter of the interval) for the ~2.5 s after READY.
+  EXPECT_GE(count("WATCHDOG=1"), 20);
+  EXPECT_EQ(d.stop(), 0);
 }
 
 }  // namespace
