@@ -150,6 +150,9 @@ struct TaskSchedule {
 
 struct SchedulerConfig {
   double control_rate_hz = 100.0;
+  // Tick the control loop on each mocap frame as it arrives (the control period is then the
+  // longest wait, when frames stop); false: on the control period's timer only.
+  bool tick_on_mocap = true;
   bool require_realtime = false;  // refuse to start without SCHED_FIFO and mlockall rights
   bool lock_memory = true;        // mlockall when permitted
   TaskSchedule ingest{70, -1};

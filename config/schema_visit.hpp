@@ -197,6 +197,7 @@ void visit(V& v, TaskSchedule& c) {
 template <class V>
 void visit(V& v, SchedulerConfig& c) {
   v.number("control_rate_hz", c.control_rate_hz, between(10.0, 1000.0), "Hz", kOptional);
+  v.flag("tick_on_mocap", c.tick_on_mocap);
   v.flag("require_realtime", c.require_realtime);
   v.flag("lock_memory", c.lock_memory);
   v.section("ingest", c.ingest, kOptional);

@@ -99,7 +99,10 @@ failsafes:
   action: land                    # land (in place) or stop (motors off at once)
 
 scheduler:
-  control_rate_hz: 100            # Hz, tracking loop and setpoint rate
+  control_rate_hz: 100            # Hz, tracking loop and setpoint rate (the slowest, with
+                                  # tick_on_mocap: then it is the wait when frames stop)
+  tick_on_mocap: true             # tick on each mocap frame as it arrives (a fresh frame
+                                  # reaches the link within a millisecond); false: timer only
   require_realtime: false         # true: refuse to start without SCHED_FIFO and mlockall rights
   lock_memory: true               # mlockall when permitted
   ingest:                         # mocap ingest and observers

@@ -64,10 +64,11 @@ std::string summarize(const Config& c, const std::string& source) {
       c.failsafes.mocap_stale * 1e3, c.failsafes.link_loss * 1e3, c.failsafes.battery.arm_min,
       c.failsafes.battery.land, name_of(c.failsafes.action, kFailsafeActions));
   out +=
-      fmt::format("  scheduler   control {:g} Hz; {}, {}, {}, {}; real time {}; mlockall {}\n",
-                  s.control_rate_hz, task("ingest", s.ingest), task("planner", s.planner),
-                  task("control", s.control), task("radio", s.radio),
-                  s.require_realtime ? "required" : "when permitted", s.lock_memory ? "on" : "off");
+      fmt::format("  scheduler   control {:g} Hz{}; {}, {}, {}, {}; real time {}; mlockall {}\n",
+                  s.control_rate_hz, s.tick_on_mocap ? " and on each mocap frame" : "",
+                  task("ingest", s.ingest), task("planner", s.planner), task("control", s.control),
+                  task("radio", s.radio), s.require_realtime ? "required" : "when permitted",
+                  s.lock_memory ? "on" : "off");
   out += fmt::format("  logging     level {}, trial logs {}, telemetry {:g} Hz\n",
                      name_of(c.logging.level, kLogLevels),
                      c.logging.directory.empty() ? "off" : "in " + c.logging.directory + "/",

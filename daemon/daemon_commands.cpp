@@ -96,8 +96,9 @@ control::Reply DaemonCommands::handle(control::Command command, const control::P
   switch (command) {
     case Command::kStatus:
       reply.ok = true;
-      reply.data = status_json(facts_, clock_.now(), snap, runtime_.link_status(),
-                               runtime_.kill_to_stop_ms(), tasks(), truth());
+      reply.data =
+          status_json(facts_, clock_.now(), snap, runtime_.link_status(), runtime_.frame_to_link(),
+                      runtime_.kill_to_stop_ms(), tasks(), truth());
       break;
     case Command::kStats: {
       reply.ok = true;

@@ -32,7 +32,7 @@ FlightRuntime::FlightRuntime(const flight::PipelineSettings& settings, const Run
       pipeline_(settings),
       replanner_(settings, &rt::monotonic_ns),
       channel_(settings.planner.knots),
-      control_(pipeline_, channel_, *this, this),
+      control_(pipeline_, channel_, *this, this, limits.tick_on_mocap ? &control_wake_ : nullptr),
       // Real time has already passed when the answer is posted: no modelled delay.
       planner_(replanner_, channel_, ComputeDelay{0.0, false}, kPlannerPoll),
       radio_(*this),
@@ -41,7 +41,9 @@ FlightRuntime::FlightRuntime(const flight::PipelineSettings& settings, const Run
 void FlightRuntime::ingest(io::MocapSource& source, const std::atomic<bool>& stop) {
   while (!stop.load(std::memory_order_acquire)) {
     const auto frame = source.receive(0.05);
-    if (frame) frames_.push(to_record(*frame, rt::monotonic_ns()));
+    if (!frame) continue;
+    frames_.push(to_record(*frame, rt::monotonic_ns()));
+    if (limits_.tick_on_mocap) rt::wake(control_wake_);
   }
 }
 
@@ -49,6 +51,7 @@ void FlightRuntime::kill() {
   kill_requested_ns_.store(rt::monotonic_ns(), std::memory_order_release);
   stop_now_.store(true, std::memory_order_release);
   kill_pending_.store(true, std::memory_order_release);
+  rt::wake(radio_wake_);
 }
 
 CommandAck FlightRuntime::command(Event event, double timeout_s) {
@@ -140,7 +143,11 @@ void FlightRuntime::observe(const flight::MocapFrame& f) {
 }
 
 void FlightRuntime::send(double t, const control::LegacySetpoint& setpoint) {
-  setpoints_.push({t, setpoint});
+  // The frame this setpoint is the first to use, for the frame-to-link latency.
+  const std::int64_t fresh = newest_received_ns_ != consumed_received_ns_ ? newest_received_ns_ : 0;
+  consumed_received_ns_ = newest_received_ns_;
+  setpoints_.push({t, setpoint, fresh});
+  rt::wake(radio_wake_);
 }
 
 // A trial runs from an accepted trigger until the pipeline leaves the trial's states; it is
@@ -163,11 +170,6 @@ void FlightRuntime::follow_trial(double now) {
 }
 
 void FlightRuntime::after_tick(double now, const control::LegacySetpoint& setpoint) {
-  const std::int64_t handed = rt::monotonic_ns();
-  if (newest_received_ns_ != consumed_received_ns_) {
-    frame_to_setpoint_.record(handed - newest_received_ns_);
-    consumed_received_ns_ = newest_received_ns_;
-  }
   follow_trial(now);
 
   auto body = [&](BodyStatus& b, double seen) {
@@ -189,7 +191,6 @@ void FlightRuntime::after_tick(double now, const control::LegacySetpoint& setpoi
   view_.setpoints_dropped = setpoints_.dropped();
   view_.replans = pipeline_.stats().replans;
   view_.faults = pipeline_.stats().faults;
-  if (view_.ticks % 10 == 1) view_.frame_to_setpoint = rt::summarize(frame_to_setpoint_);
   snapshot_.store(view_);
   if (limits_.telemetry_every > 0 && view_.ticks % limits_.telemetry_every == 0) {
     TelemetryRow row;
@@ -226,7 +227,12 @@ void FlightRuntime::RadioTask::run(double now) {
   while (r_.setpoints_.pop(s)) {
     // After a kill nothing but stops goes out, so that a setpoint computed before it cannot
     // start the motors again; it ends once the operator has disarmed.
-    if (!stopped_) link.send(s.t, s.setpoint);
+    if (stopped_) continue;
+    link.send(s.t, s.setpoint);
+    if (s.frame_received_ns != 0) {
+      frame_to_link_.record(rt::monotonic_ns() - s.frame_received_ns);
+      if (frame_to_link_.count() % 10 == 1) r_.frame_to_link_.store(rt::summarize(frame_to_link_));
+    }
   }
   // A tick that began after the stop and found the vehicle disarmed: the operator disarmed.
   // (The tick's time is read first: the control thread stores the state before it.)

@@ -22,6 +22,7 @@
 #include "daemon/rt/latest_value.hpp"
 #include "daemon/rt/spsc_ring.hpp"
 #include "daemon/rt/task_stats.hpp"
+#include "daemon/rt/wake.hpp"
 #include "io/mocap_source.hpp"
 #include "io/radio_link.hpp"
 
@@ -52,8 +53,6 @@ struct ControlSnapshot {
   std::uint64_t frames = 0, frames_dropped = 0, setpoints_dropped = 0;
   int replans = 0, faults = 0;
   TrialRecord last_trial;
-  // Ingest took a frame → the first setpoint computed with it handed to the radio thread.
-  rt::DurationSummary frame_to_setpoint;
 };
 
 struct CommandAck {
@@ -89,6 +88,9 @@ struct RuntimeLimits {
   double tube_radius = 0.01;
   double quad_radius = 0.065;
   int telemetry_every = 2;  // control ticks per telemetry row; 0 = none
+  // Tick on every mocap frame (the control period is then the longest wait), or only on the
+  // control period's timer.
+  bool tick_on_mocap = true;
 };
 
 // What a trigger does beyond the state machine: in simulation, the simulated thrower throws.
@@ -103,7 +105,8 @@ class TrialHooks {
 class FlightRuntime final : private ControlHooks, private SetpointSink {
  public:
   static constexpr double kPlannerPoll = 0.002;  // s: a request waits at most this
-  static constexpr double kRadioPeriod = 0.001;  // s: a setpoint waits at most this
+  // s: the link's service period; a setpoint wakes the radio thread at once.
+  static constexpr double kRadioPeriod = 0.001;
 
   FlightRuntime(const flight::PipelineSettings& settings, const RuntimeLimits& limits,
                 io::RadioLink& link, TrialHooks* hooks);
@@ -133,6 +136,9 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
   bool take_telemetry(TelemetryRow& row) { return telemetry_.pop(row); }
   std::uint64_t telemetry_dropped() const { return telemetry_.dropped(); }
   std::uint64_t transitions_dropped() const { return transitions_.dropped(); }
+  // Ingest took a frame → the first setpoint computed from it handed to the link (by the radio
+  // thread), over the session.
+  rt::DurationSummary frame_to_link() const { return frame_to_link_.load(); }
   // From the last kill() to the stop handed to the link (ms); -1 before any kill.
   double kill_to_stop_ms() const { return kill_to_stop_ms_.load(std::memory_order_acquire); }
 
@@ -144,6 +150,7 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
   struct Sent {
     double t;
     control::LegacySetpoint setpoint;
+    std::int64_t frame_received_ns;  // of the newest frame it was computed from; 0 = none new
   };
   class RadioTask final : public Task {
    public:
@@ -151,12 +158,14 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
     const char* name() const override { return "radio"; }
     double period() const override { return kRadioPeriod; }
     void run(double now) override;
+    const std::atomic<std::uint32_t>* wake_word() const override { return &r_.radio_wake_; }
 
    private:
     FlightRuntime& r_;
     bool stopped_ = false;  // after a kill, until the vehicle is disarmed
     double stopped_at_ = 0.0, last_stop_ = 0.0;
     int runs_ = 0;
+    rt::Histogram frame_to_link_;
   };
 
   void before_tick(double now) override;
@@ -185,6 +194,8 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
   rt::SpscRing<TelemetryRow, 1024> telemetry_;
   rt::LatestValue<ControlSnapshot> snapshot_;
   rt::LatestValue<io::LinkStatus> link_status_;
+  rt::LatestValue<rt::DurationSummary> frame_to_link_;
+  std::atomic<std::uint32_t> control_wake_{0}, radio_wake_{0};
   std::atomic<bool> kill_pending_{false}, stop_now_{false};
   std::atomic<std::int64_t> kill_requested_ns_{0};
   std::atomic<double> kill_to_stop_ms_{-1.0};
@@ -197,7 +208,6 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
   ControlSnapshot view_;
   double quad_seen_ = -1.0, hoop_seen_ = -1.0;
   std::int64_t newest_received_ns_ = 0, consumed_received_ns_ = 0;
-  rt::Histogram frame_to_setpoint_;
   sim::CrossingScorer scorer_;
   bool trial_active_ = false, trial_flew_ = false;
 };

@@ -27,11 +27,12 @@ void PlanExchange::post_answer(const flight::PlanOutcome& o, const slq::Plan& p,
 }
 
 ControlTask::ControlTask(flight::FlightPipeline& pipeline, PlanChannel& channel, SetpointSink& sink,
-                         ControlHooks* hooks)
+                         ControlHooks* hooks, const std::atomic<std::uint32_t>* wake)
     : pipeline_(pipeline),
       channel_(channel),
       sink_(sink),
       hooks_(hooks),
+      wake_(wake),
       period_(pipeline.settings().control_period) {}
 
 void ControlTask::run(double now) {

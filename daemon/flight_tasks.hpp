@@ -63,19 +63,22 @@ class ControlHooks {
 
 class ControlTask final : public Task {
  public:
+  // `wake`: the word that wakes the task on new mocap (real time; see Task::wake_word).
   ControlTask(flight::FlightPipeline& pipeline, PlanChannel& channel, SetpointSink& sink,
-              ControlHooks* hooks = nullptr);
+              ControlHooks* hooks = nullptr, const std::atomic<std::uint32_t>* wake = nullptr);
   const char* name() const override { return "control"; }
   double period() const override { return period_; }
   // A plan that is ready is flown from this tick; then the tick, its setpoint, and its
   // replan request, if any (with the hooks, if any, before and after).
   void run(double now) override;
+  const std::atomic<std::uint32_t>* wake_word() const override { return wake_; }
 
  private:
   flight::FlightPipeline& pipeline_;
   PlanChannel& channel_;
   SetpointSink& sink_;
   ControlHooks* hooks_;
+  const std::atomic<std::uint32_t>* wake_;
   double period_;
 };
 

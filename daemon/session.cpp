@@ -128,6 +128,7 @@ Result<bool> Session::open(const std::string& socket) {
   limits.battery_land = config_.failsafes.battery.land;
   limits.hoop_radius = config_.trial.hoop_radius;
   limits.quad_radius = config_.vehicle.radius;
+  limits.tick_on_mocap = sc.tick_on_mocap;
   const double log_rate = config_.logging.telemetry_rate_hz;
   limits.telemetry_every =
       config_.logging.directory.empty() || log_rate <= 0.0

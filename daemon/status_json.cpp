@@ -40,6 +40,7 @@ io::Json task_json(const rt::TaskStatsSummary& s) {
   j.set("period_ms", s.period_s * 1e3);
   j.set("runs", s.runs);
   j.set("overruns", s.overruns);
+  j.set("woken", s.woken);
   j.set("run_us", summary_json(s.run, 1.0));
   j.set("wake_us", summary_json(s.wake, 1.0));
   j.set("interval_ms", summary_json(s.interval, 1e-3));
@@ -75,8 +76,8 @@ io::Json trial_json(const TrialRecord& t, const std::optional<SimTruth>& truth) 
 }
 
 io::Json status_json(const DaemonFacts& facts, double uptime, const ControlSnapshot& snap,
-                     const io::LinkStatus& link, double kill_to_stop_ms,
-                     const std::vector<rt::TaskStatsSummary>& tasks,
+                     const io::LinkStatus& link, const rt::DurationSummary& frame_to_link,
+                     double kill_to_stop_ms, const std::vector<rt::TaskStatsSummary>& tasks,
                      const std::optional<SimTruth>& truth) {
   io::Json j = io::Json::object();
   j.set("state", trial::to_string(snap.state));
@@ -110,7 +111,7 @@ io::Json status_json(const DaemonFacts& facts, double uptime, const ControlSnaps
   j.set("mocap", std::move(m));
 
   io::Json latency = io::Json::object();
-  latency.set("frame_to_setpoint_us", summary_json(snap.frame_to_setpoint, 1.0));
+  latency.set("frame_to_link_us", summary_json(frame_to_link, 1.0));
   latency.set("kill_to_stop_ms", kill_to_stop_ms < 0.0 ? io::Json() : io::Json(kill_to_stop_ms));
   j.set("latency", std::move(latency));
 

@@ -26,8 +26,8 @@ io::Json tasks_json(const std::vector<rt::TaskStatsSummary>& tasks);
 // null before the first trial. `truth`: the simulated world's score of the same trial.
 io::Json trial_json(const TrialRecord& trial, const std::optional<SimTruth>& truth);
 io::Json status_json(const DaemonFacts& facts, double uptime, const ControlSnapshot& snapshot,
-                     const io::LinkStatus& link, double kill_to_stop_ms,
-                     const std::vector<rt::TaskStatsSummary>& tasks,
+                     const io::LinkStatus& link, const rt::DurationSummary& frame_to_link,
+                     double kill_to_stop_ms, const std::vector<rt::TaskStatsSummary>& tasks,
                      const std::optional<SimTruth>& truth);
 
 }  // namespace hoop::daemon

@@ -1,7 +1,10 @@
 #pragma once
 // A periodic activity of the daemon (DESIGN.md "Time"): a period and a body. The same task
 // objects run under the virtual-time scheduler (one thread, deterministic, for simulation)
-// and, with issue 5, under the real-time one (one thread per task).
+// and under the real-time one (one thread per task).
+
+#include <atomic>
+#include <cstdint>
 
 namespace hoop::daemon {
 
@@ -12,6 +15,11 @@ class Task {
   virtual double period() const = 0;  // s
   // One run of the body at time `now` (s; virtual or monotonic).
   virtual void run(double now) = 0;
+  // A word that another thread changes, with rt::wake(), when the task has work before its
+  // next grid point (a mocap frame for the control task, a setpoint for the radio task). The
+  // real-time scheduler then runs the task at once and restarts its period from that run, so
+  // the period is the longest wait; the virtual-time scheduler ignores it. Null: timer only.
+  virtual const std::atomic<std::uint32_t>* wake_word() const { return nullptr; }
 };
 
 }  // namespace hoop::daemon

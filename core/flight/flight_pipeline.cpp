@@ -225,6 +225,11 @@ control::Reference FlightPipeline::reference(double t) {
 }
 
 control::LegacySetpoint FlightPipeline::tick(double t) {
+  // Ticks need not be evenly spaced (the real-time daemon ticks on each mocap frame, with the
+  // control period as the longest wait): the loop integrates over the time that passed.
+  const double since = t - last_tick_;
+  tick_dt_ =
+      since > 0.0 && since <= 2.0 * settings_.control_period ? since : settings_.control_period;
   last_tick_ = t;
   if (trial::is_flying(state_)) {
     // The slack keeps a quad standing on the fence's floor (often z = 0) inside it despite
@@ -292,7 +297,7 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
   m.position = x.segment<3>(model::kPos);
   m.velocity = x.segment<3>(model::kVel);
   m.euler = x.segment<3>(model::kEuler);
-  const control::AttitudeCommand c = controller_.update(m, reference(t), settings_.control_period);
+  const control::AttitudeCommand c = controller_.update(m, reference(t), tick_dt_);
   return control::to_legacy(c, settings_.thrust_coefficients);
 }
 

@@ -48,7 +48,8 @@ class FlightPipeline {
   // kept as stats().last_fault.
   Result<trial::State, trial::Refusal> fault(std::string_view why);
   void on_mocap(const MocapFrame& frame);
-  // One control period at time t: the trial logic, a replan when one is due, and the setpoint.
+  // One control tick at time t: the trial logic, a replan when one is due, and the setpoint.
+  // Ticks come every control period, or sooner (the real-time daemon ticks on mocap frames).
   control::LegacySetpoint tick(double t);
   // The replan the last tick asked for, once: the planner task takes it and answers with
   // deliver(). No new request is made while one is unanswered.
@@ -89,6 +90,7 @@ class FlightPipeline {
   bool awaiting_plan_ = false;
   double tracking_since_ = 0.0;
   double last_tick_ = 0.0;
+  double tick_dt_ = 0.0;  // this tick's time since the last
   slq::Plan flying_;
   double next_replan_ = 0.0;
   double settled_since_ = -1.0;

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/util/check.hpp"
+#include "daemon/rt/wake.hpp"
 
 namespace hoop::daemon::rt {
 namespace {
@@ -93,36 +94,49 @@ TaskStatsSummary RealtimeScheduler::stats(std::size_t i) const {
 void RealtimeScheduler::loop(Entry& entry) {
   const std::int64_t epoch = clock_.epoch_ns();
   const std::int64_t period = entry.period_ns;
+  const std::atomic<std::uint32_t>* word = entry.task->wake_word();
   // This thread's alone; only the summaries leave it.
   Histogram run;
   Histogram wake;
   Histogram interval;
   TaskStatsSummary summary = entry.stats.load();
   std::int64_t previous_start = 0;
+  std::uint32_t seen = word ? word->load(std::memory_order_acquire) : 0;
 
-  std::int64_t k = first_grid_after(monotonic_ns(), epoch, period);
+  // Grid points epoch + k·period; a wake-up by the task's word restarts the grid at that run.
+  std::int64_t target = epoch + first_grid_after(monotonic_ns(), epoch, period) * period;
   for (;;) {
-    const std::int64_t target = epoch + k * period;
-    sleep_until(target);
+    bool woken = false;
+    if (word) {
+      woken = wait_for_wake(*word, seen, target);
+    } else {
+      sleep_until(target);
+    }
     if (stopping_.load(std::memory_order_relaxed)) break;
 
     const std::int64_t start = monotonic_ns();
+    if (word) seen = word->load(std::memory_order_acquire);
     entry.task->run(clock_.seconds(start));
     const std::int64_t end = monotonic_ns();
 
-    wake.record(start - target);
+    // A wake-up by the word had no intended time: only the timer's are late or not.
+    if (woken) {
+      ++summary.woken;
+    } else {
+      wake.record(start - target);
+    }
     if (summary.runs > 0) interval.record(start - previous_start);
     run.record(end - start);
     previous_start = start;
     ++summary.runs;
 
-    std::int64_t next = k + 1;
-    if (epoch + next * period <= end) {
-      const std::int64_t resume = first_grid_after(end, epoch, period);
-      summary.overruns += static_cast<std::uint64_t>(resume - next);
-      next = resume;
+    std::int64_t next = (woken ? start : target) + period;
+    if (next <= end) {
+      const std::int64_t skipped = (end - next) / period + 1;
+      summary.overruns += static_cast<std::uint64_t>(skipped);
+      next += skipped * period;
     }
-    k = next;
+    target = next;
 
     summary.run = summarize(run);
     summary.wake = summarize(wake);

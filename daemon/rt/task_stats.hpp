@@ -21,8 +21,9 @@ struct TaskStatsSummary {
   double period_s = 0.0;
   std::uint64_t runs = 0;
   std::uint64_t overruns = 0;  // grid points skipped because a run ended after them
+  std::uint64_t woken = 0;     // runs started by the task's wake word, not by the timer
   DurationSummary run;         // compute time of the body
-  DurationSummary wake;        // actual minus intended wake-up time
+  DurationSummary wake;        // actual minus intended wake-up time (timer wake-ups only)
   DurationSummary interval;    // between the starts of successive runs
 };
 

@@ -110,7 +110,7 @@ TEST(FlightRuntime, FramesReachThePipelineAndTheSnapshot) {
   EXPECT_EQ(s.state, State::kDisarmed);
   EXPECT_EQ(rig.runtime.heartbeat(), 1u);
   EXPECT_DOUBLE_EQ(rig.runtime.last_tick(), 0.02);
-  EXPECT_GT(s.frame_to_setpoint.max_us, 0.0) << "summarized at the first tick and every 10th";
+  EXPECT_GT(rig.runtime.frame_to_link().max_us, 0.0) << "the first setpoint from a new frame";
 }
 
 TEST(FlightRuntime, CommandsAreAnsweredByTheControlTask) {

@@ -9,6 +9,7 @@ add_executable(hoop_rt_tests
   spsc_ring_test.cpp
   thread_policy_test.cpp
   triple_buffer_test.cpp
+  wake_test.cpp
 )
 target_link_libraries(hoop_rt_tests PRIVATE hoop_rt GTest::gtest_main GTest::gmock)
 gtest_discover_tests(hoop_rt_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS concurrency)
