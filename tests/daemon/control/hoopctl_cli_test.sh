@@ -104,8 +104,17 @@ case $case_name in
     expect 0 "control +10 ms +1234 +0 +2/5/9" "$hoopctl" "${s[@]}" stats
     expect 0 "^no trial flown yet$" "$hoopctl" "${s[@]}" trial
     # --watch: frames until Ctrl-C (exit 0) ...
-    timeout --preserve-status -s INT 1.5 "$hoopctl" "${s[@]}" status --watch --interval 0.2 >"$work/watch" 2>&1
-    status=$?
+    # (Ctrl-C only once it has drawn frames: a loaded machine can take longer than any fixed
+    # delay to start it, and a SIGINT before its handler is in place would be lost.)
+    "$hoopctl" "${s[@]}" status --watch --interval 0.2 >"$work/watch" 2>&1 &
+    watch_pid=$!
+    for _ in $(seq 1 300); do
+      [ "$(grep -c "^hoopd " "$work/watch")" -ge 3 ] && break
+      sleep 0.1
+    done
+    kill -INT "$watch_pid"
+    status=0
+    wait "$watch_pid" || status=$?
     frames=$(grep -c "^hoopd " "$work/watch")
     if [ "$status" -ne 0 ] || [ "$frames" -lt 3 ]; then
       echo "FAIL: status --watch -> exit $status, $frames frames"; failures=$((failures + 1))
