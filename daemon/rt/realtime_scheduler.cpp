@@ -49,6 +49,7 @@ void RealtimeScheduler::add(Task& task, ThreadPolicy policy) {
   entry->task = &task;
   entry->policy = policy;
   entry->period_ns = period_ns;
+  if (const auto* word = task.wake_word()) entry->wake_seen = word->load(std::memory_order_acquire);
   TaskStatsSummary initial;
   std::strncpy(initial.name, task.name(), sizeof initial.name - 1);
   initial.period_s = p;
@@ -101,7 +102,7 @@ void RealtimeScheduler::loop(Entry& entry) {
   Histogram interval;
   TaskStatsSummary summary = entry.stats.load();
   std::int64_t previous_start = 0;
-  std::uint32_t seen = word ? word->load(std::memory_order_acquire) : 0;
+  std::uint32_t seen = entry.wake_seen;
 
   // Grid points epoch + k·period; a wake-up by the task's word restarts the grid at that run.
   std::int64_t target = epoch + first_grid_after(monotonic_ns(), epoch, period) * period;

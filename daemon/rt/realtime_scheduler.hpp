@@ -57,6 +57,9 @@ class RealtimeScheduler {
     Task* task;
     ThreadPolicy policy;
     std::int64_t period_ns;
+    // The wake word as add() found it: a wake-up between add() and the thread's first wait
+    // is not lost.
+    std::uint32_t wake_seen = 0;
     LatestValue<TaskStatsSummary> stats;
   };
   void loop(Entry& entry);
