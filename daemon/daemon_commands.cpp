@@ -8,42 +8,25 @@ namespace {
 
 constexpr double kAnswerTimeout = 0.25;  // s: 25 control periods
 
-std::optional<trial::Event> event_of(control::Command c) {
-  using control::Command;
-  switch (c) {
-    case Command::kArm:
-      return trial::Event::kArm;
-    case Command::kDisarm:
-      return trial::Event::kDisarm;
-    case Command::kTakeoff:
-      return trial::Event::kTakeoff;
-    case Command::kTrigger:
-      return trial::Event::kTrigger;
-    case Command::kLand:
-      return trial::Event::kLand;
-    case Command::kKill:
-      return trial::Event::kKill;
-    default:
-      return std::nullopt;
-  }
-}
+// The commands that are trial events, and what an accepted one answers.
+struct StateCommand {
+  control::Command command;
+  trial::Event event;
+  const char* accepted;
+};
+constexpr StateCommand kStateCommands[] = {
+    {control::Command::kArm, trial::Event::kArm, "armed"},
+    {control::Command::kDisarm, trial::Event::kDisarm, "disarmed"},
+    {control::Command::kTakeoff, trial::Event::kTakeoff, "taking off"},
+    {control::Command::kTrigger, trial::Event::kTrigger, "waiting for the throw"},
+    {control::Command::kLand, trial::Event::kLand, "landing"},
+};
 
-const char* accepted_message(control::Command c) {
-  using control::Command;
-  switch (c) {
-    case Command::kArm:
-      return "armed";
-    case Command::kDisarm:
-      return "disarmed";
-    case Command::kTakeoff:
-      return "taking off";
-    case Command::kTrigger:
-      return "waiting for the throw";
-    case Command::kLand:
-      return "landing";
-    default:
-      return "ok";
+const StateCommand* state_command(control::Command c) {
+  for (const StateCommand& s : kStateCommands) {
+    if (s.command == c) return &s;
   }
+  return nullptr;
 }
 
 }  // namespace
@@ -78,12 +61,12 @@ control::Reply DaemonCommands::handle(control::Command command, const control::P
     reply.message = "motors stopped";
     return reply;
   }
-  if (const auto event = event_of(command)) {
-    const CommandAck ack = runtime_.command(*event, kAnswerTimeout);
+  if (const StateCommand* sc = state_command(command)) {
+    const CommandAck ack = runtime_.command(sc->event, kAnswerTimeout);
     reply.ok = ack.ok;
     reply.state = std::string(trial::to_string(ack.state));
     if (ack.ok) {
-      reply.message = accepted_message(command);
+      reply.message = sc->accepted;
     } else {
       // As the state machine words it: "trigger is refused in TakingOff: it is accepted ...".
       reply.error = std::string(control::to_string(command)) + " is refused in " + reply.state +

@@ -207,9 +207,6 @@ void FlightRuntime::after_tick(double now, const control::LegacySetpoint& setpoi
     row.plan = pipeline_.has_plan();
     telemetry_.push(row);
   }
-  disarmed_.store(view_.state == State::kDisarmed, std::memory_order_release);
-  last_tick_.store(now, std::memory_order_release);
-  heartbeat_.fetch_add(1, std::memory_order_acq_rel);
 }
 
 void FlightRuntime::RadioTask::run(double now) {
@@ -234,14 +231,15 @@ void FlightRuntime::RadioTask::run(double now) {
       if (frame_to_link_.count() % 10 == 1) r_.frame_to_link_.store(rt::summarize(frame_to_link_));
     }
   }
-  // A tick that began after the stop and found the vehicle disarmed: the operator disarmed.
-  // (The tick's time is read first: the control thread stores the state before it.)
-  const double last_tick = r_.last_tick_.load(std::memory_order_acquire);
-  if (stopped_ && last_tick > stopped_at_ && r_.disarmed_.load(std::memory_order_acquire)) {
-    stopped_ = false;
-  } else if (stopped_ && now - last_stop_ >= 0.01) {
-    link.send_stop(now);
-    last_stop_ = now;
+  if (stopped_) {
+    // A tick that began after the stop and found the vehicle disarmed: the operator disarmed.
+    const ControlSnapshot tick = r_.snapshot_.load();
+    if (tick.t > stopped_at_ && tick.state == State::kDisarmed) {
+      stopped_ = false;
+    } else if (now - last_stop_ >= 0.01) {
+      link.send_stop(now);
+      last_stop_ = now;
+    }
   }
   link.service(now);
   if (++runs_ % 10 == 0) r_.link_status_.store(link.status(now));

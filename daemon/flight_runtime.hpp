@@ -127,8 +127,8 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
   ControlSnapshot snapshot() const { return snapshot_.load(); }
   io::LinkStatus link_status() const { return link_status_.load(); }
   // The control loop's health, for the watchdog: ticks so far and the last tick's time.
-  std::uint64_t heartbeat() const { return heartbeat_.load(std::memory_order_acquire); }
-  double last_tick() const { return last_tick_.load(std::memory_order_acquire); }
+  std::uint64_t heartbeat() const { return snapshot().ticks; }
+  double last_tick() const { return snapshot().t; }
   // One thread only (the log's): the next state change, in order; a full ring drops and
   // counts (transitions_dropped()).
   bool take_transition(Transition& t) { return transitions_.pop(t); }
@@ -199,10 +199,7 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
   std::atomic<bool> kill_pending_{false}, stop_now_{false};
   std::atomic<std::int64_t> kill_requested_ns_{0};
   std::atomic<double> kill_to_stop_ms_{-1.0};
-  std::atomic<std::uint64_t> heartbeat_{0};
-  std::atomic<double> last_tick_{0.0};
-  std::atomic<bool> disarmed_{true};  // the radio thread's view of the state
-  std::uint64_t next_seq_ = 0;        // the command thread's
+  std::uint64_t next_seq_ = 0;  // the command thread's
 
   // The control thread's own.
   ControlSnapshot view_;

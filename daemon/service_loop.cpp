@@ -38,6 +38,13 @@ Result<std::unique_ptr<Session>> start(const Loaded& l, const ServiceOptions& o)
   return Session::start(l.config, {l.name, o.socket.empty() ? l.config.control.socket : o.socket});
 }
 
+// The last resort before exit: the stop, and time for the radio thread to send it.
+void stop_motors(FlightRuntime& rt) {
+  rt.kill();
+  const timespec settle{0, 50'000'000};
+  nanosleep(&settle, nullptr);
+}
+
 std::string status_text(trial::State s) {
   return "state " + std::string(trial::to_string(s));
 }
@@ -98,9 +105,7 @@ int run_service(const ServiceOptions& options) {
       if (now > landing_deadline) {
         spdlog::error("not landed {:g} s after the stop signal: stopping the motors",
                       options.landing_timeout_s);
-        rt.kill();
-        const timespec settle{0, 50'000'000};  // the stop reaches the link
-        nanosleep(&settle, nullptr);
+        stop_motors(rt);
         break;
       }
     }
@@ -115,9 +120,7 @@ int run_service(const ServiceOptions& options) {
       const CommandAck ack = rt.command(trial::Event::kLand, 0.25);
       if (!ack.ok && ack.state != trial::State::kLanding) {
         spdlog::error("land refused ({}): stopping the motors", ack.reason);
-        rt.kill();
-        const timespec settle{0, 50'000'000};
-        nanosleep(&settle, nullptr);
+        stop_motors(rt);
         break;
       }
       landing_deadline = now + options.landing_timeout_s;

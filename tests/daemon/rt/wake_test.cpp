@@ -76,9 +76,8 @@ TEST(RealtimeScheduler, AWakeWordRunsTheTaskAtOnceAndRestartsItsPeriod) {
   EXPECT_EQ(stats.woken, 5u);
   EXPECT_EQ(stats.overruns, 0u);
   EXPECT_EQ(stats.wake.max_us, 0.0) << "no timer wake-up to be late";
-  // stop() must not wait for the 10 s period: the scheduler's stop wakes nothing, so this
-  // also shows that stopping a woken task takes at most its period; keep the test short by
-  // waking it once more after asking.
+  // stop() is noticed at the task's next wake-up, which would be 10 s away: wake it once
+  // more after asking, so that the test ends now.
   std::thread stopper([&] { scheduler.stop(); });
   std::this_thread::sleep_for(10ms);
   wake(task.word);
