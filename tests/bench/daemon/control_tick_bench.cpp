@@ -3,11 +3,14 @@
 // hovering: the position loop), the setpoint into the radio ring, the state published; and
 // the radio task's ten runs (1 kHz) that send it and supervise the link. The target is p99 ≤ 20 µs
 // in the daemon (its own statistics, `hoopctl stats`); this is the compute without the scheduler's
-// noise.
+// noise, with warm caches and, as the daemon finds them, cold ones.
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <future>
+#include <thread>
+#include <vector>
 
 #include "config/loader.hpp"
 #include "config/planner_settings.hpp"
@@ -16,6 +19,8 @@
 namespace {
 
 using hoop::daemon::FlightRuntime;
+
+enum Caches : int { kHot = 0, kAfterSleep = 1, kAfterEviction = 2 };
 
 class NullLink final : public hoop::io::RadioLink {
  public:
@@ -74,9 +79,29 @@ void BM_ControlTick(benchmark::State& state) {
     if (!ack.ok) state.SkipWithError(std::string(ack.reason).c_str());
   }
   for (int i = 0; i < 100; ++i) step();  // at the hover point
-  for (auto _ : state) step();
+  if (state.range(0) == kHot) {
+    for (auto _ : state) step();
+  } else {
+    // As the daemon's control thread finds its caches: it slept 8 ms (other threads and
+    // processes ran), or the other flight threads' working set went through them.
+    std::vector<unsigned char> other(std::size_t{16} << 20);
+    for (auto _ : state) {
+      state.PauseTiming();
+      if (state.range(0) == kAfterSleep) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(8));
+      } else {
+        for (std::size_t i = 0; i < other.size(); i += 64) other[i] += 1;
+        benchmark::ClobberMemory();
+      }
+      state.ResumeTiming();
+      step();
+    }
+  }
   benchmark::DoNotOptimize(link.last);
 }
-BENCHMARK(BM_ControlTick);
+// Arg 0: hot (back to back); 1: after an 8 ms sleep; 2: after 16 MiB went through the caches.
+BENCHMARK(BM_ControlTick)->Arg(kHot);
+BENCHMARK(BM_ControlTick)->Arg(kAfterSleep)->Iterations(500);
+BENCHMARK(BM_ControlTick)->Arg(kAfterEviction)->Iterations(500);
 
 }  // namespace
