@@ -7,6 +7,7 @@ option(HOOP_SANITIZE_THREAD "Build with -fsanitize=thread (the concurrency tests
 option(HOOP_BUILD_TESTS "Build the unit tests" ON)
 option(HOOP_NATIVE "Tune for this machine's CPU (-march=native); the release preset turns it on" OFF)
 option(HOOP_BUILD_BENCH "Build the Google Benchmark suite (tests/bench)" ON)
+option(HOOP_FUZZ "Build only the codecs and their libFuzzer targets (tests/fuzz; clang)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -38,6 +39,16 @@ if(HOOP_SANITIZE)
                                                 -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(hoop_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(HOOP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HOOP_FUZZ needs clang (libFuzzer); CMAKE_CXX_COMPILER is "
+                        "${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  # Coverage for libFuzzer in every object; only the fuzz targets link its main.
+  target_compile_options(hoop_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                                                -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(hoop_options INTERFACE -fsanitize=address,undefined)
+endif()
 if(HOOP_SANITIZE_THREAD)
   if(HOOP_SANITIZE)
     message(FATAL_ERROR "HOOP_SANITIZE and HOOP_SANITIZE_THREAD cannot be combined: "
@@ -55,6 +66,11 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(core)
 add_subdirectory(io)
+if(HOOP_FUZZ)
+  # The fuzz tree is the codecs and their fuzzers, nothing else.
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(config)
 add_subdirectory(daemon)
 add_subdirectory(tools)

@@ -7,4 +7,4 @@ add_library(hoop_control STATIC
   protocol.cpp
   socket_file.cpp
 )
-target_link_libraries(hoop_control PUBLIC hoop_io hoop_core)
+target_link_libraries(hoop_control PUBLIC hoop_wire hoop_core)

@@ -5,17 +5,12 @@
 
 #include <cmath>
 #include <cstdint>
-#include <ctime>
+
+#include "io/monotonic_clock.hpp"
 
 namespace hoop::daemon::rt {
 
-// CLOCK_MONOTONIC: never steps with NTP or the wall clock, and it is the clock that
-// clock_nanosleep(TIMER_ABSTIME) sleeps against, so deadlines and readings agree.
-inline std::int64_t monotonic_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
+using io::monotonic_ns;
 
 class DaemonClock {
  public:
