@@ -4,11 +4,15 @@
 # fails the run and leaves the input in build/fuzz/findings/.
 add_custom_target(hoop_fuzzers)
 
-function(hoop_fuzzer name source)
+function(hoop_fuzzer name source lib)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE hoop_wire)
+  target_link_libraries(${name} PRIVATE ${lib})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   add_dependencies(hoop_fuzzers ${name})
 endfunction()
 
-# hoop_fuzzer(fuzz_NAME NAME_fuzz.cpp) for each decoder; its seeds in corpus/fuzz_NAME/.
+# Each io area lists its fuzzers in tests/fuzz/AREA.cmake: hoop_fuzzer(fuzz_NAME NAME_fuzz.cpp
+# hoop_AREA), its seeds in corpus/fuzz_NAME/.
+foreach(area crtp can_udp natnet)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake OPTIONAL)
+endforeach()
