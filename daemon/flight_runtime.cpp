@@ -128,13 +128,18 @@ CommandAck FlightRuntime::apply(std::uint64_t seq, Event event, double now) {
 }
 
 void FlightRuntime::observe(const flight::MocapFrame& f) {
+  auto keep = [](BodyStatus& b, const flight::BodyPose& pose) {
+    for (int i = 0; i < 3; ++i) b.position[i] = pose.position[i];
+    const Eigen::Vector4d q = pose.attitude.coeffs();  // x, y, z, w
+    for (int i = 0; i < 4; ++i) b.attitude[i] = q[i];
+  };
   if (f.quad.valid) {
     quad_seen_ = f.capture_time;
-    for (int i = 0; i < 3; ++i) view_.quad.position[i] = f.quad.position[i];
+    keep(view_.quad, f.quad);
   }
   if (f.hoop.valid) {
     hoop_seen_ = f.capture_time;
-    for (int i = 0; i < 3; ++i) view_.hoop.position[i] = f.hoop.position[i];
+    keep(view_.hoop, f.hoop);
   }
   if (trial_active_ && f.quad.valid && f.hoop.valid) {
     scorer_.update(f.capture_time, f.quad.position, f.hoop.position,
@@ -148,6 +153,22 @@ void FlightRuntime::send(double t, const control::LegacySetpoint& setpoint) {
   consumed_received_ns_ = newest_received_ns_;
   setpoints_.push({t, setpoint, fresh});
   rt::wake(radio_wake_);
+}
+
+void FlightRuntime::on_plan(const slq::Plan& plan) {
+  if (!plan.valid || plan.knots() <= 0) return;
+  const int knots = plan.knots();
+  const int stride = (knots + PlanPath::kPoints - 2) / (PlanPath::kPoints - 1);
+  ++path_.number;
+  path_.t0 = plan.t0;
+  path_.dt = plan.dt * stride;
+  path_.count = 0;
+  for (int k = 0; k <= knots && path_.count < PlanPath::kPoints; k += stride) {
+    const auto& x = plan.states[static_cast<std::size_t>(k)];
+    for (int i = 0; i < 3; ++i) path_.xyz[path_.count][i] = x[model::kPos + i];
+    ++path_.count;
+  }
+  plan_path_.store(path_);
 }
 
 // A trial runs from an accepted trigger until the pipeline leaves the trial's states; it is

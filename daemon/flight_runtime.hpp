@@ -32,6 +32,18 @@ struct BodyStatus {
   bool tracked = false;  // a valid pose within RuntimeLimits::body_fresh
   double age = -1.0;     // s since the last valid pose was captured; -1 = never seen
   double position[3] = {0, 0, 0};
+  double attitude[4] = {0, 0, 0, 1};  // x, y, z, w: body to world
+};
+
+// The positions of the plan being flown, thinned to at most kPoints (for telemetry: a plan
+// of 300 knots is drawn as well by 61 points, and the board stays small).
+struct PlanPath {
+  static constexpr int kPoints = 61;
+  std::uint64_t number = 0;  // plans so far; 0 = none yet
+  double t0 = 0.0;           // s (daemon clock) of the first point
+  double dt = 0.0;           // s between points
+  int count = 0;
+  double xyz[kPoints][3] = {};
 };
 
 // The last trial's result by the daemon's own scoring: the crossing seen by mocap.
@@ -135,6 +147,8 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
   // One thread only (the log writer's): the next telemetry row; a full ring drops and counts.
   bool take_telemetry(TelemetryRow& row) { return telemetry_.pop(row); }
   std::uint64_t telemetry_dropped() const { return telemetry_.dropped(); }
+  // Any thread: the plan being flown (number 0 before the first).
+  PlanPath plan_path() const { return plan_path_.load(); }
   std::uint64_t transitions_dropped() const { return transitions_.dropped(); }
   // Ingest took a frame → the first setpoint computed from it handed to the link (by the radio
   // thread), over the session.
@@ -171,6 +185,7 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
   void before_tick(double now) override;
   void after_tick(double now, const control::LegacySetpoint& setpoint) override;
   void send(double t, const control::LegacySetpoint& setpoint) override;
+  void on_plan(const slq::Plan& plan) override;
   CommandAck apply(std::uint64_t seq, trial::Event event, double now);
   void observe(const flight::MocapFrame& frame);
   void follow_trial(double now);
@@ -193,6 +208,8 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
   rt::SpscRing<Transition, 64> transitions_;
   rt::SpscRing<TelemetryRow, 1024> telemetry_;
   rt::LatestValue<ControlSnapshot> snapshot_;
+  rt::LatestValue<PlanPath> plan_path_;
+  PlanPath path_;  // the control thread's, published by copy
   rt::LatestValue<io::LinkStatus> link_status_;
   rt::LatestValue<rt::DurationSummary> frame_to_link_;
   std::atomic<std::uint32_t> control_wake_{0}, radio_wake_{0};

@@ -39,7 +39,10 @@ void ControlTask::run(double now) {
   if (hooks_) hooks_->before_tick(now);
   flight::PlanOutcome outcome;
   const slq::Plan* plan = nullptr;
-  if (channel_.take_answer(now, outcome, plan)) pipeline_.deliver(outcome, *plan);
+  if (channel_.take_answer(now, outcome, plan)) {
+    pipeline_.deliver(outcome, *plan);
+    if (hooks_) hooks_->on_plan(*plan);
+  }
   const control::LegacySetpoint setpoint = pipeline_.tick(now);
   sink_.send(now, setpoint);
   if (auto request = pipeline_.take_plan_request()) channel_.post_request(*request);

@@ -59,6 +59,8 @@ class ControlHooks {
   virtual ~ControlHooks() = default;
   virtual void before_tick(double now) = 0;
   virtual void after_tick(double now, const control::LegacySetpoint& setpoint) = 0;
+  // A plan from the planner was handed to the pipeline this tick (for telemetry).
+  virtual void on_plan(const slq::Plan& /*plan*/) {}
 };
 
 class ControlTask final : public Task {

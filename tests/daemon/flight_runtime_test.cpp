@@ -99,9 +99,14 @@ struct Rig {
 TEST(FlightRuntime, FramesReachThePipelineAndTheSnapshot) {
   FakeLink link;
   Rig rig(link);
-  rig.feed({frame(0.0, {-1, 0, 0}), frame(0.01, {-1, 0.5, 0})});
+  flight::MocapFrame turned = frame(0.01, {-1, 0.5, 0});
+  turned.quad.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()));
+  rig.feed({frame(0.0, {-1, 0, 0}), turned});
   rig.tick(0.02);
   const ControlSnapshot s = rig.runtime.snapshot();
+  EXPECT_DOUBLE_EQ(s.quad.attitude[2], std::sin(0.25)) << "x, y, z, w of the newest pose";
+  EXPECT_DOUBLE_EQ(s.quad.attitude[3], std::cos(0.25));
+  EXPECT_EQ(rig.runtime.plan_path().number, 0u) << "no plan before a trial";
   EXPECT_EQ(s.frames, 2u);
   EXPECT_TRUE(s.quad.tracked);
   EXPECT_NEAR(s.quad.age, 0.01, 1e-9);

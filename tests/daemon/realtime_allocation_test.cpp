@@ -105,6 +105,15 @@ TEST(RealtimeAllocation, AWholeTrialAllocatesNothingInTheFlightThreads) {
   ASSERT_EQ(s.last_trial.number, 1u)
       << "the trial did not finish; state " << trial::to_string(s.state);
   EXPECT_GT(s.replans, 0);
+  // The plan flown last, thinned for telemetry: from the quad's side toward the hoop.
+  const PlanPath path = runtime.plan_path();
+  EXPECT_GE(path.number, 1u);
+  ASSERT_EQ(path.count, PlanPath::kPoints);
+  EXPECT_GT(path.dt, 0.0);
+  for (int k = 0; k < path.count; ++k) {
+    EXPECT_GT(path.xyz[k][2], 0.0) << "point " << k << " below the floor";
+    EXPECT_LT(path.xyz[k][2], 4.0) << "point " << k;
+  }
   EXPECT_GT(control.runs.load(), 500u);
   EXPECT_GT(planner.runs.load(), 2000u);
   EXPECT_EQ(control.allocations.load(), 0u);
