@@ -169,6 +169,16 @@ void check_consistency(const Config& c, const std::string& file,
            "quad_body and hoop_body are both '" + c.transports.quad_body +
                "': they must name two different rigid bodies");
   }
+  if (const std::string& p = c.transports.trigger_param; !p.empty()) {
+    const auto dot = p.find('.');
+    // A CRTP param set by name, [0][group\0][name\0][type][u8], must fit 30 payload bytes.
+    if (dot == std::string::npos || dot == 0 || dot + 1 == p.size() ||
+        p.find('.', dot + 1) != std::string::npos || p.size() + 4 > 30) {
+      report({"transports.trigger_param"},
+             "trigger_param must be \"group.name\" (one dot, at most 26 characters), found '" + p +
+                 "'");
+    }
+  }
   if (c.failsafes.battery.land >= c.failsafes.battery.arm_min) {
     report({"failsafes.battery.land", "failsafes.battery.arm_min"},
            "battery land limit " + format_number(c.failsafes.battery.land) +

@@ -91,6 +91,8 @@ transports:
   link: "radio://0/80/2M/E7E7E7E7E7"  # Crazyradio 0, channel 80, 2 Mbit/s, address (required)
   quad_body: "cf1"                # mocap rigid-body name (or numeric id) of the quad
   hoop_body: "hoop"               # mocap rigid-body name (or numeric id) of the hoop
+  trigger_param: ""               # "group.name" of a u8 vehicle param set to 1 on an accepted
+                                  # trigger (hoopsim serve: "hoopsim.throw"); "" = a person throws
 
 failsafes:
   mocap_stale: 0.1                # s without a fresh frame of the quad
@@ -134,3 +136,8 @@ sim:                              # the in-process world that sim:// transports 
   scenario: ""                    # scenario file (../shared/scenarios/README.md); "" = built in
   seed: 1                         # the world's random draws: throw, latencies, noise
   throw_delay: 0.5                # s from an accepted trigger to the simulated throw
+
+telemetry:                        # DDS out, ROS 2 names: rt/hoopd/<vehicle.name>/... (io/dds/README.md)
+  dds: true                       # publish poses, the plan, the state and trial results
+  domain: 0                       # DDS domain (ROS_DOMAIN_ID)
+  pose_rate_hz: 100               # Hz, the pose topics

@@ -122,6 +122,9 @@ struct TransportConfig {
   std::string link;                // required URI
   std::string quad_body = "cf1";   // mocap rigid-body name, or its numeric id
   std::string hoop_body = "hoop";  // mocap rigid-body name, or its numeric id
+  // "group.name" of a u8 parameter on the vehicle that is set to 1 when a trigger is accepted
+  // (hoopsim serve's thrower is hoopsim.throw); "" = none (a person throws).
+  std::string trigger_param;
   bool operator==(const TransportConfig&) const = default;
 };
 
@@ -188,6 +191,15 @@ struct SimConfig {
   bool operator==(const SimConfig&) const = default;
 };
 
+// DDS telemetry out (io/dds/README.md): poses, the plan, the state and trial results on ROS 2
+// topics under rt/hoopd/<vehicle.name>/.
+struct TelemetryConfig {
+  bool dds = false;           // publish
+  int domain = 0;             // DDS domain (ROS_DOMAIN_ID)
+  double pose_rate_hz = 100;  // pose topics (and state changes are published as they happen)
+  bool operator==(const TelemetryConfig&) const = default;
+};
+
 struct Config {
   VehicleConfig vehicle;
   EstimationConfig estimation;
@@ -200,6 +212,7 @@ struct Config {
   LoggingConfig logging;
   ControlConfig control;
   SimConfig sim;
+  TelemetryConfig telemetry;
   bool operator==(const Config&) const = default;
 };
 

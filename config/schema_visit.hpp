@@ -172,6 +172,7 @@ void visit(V& v, TransportConfig& c) {
   v.uri("link", c.link, UriKind::kLink, kRequired);
   v.name("quad_body", c.quad_body);
   v.name("hoop_body", c.hoop_body);
+  v.text("trigger_param", c.trigger_param);
 }
 
 template <class V>
@@ -228,6 +229,13 @@ void visit(V& v, SimConfig& c) {
 }
 
 template <class V>
+void visit(V& v, TelemetryConfig& c) {
+  v.flag("dds", c.dds);
+  v.integer("domain", c.domain, between(0, 232), kOptional);
+  v.number("pose_rate_hz", c.pose_rate_hz, between(1.0, 1000.0), "Hz", kOptional);
+}
+
+template <class V>
 void visit(V& v, Config& c) {
   v.section("vehicle", c.vehicle, kOptional);
   v.section("estimation", c.estimation, kOptional);
@@ -240,6 +248,7 @@ void visit(V& v, Config& c) {
   v.section("logging", c.logging, kOptional);
   v.section("control", c.control, kOptional);
   v.section("sim", c.sim, kOptional);
+  v.section("telemetry", c.telemetry, kOptional);
 }
 
 }  // namespace hoop::config

@@ -89,6 +89,8 @@ transports:
   link: "sim://"                  # vehicle link: sim://, radio://..., udp://..., can://... (required)
   quad_body: "cf1"                # mocap rigid-body name (or numeric id) of the quad
   hoop_body: "hoop"               # mocap rigid-body name (or numeric id) of the hoop
+  trigger_param: ""               # "group.name" of a u8 vehicle param set to 1 on an accepted
+                                  # trigger (hoopsim serve: "hoopsim.throw"); "" = a person throws
 
 failsafes:
   mocap_stale: 0.1                # s without a fresh frame of the quad
@@ -132,3 +134,8 @@ sim:                              # the in-process world that sim:// transports 
   scenario: ""                    # scenario file (../shared/scenarios/README.md); "" = built in
   seed: 1                         # the world's random draws: throw, latencies, noise
   throw_delay: 0.5                # s from an accepted trigger to the simulated throw
+
+telemetry:                        # DDS out, ROS 2 names: rt/hoopd/<vehicle.name>/... (io/dds/README.md)
+  dds: false                       # publish poses, the plan, the state and trial results
+  domain: 0                       # DDS domain (ROS_DOMAIN_ID)
+  pose_rate_hz: 100               # Hz, the pose topics

@@ -123,6 +123,7 @@ CommandAck FlightRuntime::apply(std::uint64_t seq, Event event, double now) {
     trial_active_ = true;
     trial_flew_ = false;
     if (hooks_) hooks_->on_trigger(now);
+    trigger_pending_.store(true, std::memory_order_release);
   }
   return {seq, true, *next, {}};
 }
@@ -262,6 +263,7 @@ void FlightRuntime::RadioTask::run(double now) {
       last_stop_ = now;
     }
   }
+  if (r_.trigger_pending_.exchange(false, std::memory_order_acq_rel)) link.notify_trigger(now);
   link.service(now);
   if (++runs_ % 10 == 0) r_.link_status_.store(link.status(now));
 }

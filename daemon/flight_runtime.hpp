@@ -214,6 +214,7 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
   rt::LatestValue<rt::DurationSummary> frame_to_link_;
   std::atomic<std::uint32_t> control_wake_{0}, radio_wake_{0};
   std::atomic<bool> kill_pending_{false}, stop_now_{false};
+  std::atomic<bool> trigger_pending_{false};  // control → radio: tell the link (notify_trigger)
   std::atomic<std::int64_t> kill_requested_ns_{0};
   std::atomic<double> kill_to_stop_ms_{-1.0};
   std::uint64_t next_seq_ = 0;  // the command thread's

@@ -9,6 +9,8 @@
 #include "config/scenario_loader.hpp"
 #include "core/uri/endpoint.hpp"
 #include "daemon/rt/rt_setup.hpp"
+#include "io/link/link_factory.hpp"
+#include "io/mocap/mocap_factory.hpp"
 
 namespace hoop::daemon {
 
@@ -104,23 +106,40 @@ Result<bool> Session::open(const std::string& socket) {
   if (!link_uri) return Error{"transports.link: " + link_uri.error().message};
   const bool sim_mocap = std::holds_alternative<uri::SimEndpoint>(*mocap_uri);
   const bool sim_link = std::holds_alternative<uri::SimEndpoint>(*link_uri);
-  if (!sim_mocap || !sim_link) {
-    return Error{"this build of hoopd has only the sim:// transports (transports.mocap is " +
-                 std::string(uri::scheme_name(*mocap_uri)) + "://, transports.link is " +
-                 std::string(uri::scheme_name(*link_uri)) +
-                 "://); NatNet, DDS, Crazyradio, UDP and SocketCAN arrive with the transports "
-                 "work. Use config/sim.yaml to fly the simulated world."};
+  if (sim_mocap != sim_link) {
+    // The simulated world is both the room and the vehicle: half of it flies nothing.
+    return Error{
+        "sim:// is the in-process simulated world: use it for both transports or for "
+        "neither (transports.mocap is " +
+        std::string(uri::scheme_name(*mocap_uri)) + "://, transports.link is " +
+        std::string(uri::scheme_name(*link_uri)) + "://)"};
   }
-
-  const auto scenario = sim_world_scenario(config_);
-  if (!scenario) return scenario.error();
-  scenario_ = *scenario;
-  world_ = std::make_unique<SimWorldTask>(scenario_, config_.vehicle.model,
-                                          config::rotor_params(config_.vehicle),
-                                          static_cast<std::uint64_t>(config_.sim.seed));
-  mocap_ = std::make_unique<SimMocapSource>(*world_);
-  link_ = std::make_unique<SimRadioLink>(*world_);
-  hooks_ = std::make_unique<SimThrower>(*world_, config_.sim.throw_delay);
+  if (sim_mocap) {
+    const auto scenario = sim_world_scenario(config_);
+    if (!scenario) return scenario.error();
+    scenario_ = *scenario;
+    world_ = std::make_unique<SimWorldTask>(scenario_, config_.vehicle.model,
+                                            config::rotor_params(config_.vehicle),
+                                            static_cast<std::uint64_t>(config_.sim.seed));
+    mocap_ = std::make_unique<SimMocapSource>(*world_);
+    link_ = std::make_unique<SimRadioLink>(*world_);
+    hooks_ = std::make_unique<SimThrower>(*world_, config_.sim.throw_delay);
+  } else {
+    io::LinkOptions lo;
+    lo.link_loss = config_.failsafes.link_loss;
+    lo.trigger_param = config_.transports.trigger_param;
+    auto link = io::open_link(*link_uri, lo);
+    if (!link)
+      return Error{"transports.link " + config_.transports.link + ": " + link.error().message};
+    link_ = std::move(link).value();
+    auto mocap =
+        io::open_mocap(*mocap_uri, {config_.transports.quad_body, config_.transports.hoop_body},
+                       io::TimeBase{clock_.epoch_ns()});
+    if (!mocap) {
+      return Error{"transports.mocap " + config_.transports.mocap + ": " + mocap.error().message};
+    }
+    mocap_ = std::move(mocap).value();
+  }
 
   RuntimeLimits limits;
   limits.body_fresh = config_.failsafes.mocap_stale;
@@ -143,7 +162,7 @@ Result<bool> Session::open(const std::string& socket) {
   scheduler_->add(runtime_->radio_task(), policy(sc.radio));
   // The world stands in for the room: it runs beside the flight threads, below the control
   // task, and its lateness is the world's own (it catches up in physics steps).
-  scheduler_->add(*world_, policy(sc.ingest));
+  if (world_) scheduler_->add(*world_, policy(sc.ingest));
 
   DaemonFacts facts;
   facts.config = options_.config_name;

@@ -20,7 +20,7 @@ if(NOT HOOP_FUZZ)
   add_subdirectory(dds)
 endif()
 
-add_library(hoop_io STATIC link/link_factory.cpp)
+add_library(hoop_io STATIC link/link_factory.cpp mocap/mocap_factory.cpp)
 target_link_libraries(hoop_io PUBLIC hoop_wire Threads::Threads)
 foreach(lib hoop_crtp hoop_can_udp hoop_radio hoop_natnet hoop_dds)
   if(TARGET ${lib})

@@ -1,7 +1,7 @@
 #pragma once
 // The link to the vehicle (DESIGN.md "The loop"): the simulated world's radio in-process
-// (sim://) today; Crazyradio, UDP and SocketCAN links arrive with the transports issue. A link
-// is used by one thread, the daemon's radio thread.
+// (sim://), or CRTP over a Crazyradio, UDP or SocketCAN (io/link/crtp_link.hpp). A link is
+// used by one thread, the daemon's radio thread.
 
 #include <cmath>
 #include <cstdint>
@@ -29,6 +29,9 @@ class RadioLink {
   // Called by the radio thread about every millisecond: acks, polling, link supervision.
   virtual void service(double t) = 0;
   virtual LinkStatus status(double t) const = 0;
+  // The operator's trigger was accepted: a link configured with a trigger parameter sets it on
+  // the vehicle (transports.trigger_param; hoopsim serve throws its hoop). Others do nothing.
+  virtual void notify_trigger(double /*t*/) {}
 };
 
 }  // namespace hoop::io

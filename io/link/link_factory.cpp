@@ -5,7 +5,8 @@
 
 namespace hoop::io {
 
-Result<std::unique_ptr<RadioLink>> open_link(const uri::LinkEndpoint& endpoint) {
+Result<std::unique_ptr<RadioLink>> open_link(const uri::LinkEndpoint& endpoint,
+                                             const LinkOptions& /*options*/) {
   if (std::holds_alternative<uri::SimEndpoint>(endpoint)) {
     return Error{"sim:// is the daemon's in-process world, not a link io opens"};
   }

@@ -1,8 +1,10 @@
 #pragma once
 // Opens the link a config's transports.link URI names (all but sim://, which is the daemon's
-// in-process world): the carrier (PacketPipe) under the CRTP protocol logic (CrtpLink).
+// in-process world): the carrier (a PacketPipe: Crazyradio, UDP or SocketCAN) under the CRTP
+// protocol logic every carrier shares (CrtpLink).
 
 #include <memory>
+#include <string>
 
 #include "core/uri/endpoint.hpp"
 #include "core/util/result.hpp"
@@ -10,6 +12,12 @@
 
 namespace hoop::io {
 
-Result<std::unique_ptr<RadioLink>> open_link(const uri::LinkEndpoint& endpoint);
+struct LinkOptions {
+  double link_loss = 0.25;    // s without a sign of the vehicle: the link is lost
+  std::string trigger_param;  // "group.name" set to 1 by notify_trigger(); "" = none
+};
+
+Result<std::unique_ptr<RadioLink>> open_link(const uri::LinkEndpoint& endpoint,
+                                             const LinkOptions& options);
 
 }  // namespace hoop::io

@@ -162,6 +162,20 @@ const BrokenConfig kCases[] = {
      "  start: [-1, 0, 2]\n  goal: [1, 0, 2]\n  geofence: {min: [-3, -3, 0], max: [3, 3, 3.5]}\n",
      {"t.yaml:4:3: transports.quad_body: quad_body and hoop_body are both 'hoop': they must name "
       "two different rigid bodies"}},
+    {"TriggerParamWithoutGroup",
+     "transports:\n  mocap: sim://\n  link: sim://\n  trigger_param: throw\ntrial:\n"
+     "  start: [-1, 0, 2]\n  goal: [1, 0, 2]\n  geofence: {min: [-3, -3, 0], max: [3, 3, 3.5]}\n",
+     {"t.yaml:4:3: transports.trigger_param: trigger_param must be \"group.name\" (one dot, "
+      "at most 26 characters), found 'throw'"}},
+    {"TriggerParamTooLong",
+     "transports:\n  mocap: sim://\n  link: sim://\n  trigger_param: hoopsim.throw_the_hoop_nowx\n"
+     "trial:\n  start: [-1, 0, 2]\n  goal: [1, 0, 2]\n"
+     "  geofence: {min: [-3, -3, 0], max: [3, 3, 3.5]}\n",
+     {"t.yaml:4:3: transports.trigger_param: trigger_param must be \"group.name\" (one dot, "
+      "at most 26 characters), found 'hoopsim.throw_the_hoop_nowx'"}},
+    {"TelemetryDomainOutOfRange",
+     kBase + "telemetry:\n  domain: 233\n",
+     {"t.yaml:9:11: telemetry.domain: expected an integer in [0, 232], found 233"}},
     {"SocketPathTooLong",
      kBase + "control:\n  socket: \"/run/" + std::string(110, 'x') + "\"\n",
      {"t.yaml:9:3: control.socket: socket path must be 1..107 bytes (a Unix socket's limit), "

@@ -39,6 +39,7 @@ class FakeLink final : public io::RadioLink {
   void send(double, const control::LegacySetpoint& s) override { sent.push_back(s.thrust); }
   void send_stop(double) override { sent.push_back(kStop); }
   void service(double) override {}
+  void notify_trigger(double) override { ++triggers; }
   io::LinkStatus status(double) const override {
     io::LinkStatus st;
     st.alive = alive;
@@ -47,6 +48,7 @@ class FakeLink final : public io::RadioLink {
   }
   static constexpr int kStop = -1;
   std::vector<int> sent;  // thrust of each setpoint, kStop for a stop
+  int triggers = 0;       // notify_trigger() calls
   bool alive = true;
   double battery = NAN;
 };
@@ -193,6 +195,29 @@ TEST(FlightRuntime, KillSendsTheStopFirstAndOnlyStopsUntilDisarmed) {
   rig.tick(t += 0.01);
   ASSERT_FALSE(link.sent.empty());
   EXPECT_NE(link.sent.back(), FakeLink::kStop) << "disarmed: setpoints flow again";
+}
+
+TEST(FlightRuntime, AnAcceptedTriggerIsPassedToTheLinkOnce) {
+  FakeLink link;
+  Rig rig(link);
+  double t = 0.0;
+  const Eigen::Vector3d hover = settings().start;
+  auto steady = [&](int ticks) {
+    for (int i = 0; i < ticks; ++i) {
+      rig.feed({frame(t, hover)});
+      rig.tick(t += 0.01);
+    }
+  };
+  steady(20);
+  ASSERT_TRUE(rig.command(Event::kArm, t).ok);
+  ASSERT_FALSE(rig.command(Event::kTrigger, t).ok) << "refused while Armed";
+  ASSERT_TRUE(rig.command(Event::kTakeoff, t).ok);
+  steady(60);
+  ASSERT_EQ(rig.runtime.snapshot().state, State::kHovering);
+  EXPECT_EQ(link.triggers, 0) << "a refused trigger is not passed on";
+  ASSERT_TRUE(rig.command(Event::kTrigger, t).ok);
+  steady(3);
+  EXPECT_EQ(link.triggers, 1);
 }
 
 TEST(FlightRuntime, LosingTheLinkInFlightIsAFault) {

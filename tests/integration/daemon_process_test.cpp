@@ -339,13 +339,12 @@ TEST(DaemonProcess, SighupReloadsWhenDisarmedAndSigtermLandsFirst) {
   EXPECT_NE(d.log().find("SIGTERM while Hovering: landing before exit"), std::string::npos);
 }
 
-TEST(DaemonProcess, RefusesTransportsThisBuildDoesNotHave) {
+// The hardware config on a machine without the hardware: the link that cannot open says why.
+TEST(DaemonProcess, SaysWhichTransportCannotOpen) {
   const Output o = run(std::string(HOOPD) + " --config " HOOP_SOURCE_DIR
                                             "/config/hoopd.yaml --socket /tmp/hoopd-no-such.sock");
   EXPECT_EQ(o.rc, 1) << o.text;
-  EXPECT_NE(o.text.find("this build of hoopd has only the sim:// transports (transports.mocap is "
-                        "natnet://, transports.link is radio://)"),
-            std::string::npos)
+  EXPECT_NE(o.text.find("transports.link radio://0/80/2M/E7E7E7E7E7: "), std::string::npos)
       << o.text;
 }
 
