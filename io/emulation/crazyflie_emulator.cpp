@@ -1,0 +1,371 @@
+// The packet-level Crazyflie (io/emulation/crazyflie_emulator.hpp).
+
+#include "io/emulation/crazyflie_emulator.hpp"
+
+#include <algorithm>
+
+#include "io/wire/crtp_commander.hpp"
+#include "io/wire/crtp_link_bits.hpp"
+#include "io/wire/crtp_param.hpp"
+#include "io/wire/crtp_platform.hpp"
+#include "io/wire/crtp_supervisor.hpp"
+
+namespace hoop::io {
+
+using wire::CrtpPacket;
+using wire::CrtpPort;
+
+CrazyflieEmulator::CrazyflieEmulator(const CrazyflieEmulatorOptions& options)
+    : options_(options), battery_v_(options.battery_v), armed_(!options.requires_arming) {}
+
+void CrazyflieEmulator::advance(double t) {
+  if (t <= now_) return;
+  now_ = t;
+  if (estop_watchdog_started_ && t - estop_watchdog_t_ > kEmergencyStopWatchdogS) {
+    emergency_stop();
+  }
+  // The commander watchdog's cut locks the vehicle only when it was flying (the supervisor's
+  // transition from flying to locked); on the ground the motors were idle anyway.
+  if (!locked_ && std::isfinite(last_setpoint_t_) && t - last_setpoint_t_ > kWatchdogShutdownS &&
+      motors_running()) {
+    locked_ = true;
+  }
+}
+
+bool CrazyflieEmulator::motors_running() const {
+  return last_legacy_.has_value() && !stopped_ && !emergency_stopped_ && !locked_ && armed_ &&
+         effective_.thrust > 0 && now_ < released_at_;
+}
+
+void CrazyflieEmulator::handle(const CrtpPacket& in, double t, Replies& out) {
+  advance(t);
+  ++counters_.packets;
+  if (wire::is_safelink_request(in)) {
+    out.push(in);  // the nRF51 echoes the handshake
+    return;
+  }
+  if (in.size > wire::kCrtpMaxPayload) {
+    ++counters_.malformed;
+    return;
+  }
+  if (wire::is_null_header(in.header)) return;  // a poll: the radio acks it, nothing more
+  switch (static_cast<CrtpPort>(in.port())) {
+    case CrtpPort::kCommander:
+    case CrtpPort::kGenericSetpoint:
+      handle_setpoint_port(in, t);
+      break;
+    case CrtpPort::kLocalization:
+      handle_localization(in, t);
+      break;
+    case CrtpPort::kSupervisor:
+      handle_supervisor(in, t, out);
+      break;
+    case CrtpPort::kParam:
+      handle_param(in, out);
+      break;
+    case CrtpPort::kLog:
+      handle_log(in, t, out);
+      break;
+    case CrtpPort::kPlatform:
+      handle_platform(in, out);
+      break;
+    case CrtpPort::kLink:
+      handle_link(in, out);
+      break;
+    default:
+      ++counters_.ignored;
+      break;
+  }
+}
+
+void CrazyflieEmulator::poll(double t, Replies& out) {
+  advance(t);
+  std::array<double, kEmulatedLogVarCount> values{};
+  const control::LegacySetpoint s = setpoint_in_effect(t);
+  const auto var = [&values](EmulatedLogVar v) -> double& {
+    return values[static_cast<std::size_t>(v)];
+  };
+  var(EmulatedLogVar::kRoll) = s.roll_deg;
+  var(EmulatedLogVar::kPitch) = s.pitch_deg;
+  var(EmulatedLogVar::kThrust) = s.thrust;
+  var(EmulatedLogVar::kVbat) = battery_v_;
+  var(EmulatedLogVar::kSupervisorInfo) = supervisor_bits(t);
+  if (last_pose_) {
+    var(EmulatedLogVar::kLocX) = last_pose_->x;
+    var(EmulatedLogVar::kLocY) = last_pose_->y;
+    var(EmulatedLogVar::kLocZ) = last_pose_->z;
+  }
+  const double ms = std::max(0.0, (t - options_.boot_time) * 1000.0);
+  const auto timestamp = static_cast<std::uint32_t>(std::fmod(ms, 16777216.0));
+  CrtpPacket p;
+  for (std::size_t i = log_.next_due(t, 0, values, timestamp, p); i < EmulatedLog::kMaxBlocks;
+       i = log_.next_due(t, i, values, timestamp, p)) {
+    out.push(p);
+    ++counters_.log_data;
+  }
+}
+
+control::LegacySetpoint CrazyflieEmulator::setpoint_in_effect(double t) const {
+  if (!last_legacy_ || stopped_ || emergency_stopped_ || locked_ || !armed_ || t >= released_at_) {
+    return {};
+  }
+  const double age = t - last_setpoint_t_;
+  if (age > kWatchdogShutdownS) return {};
+  control::LegacySetpoint s = effective_;
+  if (age > kWatchdogLevelS) {
+    s.roll_deg = 0;
+    s.pitch_deg = 0;
+    s.yaw_rate_deg_s = 0;
+  }
+  return s;
+}
+
+CommanderWatchdog CrazyflieEmulator::watchdog(double t) const {
+  if (!std::isfinite(last_setpoint_t_) || stopped_ || t >= released_at_) {
+    return CommanderWatchdog::kIdle;
+  }
+  const double age = t - last_setpoint_t_;
+  if (age > kWatchdogShutdownS) return CommanderWatchdog::kShutdown;
+  if (age > kWatchdogLevelS) return CommanderWatchdog::kLevelled;
+  return CommanderWatchdog::kActive;
+}
+
+std::uint16_t CrazyflieEmulator::supervisor_bits(double t) const {
+  const bool down = locked_ || emergency_stopped_;
+  std::uint16_t bits = 0;
+  if (!down) bits |= wire::kSupervisorBitCanBeArmed;
+  if (armed_) bits |= wire::kSupervisorBitArmed;
+  if (!options_.requires_arming) bits |= wire::kSupervisorBitAutoArmed;
+  if (armed_ && !down) bits |= wire::kSupervisorBitCanFly;
+  if (setpoint_in_effect(t).thrust > 0) bits |= wire::kSupervisorBitFlying;
+  if (down) bits |= wire::kSupervisorBitLocked;
+  return bits;
+}
+
+void CrazyflieEmulator::handle_setpoint_port(const CrtpPacket& in, double t) {
+  if (in.port() == static_cast<std::uint8_t>(CrtpPort::kCommander)) {
+    auto s = wire::decode_legacy_setpoint(in);
+    if (!s) {
+      ++counters_.malformed;
+      return;
+    }
+    ++counters_.legacy_setpoints;
+    last_legacy_ = *s;
+    last_setpoint_t_ = t;
+    stopped_ = false;
+    released_at_ = INFINITY;
+    if (s->thrust == 0) thrust_locked_ = false;
+    effective_ = *s;
+    if (thrust_locked_ || s->thrust < control::kLegacyThrustMin) {
+      effective_.thrust = 0;
+    } else {
+      effective_.thrust = std::min(s->thrust, control::kLegacyThrustMax);
+    }
+    return;
+  }
+  if (in.channel() == wire::kGenericChannelMeta) {
+    auto ms = wire::decode_notify_setpoint_stop(in);
+    if (!ms) {
+      ++counters_.malformed;
+      return;
+    }
+    released_at_ = std::min(released_at_, t + *ms * 1e-3);
+    return;
+  }
+  auto type = wire::decode_generic_setpoint_type(in);
+  if (!type) {
+    ++counters_.malformed;
+    return;
+  }
+  last_setpoint_t_ = t;
+  if (*type == wire::kGenericTypeStop) {
+    ++counters_.stops;
+    stopped_ = true;
+  } else {
+    ++counters_.other_setpoints;
+  }
+}
+
+void CrazyflieEmulator::handle_localization(const CrtpPacket& in, double t) {
+  (void)t;
+  if (in.channel() == wire::kLocChannelExtPosition) {
+    auto p = wire::decode_external_position(in);
+    if (!p) {
+      ++counters_.malformed;
+      return;
+    }
+    ++counters_.poses;
+    last_position_ = *p;
+    wire::ExternalPose pose = last_pose_.value_or(wire::ExternalPose{});
+    pose.x = p->x;
+    pose.y = p->y;
+    pose.z = p->z;
+    last_pose_ = pose;
+    return;
+  }
+  auto type = wire::decode_localization_type(in);
+  if (!type) {
+    ++counters_.malformed;
+    return;
+  }
+  switch (*type) {
+    case wire::kLocTypeEmergencyStop:
+      emergency_stop();
+      break;
+    case wire::kLocTypeEmergencyStopWatchdog:
+      estop_watchdog_started_ = true;
+      estop_watchdog_t_ = t;
+      break;
+    case wire::kLocTypeExtPose: {
+      auto pose = wire::decode_external_pose(in);
+      if (!pose) {
+        ++counters_.malformed;
+        return;
+      }
+      ++counters_.poses;
+      last_pose_ = *pose;
+      break;
+    }
+    default:
+      ++counters_.ignored;
+      break;
+  }
+}
+
+void CrazyflieEmulator::handle_supervisor(const CrtpPacket& in, double t, Replies& out) {
+  // Firmware before protocol 12 has no supervisor port: such packets go nowhere.
+  if (options_.protocol_version < 12 || in.size == 0) {
+    ++counters_.ignored;
+    return;
+  }
+  const std::uint8_t cmd = in.payload[0];
+  const bool down = locked_ || emergency_stopped_;
+  if (in.channel() == wire::kSupervisorChannelInfo) {
+    if (cmd == 0 || cmd > wire::kSupervisorQueryBitfield) {
+      ++counters_.ignored;
+      return;
+    }
+    const std::uint16_t bits = supervisor_bits(t);
+    const std::uint16_t value = cmd == wire::kSupervisorQueryBitfield
+                                    ? bits
+                                    : static_cast<std::uint16_t>((bits >> (cmd - 1)) & 1);
+    out.push(wire::encode_supervisor_state_reply({cmd, value}));
+    return;
+  }
+  if (in.channel() != wire::kSupervisorChannelCommand) {
+    ++counters_.ignored;
+    return;
+  }
+  switch (static_cast<wire::SupervisorCommand>(cmd)) {
+    case wire::SupervisorCommand::kArm: {
+      if (in.size < 2) {
+        ++counters_.malformed;
+        return;
+      }
+      const bool arm = in.payload[1] != 0;
+      const bool success = !(arm && down);
+      if (success) armed_ = arm;
+      out.push(
+          wire::encode_supervisor_command_reply({wire::SupervisorCommand::kArm, success, armed_}));
+      return;
+    }
+    case wire::SupervisorCommand::kRecover:
+      // No crash to recover from here; a locked or emergency-stopped vehicle stays so.
+      out.push(
+          wire::encode_supervisor_command_reply({wire::SupervisorCommand::kRecover, !down, !down}));
+      return;
+    case wire::SupervisorCommand::kEmergencyStop:
+      emergency_stop();
+      return;
+    case wire::SupervisorCommand::kEmergencyStopWatchdog:
+      estop_watchdog_started_ = true;
+      estop_watchdog_t_ = t;
+      return;
+  }
+  ++counters_.ignored;
+}
+
+void CrazyflieEmulator::handle_param(const CrtpPacket& in, Replies& out) {
+  if (in.channel() != wire::kParamChannelMisc) {
+    ++counters_.ignored;  // TOC, read and write by id: not emulated
+    return;
+  }
+  auto req = wire::decode_param_set_by_name(in);
+  if (!req) {
+    ++counters_.malformed;  // the firmware, too, answers nothing it cannot parse
+    return;
+  }
+  const std::uint8_t error = params_.set_by_name(*req);
+  auto reply = wire::encode_param_set_reply(req->group, req->name, error);
+  if (reply) out.push(*reply);
+}
+
+void CrazyflieEmulator::handle_log(const CrtpPacket& in, double t, Replies& out) {
+  CrtpPacket reply;
+  if (in.channel() == wire::kLogChannelToc) {
+    auto req = wire::decode_log_toc_request(in);
+    if (!req) {
+      ++counters_.malformed;
+      return;
+    }
+    if (log_.handle_toc(*req, reply)) out.push(reply);
+    return;
+  }
+  if (in.channel() == wire::kLogChannelControl) {
+    auto req = wire::decode_log_control_request(in);
+    if (!req) {
+      ++counters_.malformed;
+      return;
+    }
+    if (log_.handle_control(*req, t, reply)) {
+      // The firmware answers reset with whatever byte 1 held: the request's, or 0 here.
+      out.push(reply);
+    }
+    return;
+  }
+  ++counters_.ignored;
+}
+
+void CrazyflieEmulator::handle_platform(const CrtpPacket& in, Replies& out) {
+  if (in.channel() != wire::kPlatformChannelVersion || in.size == 0) {
+    ++counters_.ignored;
+    return;
+  }
+  switch (in.payload[0]) {
+    case wire::kVersionGetProtocol:
+      if (options_.protocol_version >= 0) {
+        out.push(wire::encode_protocol_version_reply(options_.protocol_version));
+      }
+      return;
+    case wire::kVersionGetFirmware:
+      out.push(wire::encode_firmware_version_reply("2025.02+emulated"));
+      return;
+    default:
+      ++counters_.ignored;
+      return;
+  }
+}
+
+void CrazyflieEmulator::handle_link(const CrtpPacket& in, Replies& out) {
+  CrtpPacket reply = in;
+  reply.header = wire::crtp_firmware_header(CrtpPort::kLink, in.channel());
+  switch (in.channel()) {
+    case wire::kCrtpLinkChannelEcho:
+      out.push(reply);
+      return;
+    case wire::kCrtpLinkChannelSource: {
+      // cflib's probe for protocol versioning: the magic text, zero-padded to 30 bytes.
+      constexpr std::string_view kMagic = "Bitcraze Crazyflie";
+      reply.payload.fill(0);
+      std::copy(kMagic.begin(), kMagic.end(), reply.payload.begin());
+      reply.size = wire::kCrtpMaxPayload;
+      out.push(reply);
+      return;
+    }
+    default:
+      ++counters_.ignored;
+      return;  // the sink swallows
+  }
+}
+
+}  // namespace hoop::io
