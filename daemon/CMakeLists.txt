@@ -12,6 +12,7 @@ add_library(hoop_daemon STATIC
   daemon_commands.cpp
   flight_runtime.cpp
   flight_tasks.cpp
+  dds_telemetry.cpp
   log_writer.cpp
   logging.cpp
   service_loop.cpp

@@ -189,6 +189,7 @@ void FlightRuntime::follow_trial(double now) {
   t.contact = score.contact;
   t.replans = pipeline_.stats().replans;
   t.ended_at = now;
+  t.crossing_time = score.time;
 }
 
 void FlightRuntime::after_tick(double now, const control::LegacySetpoint& setpoint) {

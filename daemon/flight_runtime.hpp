@@ -54,7 +54,8 @@ struct TrialRecord {
   bool crossed = false;
   bool contact = false;
   int replans = 0;
-  double ended_at = 0.0;  // s (daemon clock)
+  double ended_at = 0.0;       // s (daemon clock)
+  double crossing_time = 0.0;  // s (daemon clock) the quad met the hoop's plane, if it did
 };
 
 struct ControlSnapshot {

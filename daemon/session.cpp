@@ -134,7 +134,13 @@ Result<bool> Session::open(const std::string& socket) {
     link_ = std::move(link).value();
     auto mocap =
         io::open_mocap(*mocap_uri, {config_.transports.quad_body, config_.transports.hoop_body},
-                       io::TimeBase{clock_.epoch_ns()});
+                       io::TimeBase{clock_.epoch_ns()}, [](bool warning, std::string_view text) {
+                         if (warning) {
+                           spdlog::warn("mocap: {}", text);
+                         } else {
+                           spdlog::info("mocap: {}", text);
+                         }
+                       });
     if (!mocap) {
       return Error{"transports.mocap " + config_.transports.mocap + ": " + mocap.error().message};
     }
@@ -202,6 +208,19 @@ Result<bool> Session::open(const std::string& socket) {
     log_thread_ = std::move(writer.value().thread);
   }
 
+  if (config_.telemetry.dds) {
+    auto publisher = io::TelemetryPublisher::open(config_.telemetry.domain, config_.vehicle.name,
+                                                  io::TimeBase{clock_.epoch_ns()});
+    if (!publisher) return Error{"telemetry.dds: " + publisher.error().message};
+    spdlog::info("DDS telemetry on domain {} under {}", config_.telemetry.domain,
+                 (*publisher)->topic_prefix());
+    telemetry_ = std::make_unique<DdsTelemetry>(*runtime_, clock_, std::move(publisher).value(),
+                                                config_.telemetry.pose_rate_hz);
+    auto thread = rt::start_thread("telemetry", {}, false, [this] { telemetry_->run(stop_); });
+    if (!thread) return Error{"telemetry thread: " + thread.error().message};
+    telemetry_thread_ = std::move(thread.value().thread);
+  }
+
   spdlog::info("flying {} with mocap {} and link {}; control socket {}", options_.config_name,
                config_.transports.mocap, config_.transports.link, socket);
   return true;
@@ -214,6 +233,7 @@ void Session::shut_down() {
   if (ingest_.joinable()) ingest_.join();
   if (scheduler_) scheduler_->stop();
   if (log_thread_.joinable()) log_thread_.join();  // after the control task's last rows
+  if (telemetry_thread_.joinable()) telemetry_thread_.join();
 }
 
 Session::~Session() {

@@ -14,6 +14,7 @@
 #include "core/util/result.hpp"
 #include "daemon/control/control_server.hpp"
 #include "daemon/daemon_commands.hpp"
+#include "daemon/dds_telemetry.hpp"
 #include "daemon/flight_runtime.hpp"
 #include "daemon/log_writer.hpp"
 #include "daemon/rt/clock.hpp"
@@ -65,8 +66,9 @@ class Session {
   std::unique_ptr<DaemonCommands> commands_;
   std::unique_ptr<control::ControlServer> server_;
   std::unique_ptr<LogWriter> log_writer_;
+  std::unique_ptr<DdsTelemetry> telemetry_;
   std::atomic<bool> stop_{false};
-  std::thread ingest_, control_socket_, log_thread_;
+  std::thread ingest_, control_socket_, log_thread_, telemetry_thread_;
 };
 
 }  // namespace hoop::daemon

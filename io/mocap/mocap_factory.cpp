@@ -1,16 +1,33 @@
 #include "io/mocap/mocap_factory.hpp"
 
-#include <string>
 #include <variant>
+
+#include "io/dds/dds_pose_source.hpp"
+#include "io/mocap/natnet_source.hpp"
 
 namespace hoop::io {
 
 Result<std::unique_ptr<MocapSource>> open_mocap(const uri::MocapEndpoint& endpoint,
-                                                const MocapBodies& /*bodies*/, TimeBase /*time*/) {
-  if (std::holds_alternative<uri::SimEndpoint>(endpoint)) {
-    return Error{"sim:// is the daemon's in-process world, not a source io opens"};
+                                                const MocapBodies& bodies, TimeBase time,
+                                                MocapLog log) {
+  if (const auto* natnet = std::get_if<uri::NatnetEndpoint>(&endpoint)) {
+    NatnetOptions options;
+    if (log) {
+      options.log = [log](NatnetLogLevel level, std::string_view text) {
+        log(level == NatnetLogLevel::kWarning, text);
+      };
+    }
+    auto source =
+        open_natnet_source(*natnet, NatnetBodies{bodies.quad, bodies.hoop}, time, options);
+    if (!source) return source.error();
+    return std::unique_ptr<MocapSource>(std::move(source).value());
   }
-  return Error{std::string(uri::scheme_name(endpoint)) + ":// sources are not built yet"};
+  if (const auto* dds = std::get_if<uri::DdsEndpoint>(&endpoint)) {
+    auto source = DdsPoseSource::open(*dds, bodies.quad, bodies.hoop, time);
+    if (!source) return source.error();
+    return std::unique_ptr<MocapSource>(std::move(source).value());
+  }
+  return Error{"sim:// is the daemon's in-process world, not a source io opens"};
 }
 
 }  // namespace hoop::io

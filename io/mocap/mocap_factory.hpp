@@ -2,8 +2,10 @@
 // Opens the mocap source a config's transports.mocap URI names (all but sim://, which is the
 // daemon's in-process world): NatNet or DDS.
 
+#include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "core/uri/endpoint.hpp"
 #include "core/util/result.hpp"
@@ -17,8 +19,13 @@ struct MocapBodies {
   std::string hoop;
 };
 
+// Rare events worth a log line (the server's version learned, a body not in the model,
+// malformed datagrams); called on the receiving thread.
+using MocapLog = std::function<void(bool warning, std::string_view text)>;
+
 // Frames' capture times are reported in seconds of `time` (the daemon's clock).
 Result<std::unique_ptr<MocapSource>> open_mocap(const uri::MocapEndpoint& endpoint,
-                                                const MocapBodies& bodies, TimeBase time);
+                                                const MocapBodies& bodies, TimeBase time,
+                                                MocapLog log = {});
 
 }  // namespace hoop::io

@@ -24,136 +24,14 @@
 
 #include "daemon/control/protocol.hpp"
 #include "io/wire/json.hpp"
+#include "tests/integration/process_rig.hpp"
 
 namespace {
 
 using namespace std::chrono_literals;
-
-struct Output {
-  int rc = -1;
-  std::string text;
-};
-
-Output run(const std::string& command) {
-  Output out;
-  FILE* p = popen((command + " 2>&1").c_str(), "r");
-  if (!p) return out;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.text.append(buf, n);
-  const int status = pclose(p);
-  out.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
-
-class Daemon {
- public:
-  // `notify`: a NOTIFY_SOCKET path for sd_notify, with a watchdog of `watchdog_usec`.
-  explicit Daemon(const std::string& notify = "", int watchdog_usec = 0) {
-    char dir[] = "/tmp/hoopd-it-XXXXXX";
-    dir_ = mkdtemp(dir);
-    socket_ = dir_ + "/c.sock";
-    log_ = dir_ + "/hoopd.log";
-    pid_ = fork();
-    if (pid_ == 0) {
-      if (chdir(dir_.c_str()) != 0) _exit(126);  // flight logs go to ./logs
-      if (!notify.empty()) {
-        setenv("NOTIFY_SOCKET", notify.c_str(), 1);
-        setenv("WATCHDOG_USEC", std::to_string(watchdog_usec).c_str(), 1);
-        setenv("WATCHDOG_PID", std::to_string(getpid()).c_str(), 1);
-      }
-      const int fd = open(log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      dup2(fd, 2);
-      dup2(fd, 1);
-      execl(HOOPD, HOOPD, "--config", HOOP_SOURCE_DIR "/tests/integration/sim_ci.yaml", "--socket",
-            socket_.c_str(), static_cast<char*>(nullptr));
-      _exit(127);
-    }
-  }
-  ~Daemon() {
-    if (pid_ > 0) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
-  }
-  bool wait_up() {
-    for (int i = 0; i < 100; ++i) {
-      if (ctl("status").rc == 0) return true;
-      std::this_thread::sleep_for(100ms);
-    }
-    return false;
-  }
-  Output ctl(const std::string& args) const {
-    return run(std::string(HOOPCTL) + " --socket " + socket_ + " " + args);
-  }
-  // The `data` of a status reply.
-  hoop::io::Json status() const {
-    const Output o = ctl("--json status");
-    const auto reply = hoop::control::parse_reply(o.text.substr(0, o.text.find('\n')));
-    if (!reply) return {};
-    return reply->reply.data;
-  }
-  std::string state() const {
-    const hoop::io::Json s = status();
-    const hoop::io::Json* st = s.find("state");
-    return st && st->is_string() ? st->as_string() : "";
-  }
-  bool wait_state(const std::string& want, double seconds) const {
-    for (int i = 0; i < static_cast<int>(seconds * 10); ++i) {
-      if (state() == want) return true;
-      std::this_thread::sleep_for(100ms);
-    }
-    return false;
-  }
-  bool wait_trial(double seconds) const {
-    for (int i = 0; i < static_cast<int>(seconds * 10); ++i) {
-      if (ctl("trial").rc == 0) return true;
-      std::this_thread::sleep_for(100ms);
-    }
-    return false;
-  }
-  void signal(int sig) const { kill(pid_, sig); }
-  // SIGTERM, then the exit status.
-  int stop() {
-    kill(pid_, SIGTERM);
-    int status = 0;
-    for (int i = 0; i < 300; ++i) {
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        pid_ = -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      }
-      std::this_thread::sleep_for(100ms);
-    }
-    return -2;
-  }
-  std::string log() const {
-    std::ifstream in(log_);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  }
-  // The "state A -> B" lines of the log, as "A>B".
-  std::vector<std::string> transitions() const {
-    std::vector<std::string> out;
-    std::istringstream in(log());
-    std::string line;
-    while (std::getline(in, line)) {
-      const auto at = line.find("state ");
-      const auto arrow = line.find(" -> ");
-      if (at == std::string::npos || arrow == std::string::npos) continue;
-      const std::string from = line.substr(at + 6, arrow - at - 6);
-      const std::string rest = line.substr(arrow + 4);
-      out.push_back(from + ">" + rest.substr(0, rest.find(' ')));
-    }
-    return out;
-  }
-  const std::string& socket() const { return socket_; }
-  const std::string& dir() const { return dir_; }
-
- private:
-  std::string dir_, socket_, log_;
-  pid_t pid_ = -1;
-};
+using hoop::testing::Daemon;
+using hoop::testing::Output;
+using hoop::testing::run;
 
 int connect_to(const std::string& path) {
   const int fd = socket(AF_UNIX, SOCK_STREAM, 0);
@@ -346,6 +224,7 @@ TEST(DaemonProcess, SaysWhichTransportCannotOpen) {
   EXPECT_EQ(o.rc, 1) << o.text;
   EXPECT_NE(o.text.find("transports.link radio://0/80/2M/E7E7E7E7E7: "), std::string::npos)
       << o.text;
+  EXPECT_NE(o.text.find("Crazyradio"), std::string::npos) << "the dongle is named: " << o.text;
 }
 
 // What a service manager sees: READY=1 once up, STATUS= with the state, and WATCHDOG=1 at a
@@ -362,7 +241,7 @@ TEST(DaemonProcess, TellsTheServiceManagerReadyStatusAndWatchdog) {
   const timeval wait{0, 100'000};
   setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &wait, sizeof wait);
 
-  Daemon d(path, 400'000);  // 0.4 s
+  Daemon d(HOOP_SOURCE_DIR "/tests/integration/sim_ci.yaml", path, 400'000);  // 0.4 s
   std::vector<std::string> messages;
   const auto until = std::chrono::steady_clock::now() + 3s;
   while (std::chrono::steady_clock::now() < until) {
