@@ -118,7 +118,7 @@ Result<std::pair<std::string, std::uint16_t>> host_port(std::string_view text,
 }
 
 Result<MocapEndpoint> parse_natnet(std::string_view text, const Parts& parts) {
-  if (auto e = only_keys(text, parts, {"server", "iface", "up"})) return *e;
+  if (auto e = only_keys(text, parts, {"server", "cmd", "iface", "up"})) return *e;
   auto hp = host_port(text, parts.body, 1511);
   if (!hp) return hp.error();
   NatnetEndpoint n;
@@ -135,6 +135,13 @@ Result<MocapEndpoint> parse_natnet(std::string_view text, const Parts& parts) {
     return fail(text, "multicast natnet:// needs server=HOST (Motive's address, for commands)");
   } else {
     n.server = n.host;
+  }
+  if (auto it = parts.query.find("cmd"); it != parts.query.end()) {
+    const auto value = to_integer(it->second);
+    if (!value || *value < 1 || *value > 65535) {
+      return fail(text, "expected cmd=PORT 1..65535, found '" + it->second + "'");
+    }
+    n.command_port = static_cast<std::uint16_t>(*value);
   }
   if (auto it = parts.query.find("iface"); it != parts.query.end()) {
     if (!to_ipv4(it->second)) {

@@ -6,6 +6,7 @@
 //   mocap:  sim://
 //           natnet://GROUP:PORT?server=HOST&iface=ADDR&up=z|y   (multicast: GROUP is 224/4)
 //           natnet://SERVER[:PORT]?iface=ADDR&up=z|y             (unicast: CONNECT + KEEPALIVE)
+//           (either with cmd=PORT: the server's command port, when it is not Motive's 1510)
 //           dds://TOPIC?domain=N&type=named_pose_array|pose_stamped
 //   link:   sim://
 //           radio://DONGLE/CHANNEL/RATE[/ADDRESS]   e.g. radio://0/80/2M/E7E7E7E7E7
@@ -31,8 +32,9 @@ struct NatnetEndpoint {
   std::string host;           // multicast group, or the server itself when unicast
   std::uint16_t port = 1511;  // data port
   bool multicast = true;
-  std::string server;  // where commands go (1510); defaults to host when unicast
-  std::string iface;   // local interface address; empty: any
+  std::string server;                 // where commands go; defaults to host when unicast
+  std::uint16_t command_port = 1510;  // the server's (Motive's) command port
+  std::string iface;                  // local interface address; empty: any
   UpAxis up = UpAxis::kZ;
   bool operator==(const NatnetEndpoint&) const = default;
 };

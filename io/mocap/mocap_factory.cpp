@@ -12,6 +12,7 @@ Result<std::unique_ptr<MocapSource>> open_mocap(const uri::MocapEndpoint& endpoi
                                                 MocapLog log) {
   if (const auto* natnet = std::get_if<uri::NatnetEndpoint>(&endpoint)) {
     NatnetOptions options;
+    options.command_port = natnet->command_port;
     if (log) {
       options.log = [log](NatnetLogLevel level, std::string_view text) {
         log(level == NatnetLogLevel::kWarning, text);

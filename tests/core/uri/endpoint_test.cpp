@@ -45,6 +45,10 @@ TEST(MocapUri, NatnetMulticastUnicastAndDds) {
   EXPECT_FALSE(u.multicast);
   EXPECT_EQ(u.server, "motive.lab");
   EXPECT_EQ(u.port, 1511);
+  EXPECT_EQ(u.command_port, 1510);
+  auto elsewhere = parse_mocap_uri("natnet://127.0.0.1:31511?cmd=31510");
+  ASSERT_TRUE(elsewhere) << elsewhere.error().message;
+  EXPECT_EQ(std::get<NatnetEndpoint>(*elsewhere).command_port, 31510);
 
   auto dds = parse_mocap_uri("dds://rt/poses?domain=3&type=pose_stamped");
   ASSERT_TRUE(dds);
@@ -96,8 +100,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadUri{true, "natnet://10.0.0.5?up=x",
                "expected up=z or up=y, found 'x' in 'natnet://10.0.0.5?up=x'"},
         BadUri{true, "natnet://10.0.0.5?speed=1",
-               "unknown query key 'speed' for natnet:// (known: server, iface, up) in "
+               "unknown query key 'speed' for natnet:// (known: server, cmd, iface, up) in "
                "'natnet://10.0.0.5?speed=1'"},
+        BadUri{true, "natnet://10.0.0.5?cmd=0",
+               "expected cmd=PORT 1..65535, found '0' in 'natnet://10.0.0.5?cmd=0'"},
         BadUri{true, "dds://rt/poses?domain=999",
                "expected domain=0..232, found '999' in 'dds://rt/poses?domain=999'"},
         BadUri{true, "dds://rt/poses?domain=1&domain=2",
