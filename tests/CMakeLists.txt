@@ -76,6 +76,16 @@ if(HOOP_BUILD_TESTS)
   )
   target_link_libraries(hoop_tools_tests PRIVATE hoop_tools_report hoop_tools_plot hoop_daemon)
 
+  # hoopsim serve: its pure parts, and the process over NatNet and CRTP on UDP.
+  hoop_test(hoop_tools_serve_tests
+    tools/hoopsim_serve_test.cpp
+    tools/serve/natnet_serve_test.cpp
+    tools/serve/serve_models_test.cpp
+  )
+  target_link_libraries(hoop_tools_serve_tests PRIVATE hoop_tools_serve)
+  target_compile_definitions(hoop_tools_serve_tests PRIVATE HOOPSIM="$<TARGET_FILE:hoopsim>")
+  add_dependencies(hoop_tools_serve_tests hoopsim)
+
   hoop_test(hoop_daemon_tests
     daemon/config_commands_test.cpp
     daemon/flight_runtime_test.cpp

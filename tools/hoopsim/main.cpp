@@ -1,6 +1,7 @@
 // hoopsim: the simulated world as a tool. `hoopsim trials` runs Monte Carlo trials of a
 // scenario file in virtual time and reports them, optionally with the paper's Fig. 9 and 10 as
-// PNG files (hoopsim serve, the world over the real protocols, arrives with the transports).
+// PNG files; `hoopsim serve` runs the world in real time over the real protocols (NatNet and
+// CRTP over UDP: tools/hoopsim/serve/serve.hpp), for hoopd with config/hoopsim.yaml.
 
 #include <unistd.h>
 
@@ -18,6 +19,7 @@
 #include "daemon/virtual_trial.hpp"
 #include "tools/hoopsim/plot/figures.hpp"
 #include "tools/hoopsim/plot/png_files.hpp"
+#include "tools/hoopsim/serve/serve.hpp"
 #include "tools/hoopsim/trial_report.hpp"
 
 namespace {
@@ -150,6 +152,52 @@ int run_trials(const Options& o) {
 
 }  // namespace
 
+namespace {
+
+// `hoopsim serve`'s options (the behaviour is in tools/hoopsim/serve/).
+CLI::App* add_serve(CLI::App& app, hoop::tools::ServeOptions& s) {
+  auto* serve = app.add_subcommand(
+      "serve",
+      "Run the simulated world in real time: NatNet 4.1 frames of the quad and the hoop, and a "
+      "Crazyflie on a CRTP UDP port; fly it with hoopd --config config/hoopsim.yaml. Prints one "
+      "line per event (listening, client connected, throw at, result)");
+  // Not checked as an existing file here: a bad path is the loader's clear error (exit 2).
+  serve->add_option("--scenario", s.scenario,
+                    "Scenario file (default: the config's sim.scenario, or the built-in world)");
+  serve->add_option("--config", s.config,
+                    "hoopd config for the vehicle, the trial's start and goal and the body names "
+                    "(default: the built-in config/sim.yaml)");
+  serve
+      ->add_option("--natnet", s.natnet,
+                   "NatNet command port ADDR:PORT; a multicast ADDR streams to the group at "
+                   "PORT+1")
+      ->capture_default_str();
+  serve->add_option("--crtp", s.crtp, "The Crazyflie's CRTP port, udp://HOST:PORT")
+      ->capture_default_str();
+  serve->add_option("--seed", s.seed,
+                    "The world's draws: throw, latencies, noise (default: the "
+                    "config's sim.seed)");
+  serve
+      ->add_option("--throw-after", s.throw_after,
+                   "Throw S seconds after the quad first hovers at the start (within 0.1 m of "
+                   "it for 1 s)")
+      ->type_name("S")
+      ->check(CLI::NonNegativeNumber);
+  serve
+      ->add_option("--throw-delay", s.throw_delay,
+                   "From a param (hoopsim.throw = 1) or SIGUSR1 trigger to the throw (default: "
+                   "the config's sim.throw_delay, 0.5 s)")
+      ->type_name("S")
+      ->check(CLI::NonNegativeNumber);
+  serve->add_option("--duration", s.duration, "Exit after S seconds (default: run until SIGINT)")
+      ->type_name("S")
+      ->check(CLI::NonNegativeNumber);
+  serve->add_flag("--exit-after-trial", s.exit_after_trial, "Exit 1 s after the result line");
+  return serve;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"hoopsim: hoopd's simulated world (a Crazyflie and a thrown hoop)."};
   app.require_subcommand(1);
@@ -187,7 +235,10 @@ int main(int argc, char** argv) {
   trials->add_flag("--measured-delay", o.measured_delay,
                    "Fly each plan after its own measured solve time instead of the config's "
                    "planner.compute_delay (the run then depends on this machine and its load)");
+  hoop::tools::ServeOptions serve_options;
+  auto* serve = add_serve(app, serve_options);
   CLI11_PARSE(app, argc, argv);
+  if (serve->parsed()) return hoop::tools::run_serve(serve_options);
   if (plots->count() > 0 && o.plots.empty()) {
     std::cerr << "hoopsim: --plots needs a directory name\n";
     return 2;

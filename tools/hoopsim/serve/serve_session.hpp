@@ -1,0 +1,90 @@
+#pragma once
+// One `hoopsim serve` run's world and vehicle, ticked by the real-time loop (serve.cpp): the
+// simulated world (core/sim/sim_world.hpp) with the packet-level Crazyflie
+// (io/emulation/crazyflie_emulator.hpp) as its firmware on the CRTP UDP port, and its mocap
+// frames out as NatNet. Each 1 ms tick at world time t:
+//   1. every waiting CRTP datagram goes through the emulator; its replies go back to the peer;
+//      a set of hoopsim.throw to 1 is a throw trigger;
+//   2. the setpoint in effect goes to the world when it is due (setpoint_relay.hpp);
+//   3. the battery discharges while the motors run; due log data goes out;
+//   4. NatNet requests are answered; the world steps; every frame that has arrived by t goes
+//      out as a FRAMEOFDATA; a due throw is released;
+//   5. once the thrown hoop has landed, the world's score is the result.
+// Events are reported through `log`, one line each.
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/sim/scenario.hpp"
+#include "core/sim/sim_world.hpp"
+#include "io/emulation/crazyflie_emulator.hpp"
+#include "io/link/udp_pipe.hpp"
+#include "tools/hoopsim/serve/battery_model.hpp"
+#include "tools/hoopsim/serve/natnet_frames.hpp"
+#include "tools/hoopsim/serve/natnet_server.hpp"
+#include "tools/hoopsim/serve/setpoint_relay.hpp"
+#include "tools/hoopsim/serve/throw_control.hpp"
+
+namespace hoop::tools {
+
+// The u8 vehicle param a client sets to 1 to have the hoop thrown.
+inline constexpr const char* kThrowParamGroup = "hoopsim";
+inline constexpr const char* kThrowParamName = "throw";
+
+struct ServeWorldSettings {
+  model::QuadParams vehicle;
+  sim::RotorParams rotors;
+  std::uint64_t seed = 1;
+  double throw_delay_s = 0.5;
+  double throw_after_s = -1.0;  // < 0: no timer
+  std::int64_t epoch_ns = 0;    // CLOCK_MONOTONIC of world time 0 (the NatNet stamps)
+  ServedBodies bodies;          // the config's (natnet_frames.hpp)
+};
+
+class ServeSession {
+ public:
+  using Log = std::function<void(const std::string&)>;
+
+  // The scenario, the servers and the log must outlive the session.
+  ServeSession(const sim::Scenario& scenario, const ServeWorldSettings& settings,
+               NatnetServer& natnet, io::UdpCrtpServer& crtp, Log log);
+
+  void tick(double t);
+  // SIGUSR1 arrived: a throw trigger at t.
+  void signal_throw(double t);
+
+  // World time of the result line, once the thrown hoop has landed.
+  std::optional<double> result_time() const { return result_t_; }
+  const io::CrazyflieEmulator& emulator() const { return emulator_; }
+
+ private:
+  void drain_crtp(double t);
+  void trigger(ThrowTrigger trigger, double t);
+  void send_frames(double t);
+  void report_result(double t);
+
+  ServeWorldSettings settings_;
+  NatnetServer& natnet_;
+  io::UdpCrtpServer& crtp_;
+  Log log_;
+  sim::SimWorld world_;
+  io::CrazyflieEmulator emulator_;
+  io::CrazyflieEmulator::Replies replies_;
+  BatteryModel battery_;
+  SetpointRelay relay_;
+  ThrowControl throws_;
+  std::uint32_t throw_sets_ = 0;
+  bool had_peer_ = false;
+  bool announced_hover_ = false;
+  double last_t_ = 0.0;
+  std::int32_t frame_number_ = 0;
+  std::array<io::wire::NatnetRigidBody, 2> frame_bodies_{};
+  std::vector<std::uint8_t> datagram_;
+  std::optional<double> result_t_;
+};
+
+}  // namespace hoop::tools
