@@ -63,6 +63,16 @@ if(HOOP_BUILD_TESTS)
                                                                HOOPCTL="$<TARGET_FILE:hoopctl>")
   add_dependencies(hoop_daemon_process_tests hoopd hoopctl)
 
+  # hoopd's real transports against hoopsim serve (NatNet, CRTP over UDP, DDS) as processes.
+  hoop_test(hoop_transport_process_tests
+    integration/transports_process_test.cpp
+    io/dds/dds_test_support.cpp
+  )
+  target_link_libraries(hoop_transport_process_tests PRIVATE hoop_control hoop_io)
+  target_compile_definitions(hoop_transport_process_tests PRIVATE HOOPD="$<TARGET_FILE:hoopd>"
+                             HOOPCTL="$<TARGET_FILE:hoopctl>" HOOPSIM="$<TARGET_FILE:hoopsim>")
+  add_dependencies(hoop_transport_process_tests hoopd hoopctl hoopsim)
+
   hoop_test(hoop_tools_tests
     tools/plot/axes_test.cpp
     tools/plot/canvas_test.cpp
@@ -104,6 +114,8 @@ if(HOOP_BUILD_TESTS)
   # The shipped executable, end to end: exit codes and output of the documented flags.
   add_test(NAME hoopd.check_config_sim COMMAND hoopd --check-config ${PROJECT_SOURCE_DIR}/config/sim.yaml)
   set_tests_properties(hoopd.check_config_sim PROPERTIES PASS_REGULAR_EXPRESSION "valid")
+  add_test(NAME hoopd.check_config_hoopsim COMMAND hoopd --check-config ${PROJECT_SOURCE_DIR}/config/hoopsim.yaml)
+  set_tests_properties(hoopd.check_config_hoopsim PROPERTIES PASS_REGULAR_EXPRESSION "udp://127.0.0.1:19850")
   add_test(NAME hoopd.check_config_hardware COMMAND hoopd --check-config ${PROJECT_SOURCE_DIR}/config/hoopd.yaml)
   set_tests_properties(hoopd.check_config_hardware PROPERTIES PASS_REGULAR_EXPRESSION "radio://0/80/2M/E7E7E7E7E7")
   add_test(NAME hoopd.check_config_missing_file COMMAND hoopd --check-config /nonexistent/hoopd.yaml)

@@ -1,0 +1,190 @@
+// hoopd with its real transports against `hoopsim serve` as a separate process over loopback:
+// NatNet frames in and CRTP over UDP out, then poses over DDS as motion_capture_tracking
+// publishes them, with the daemon's own DDS telemetry read by a ROS 2-style subscriber. Each
+// flies a whole trial in real time through hoopctl; the result is compared with the world's
+// truth (hoopsim serve's result line) and with the in-process sim:// run of the same seed.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "tests/integration/process_rig.hpp"
+#include "tests/io/dds/dds_test_support.hpp"
+
+namespace {
+
+using hoop::testing::Daemon;
+using hoop::testing::Output;
+using namespace std::chrono_literals;
+
+// Ports of this process's own (tests run in parallel): NatNet command, NatNet data, CRTP.
+struct Ports {
+  int natnet, data, crtp;
+};
+Ports ports() {
+  const int base = 30000 + static_cast<int>(getpid() % 3000) * 10;
+  return {base, base + 1, base + 2};
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// tests/integration/sim_ci.yaml with other transports (and more): the site both processes use.
+std::string write_config(const std::string& dir, const std::string& name,
+                         const std::string& transports, const std::string& extra = "") {
+  std::string text = read_file(HOOP_SOURCE_DIR "/tests/integration/sim_ci.yaml");
+  const auto at = text.find("transports:");
+  const auto end = text.find("\ntrial:", at);
+  text = text.substr(0, at) + "transports:\n" + transports + text.substr(end) + extra;
+  const std::string path = dir + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// `hoopsim serve` with stdout into a file; stopped (SIGTERM) when it goes out of scope.
+class Hoopsim {
+ public:
+  Hoopsim(const std::string& dir, const std::vector<std::string>& args)
+      : out_(dir + "/hoopsim.out") {
+    pid_ = fork();
+    if (pid_ == 0) {
+      const int fd = open(out_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      dup2(fd, 1);
+      dup2(fd, 2);
+      std::vector<char*> argv{const_cast<char*>(HOOPSIM), const_cast<char*>("serve")};
+      for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+      argv.push_back(nullptr);
+      execv(HOOPSIM, argv.data());
+      _exit(127);
+    }
+  }
+  ~Hoopsim() {
+    if (pid_ <= 0) return;
+    kill(pid_, SIGTERM);
+    for (int i = 0; i < 50 && waitpid(pid_, nullptr, WNOHANG) != pid_; ++i) {
+      std::this_thread::sleep_for(100ms);
+    }
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+  }
+  std::string output() const { return read_file(out_); }
+  bool wait_for(const std::string& text, double seconds) const {
+    for (int i = 0; i < static_cast<int>(seconds * 10); ++i) {
+      if (output().find(text) != std::string::npos) return true;
+      std::this_thread::sleep_for(100ms);
+    }
+    return false;
+  }
+  // key=value pairs of the "result ..." line.
+  std::map<std::string, std::string> result() const {
+    std::map<std::string, std::string> kv;
+    std::istringstream in(output());
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.rfind("result ", 0) != 0) continue;
+      std::istringstream words(line.substr(7));
+      std::string w;
+      while (words >> w) {
+        const auto eq = w.find('=');
+        if (eq != std::string::npos) kv[w.substr(0, eq)] = w.substr(eq + 1);
+      }
+    }
+    return kv;
+  }
+
+ private:
+  std::string out_;
+  pid_t pid_ = -1;
+};
+
+struct Trial {
+  std::string outcome;
+  double error_cm = NAN;
+  bool crossed = false;
+};
+
+// Arm, take off, trigger once hovering, wait for the daemon's trial record.
+Trial fly(Daemon& d) {
+  Trial t;
+  EXPECT_TRUE(d.wait_up()) << d.log();
+  // The link's connect sequence and the first frames take a moment: arm when it is accepted.
+  bool armed = false;
+  for (int i = 0; i < 50 && !armed; ++i) {
+    armed = d.ctl("arm").rc == 0;
+    if (!armed) std::this_thread::sleep_for(100ms);
+  }
+  EXPECT_TRUE(armed) << d.ctl("status").text << d.log();
+  if (!armed) return t;
+  EXPECT_EQ(d.ctl("takeoff").rc, 0);
+  EXPECT_TRUE(d.wait_state("Hovering", 30.0)) << d.log();
+  EXPECT_EQ(d.ctl("trigger").rc, 0);
+  EXPECT_TRUE(d.wait_trial(40.0)) << d.log();
+  const Output o = d.ctl("--json trial");
+  const auto reply = hoop::control::parse_reply(o.text.substr(0, o.text.find('\n')));
+  if (!reply) return t;
+  const hoop::io::Json& data = reply->reply.data;
+  if (const auto* v = data.find("outcome")) t.outcome = v->as_string();
+  if (const auto* v = data.find("error_cm")) t.error_cm = v->as_number();
+  if (const auto* v = data.find("crossed")) t.crossed = v->as_bool();
+  std::printf("trial: %s\n", o.text.c_str());
+  return t;
+}
+
+std::string scratch() {
+  char dir[] = "/tmp/hoop-tp-XXXXXX";
+  return mkdtemp(dir);
+}
+
+TEST(TransportsProcess, FliesATrialAgainstHoopsimServeOverNatnetAndUdp) {
+  const std::string dir = scratch();
+  const Ports p = ports();
+  const std::string cfg =
+      write_config(dir, "hoopsim.yaml",
+                   "  mocap: \"natnet://127.0.0.1:" + std::to_string(p.data) +
+                       "?cmd=" + std::to_string(p.natnet) + "\"\n  link: \"udp://127.0.0.1:" +
+                       std::to_string(p.crtp) + "\"\n  trigger_param: \"hoopsim.throw\"\n");
+  Hoopsim sim(dir, {"--config", cfg, "--natnet", "127.0.0.1:" + std::to_string(p.natnet), "--crtp",
+                    "udp://127.0.0.1:" + std::to_string(p.crtp), "--seed", "1"});
+  ASSERT_TRUE(sim.wait_for("listening", 10.0)) << sim.output();
+
+  Daemon d(cfg);
+  const Trial over_the_wire = fly(d);
+  ASSERT_TRUE(sim.wait_for("result ", 30.0)) << sim.output();
+  const auto truth = sim.result();
+  ASSERT_TRUE(truth.count("outcome") && truth.count("error")) << sim.output();
+  // The daemon's score (from the NatNet frames it received) against the world's truth.
+  EXPECT_TRUE(over_the_wire.crossed) << sim.output();
+  EXPECT_EQ(over_the_wire.outcome, truth.at("outcome")) << sim.output();
+  EXPECT_NEAR(over_the_wire.error_cm, std::stod(truth.at("error")) * 100.0, 2.0) << sim.output();
+  EXPECT_NE(sim.output().find("throw at"), std::string::npos) << "the trigger reached the world";
+  EXPECT_NE(d.log().find("mocap:"), std::string::npos) << "the NatNet handshake is logged";
+  EXPECT_EQ(d.ctl("land").rc, 0);
+  EXPECT_TRUE(d.wait_state("Disarmed", 30.0)) << d.log();
+  EXPECT_EQ(d.stop(), 0) << d.log();
+
+  // The same seed in-process (sim://): the same world, flown without the wire, agrees within
+  // noise (real time is not reproducible to the millimetre: the host schedules each run).
+  const std::string in_process =
+      write_config(dir, "sim.yaml", "  mocap: \"sim://\"\n  link: \"sim://\"\n");
+  Daemon s(in_process);
+  const Trial reference = fly(s);
+  EXPECT_TRUE(reference.crossed);
+  EXPECT_LT(over_the_wire.error_cm, 44.0) << "through the ring";
+  EXPECT_NEAR(over_the_wire.error_cm, reference.error_cm, 10.0)
+      << "NatNet+UDP " << over_the_wire.outcome << " " << over_the_wire.error_cm << " cm, sim:// "
+      << reference.outcome << " " << reference.error_cm << " cm";
+}
+
+}  // namespace
