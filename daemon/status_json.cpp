@@ -102,6 +102,11 @@ io::Json status_json(const DaemonFacts& facts, double uptime, const ControlSnaps
   l.set("sent", link.sent);
   l.set("lost", link.lost);
   l.set("battery_v", link.battery_v);
+  l.set("received", link.received);
+  l.set("retries", link.retries);
+  l.set("up_per_s", link.up_per_s);
+  l.set("down_per_s", link.down_per_s);
+  l.set("rssi_dbm", link.rssi_dbm);
   j.set("link", std::move(l));
 
   io::Json m = io::Json::object();

@@ -11,11 +11,16 @@
 namespace hoop::io {
 
 struct LinkStatus {
-  bool alive = false;      // the vehicle answered within the link-loss time
-  double quality = 0.0;    // share of packets acknowledged, 0..1
-  std::uint64_t sent = 0;  // packets sent
-  std::uint64_t lost = 0;  // packets known lost (no ack after retries)
-  double battery_v = NAN;  // last reported battery voltage; NaN when not known
+  bool alive = false;          // the vehicle answered within the link-loss time
+  double quality = 0.0;        // share of packets acknowledged, 0..1
+  std::uint64_t sent = 0;      // packets sent
+  std::uint64_t lost = 0;      // packets known lost (no ack after retries)
+  double battery_v = NAN;      // last reported battery voltage; NaN when not known
+  std::uint64_t received = 0;  // packets from the vehicle
+  std::uint64_t retries = 0;   // radio retransmissions, summed
+  double up_per_s = 0.0;       // packets sent per second, lately
+  double down_per_s = 0.0;     // packets received per second, lately
+  double rssi_dbm = NAN;       // signal strength, when the carrier reports it
   bool operator==(const LinkStatus&) const = default;
 };
 

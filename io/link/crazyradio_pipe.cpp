@@ -135,6 +135,7 @@ PipeSend CrazyradioPipe::send(const wire::CrtpPacket& packet) {
     result.acked = true;
     if (safelink_) up_ ^= 1;
     result.reply = take_downlink(t.ack);
+    if (stats_.has_rssi) result.rssi_dbm = static_cast<float>(stats_.rssi_dbm);
     break;
   }
 

@@ -71,6 +71,7 @@ PipeSend CrtpLink::transmit(const wire::CrtpPacket& packet, double t) {
   counts_.carrier_error = {};
   ++counts_.packets_up;
   counts_.retries += static_cast<std::uint64_t>(r.retries > 0 ? r.retries : 0);
+  if (!std::isnan(r.rssi_dbm)) rssi_dbm_ = r.rssi_dbm;
   if (acknowledging_) {
     ack_window_.record(r.acked);
     if (r.acked) {
@@ -240,6 +241,11 @@ LinkStatus CrtpLink::status(double t) const {
   s.sent = counts_.packets_up;
   s.lost = counts_.lost;
   s.battery_v = battery_v_;
+  s.received = counts_.packets_down;
+  s.retries = counts_.retries;
+  s.up_per_s = up_per_s_;
+  s.down_per_s = down_per_s_;
+  s.rssi_dbm = rssi_dbm_;
   return s;
 }
 

@@ -123,6 +123,7 @@ class CrtpLink final : public RadioLink {
   bool thrust_zero_first_ = true;
 
   double battery_v_ = NAN;
+  double rssi_dbm_ = NAN;
   double last_send_t_ = -INFINITY;
   double last_poll_t_ = -INFINITY;
   double last_evidence_t_ = -INFINITY;

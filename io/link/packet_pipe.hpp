@@ -5,6 +5,7 @@
 // CAN frames). A pipe is used by one thread, the daemon's radio thread; send() and receive()
 // must not allocate.
 
+#include <cmath>
 #include <optional>
 #include <string_view>
 
@@ -19,6 +20,9 @@ struct PipeSend {
   // The downlink packet that came back with the ack (Crazyradio only; UDP and CAN packets from
   // the vehicle arrive through receive()).
   std::optional<wire::CrtpPacket> reply;
+  // The last signal strength the carrier knows of (dBm; the Crazyradio reads it from the
+  // Crazyflie's empty acks); NaN when it reports none.
+  float rssi_dbm = NAN;
   // Why the carrier failed (device unplugged, interface down); a static string, empty when
   // sent. A failed carrier keeps failing until reopened.
   std::string_view error;

@@ -120,6 +120,12 @@ std::string link_line(const Json& link) {
     parts.push_back(fmt::format("quality {:.0f} %", *q * 100));
   if (link.find("sent")) parts.push_back("sent " + format_number(link.find("sent")));
   if (link.find("lost")) parts.push_back("lost " + format_number(link.find("lost")));
+  const auto up = number(link, "up_per_s");
+  const auto down = number(link, "down_per_s");
+  if (up && down && (*up > 0 || *down > 0)) {
+    parts.push_back(fmt::format("{:.0f}/s up, {:.0f}/s down", *up, *down));
+  }
+  if (const auto r = number(link, "rssi_dbm")) parts.push_back(fmt::format("RSSI {:.0f} dBm", *r));
   if (const auto v = number(link, "battery_v"))
     parts.push_back(fmt::format("battery {:.2f} V", *v));
   return labelled("link", parts);

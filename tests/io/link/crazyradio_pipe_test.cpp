@@ -221,6 +221,7 @@ TEST(CrazyradioSend, NullAckIsNotAPacketButItsRssiIsKept) {
   EXPECT_FALSE(r.reply);  // the ack payload was F3 01 2D: empty ack with RSSI 45
   EXPECT_TRUE(rig.pipe->stats().has_rssi);
   EXPECT_EQ(rig.pipe->stats().rssi_dbm, -45);
+  EXPECT_FLOAT_EQ(r.rssi_dbm, -45.0f) << "handed to the link logic with the send";
   EXPECT_EQ(rig.pipe->stats().packets_down, 0u);
 }
 

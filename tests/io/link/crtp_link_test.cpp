@@ -83,9 +83,16 @@ TEST_P(CrtpLinkBothPipes, ConnectSequenceCompletesAndBatteryArrives) {
   EXPECT_TRUE(s.alive);
   EXPECT_FLOAT_EQ(static_cast<float>(s.battery_v), 3.9f);
   EXPECT_GT(s.quality, 0.99);
+  EXPECT_EQ(s.received, rig.link.stats().packets_down);
+  EXPECT_GT(s.received, 5u) << "connect replies and battery data";
+  EXPECT_TRUE(std::isnan(s.rssi_dbm)) << "the in-memory pipe reports no signal strength";
   rig.cf.set_battery(3.6f);
   rig.run_until(1.3);
-  EXPECT_FLOAT_EQ(static_cast<float>(rig.link.status(rig.t()).battery_v), 3.6f);
+  const LinkStatus later = rig.link.status(rig.t());
+  EXPECT_FLOAT_EQ(static_cast<float>(later.battery_v), 3.6f);
+  // Rates over the last full rate window (1 s): the polls or echoes, the battery data.
+  EXPECT_GT(later.up_per_s, 50.0);
+  EXPECT_GT(later.down_per_s, 5.0);
 }
 
 TEST_P(CrtpLinkBothPipes, ParamsAreAppliedAndRefusalsReported) {

@@ -56,6 +56,16 @@ TEST(HoopctlRender, TheFullStatusFitsOneScreen) {
   EXPECT_LE(widest, 81u);  // bytes; "µ" is two of them
 }
 
+TEST(HoopctlRender, ARadioLinkShowsItsRatesAndSignal) {
+  const std::string screen = render_status(parse(
+      R"({"link":{"uri":"radio://0/80/2M/E7E7E7E7E7","alive":true,"quality":0.91,"sent":5000,)"
+      R"("lost":450,"up_per_s":480.4,"down_per_s":130.6,"rssi_dbm":-47,"battery_v":3.95}})"));
+  EXPECT_NE(screen.find("link       radio://0/80/2M/E7E7E7E7E7  alive  quality 91 %  sent 5000  "
+                        "lost 450  480/s up, 131/s down  RSSI -47 dBm  battery 3.95 V\n"),
+            std::string::npos)
+      << screen;
+}
+
 TEST(HoopctlRender, MissingKeysAreLeftOut) {
   EXPECT_EQ(render_status(io::Json::object()), "hoopd      ?\n");
   EXPECT_EQ(
