@@ -88,7 +88,9 @@ if(HOOP_BUILD_TESTS)
 
   # hoopsim serve: its pure parts, and the process over NatNet and CRTP on UDP.
   hoop_test(hoop_tools_serve_tests
+    io/dds/dds_test_support.cpp
     tools/hoopsim_serve_test.cpp
+    tools/serve/dds_serve_test.cpp
     tools/serve/natnet_serve_test.cpp
     tools/serve/serve_models_test.cpp
   )

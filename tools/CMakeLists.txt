@@ -10,8 +10,10 @@ target_link_libraries(hoop_tools_report PUBLIC hoop_core PRIVATE fmt::fmt)
 add_executable(hoopsim hoopsim/main.cpp)
 target_link_libraries(hoopsim PRIVATE hoop_tools_report hoop_daemon CLI11::CLI11 Threads::Threads)
 
-# hoopsim serve: the world in real time over NatNet and CRTP on UDP (tools/hoopsim/serve/).
+# hoopsim serve: the world in real time over NatNet and CRTP on UDP, and optionally its mocap
+# frames on DDS (tools/hoopsim/serve/).
 add_library(hoop_tools_serve STATIC
+  hoopsim/serve/dds_pose_publisher.cpp
   hoopsim/serve/natnet_clients.cpp
   hoopsim/serve/natnet_frames.cpp
   hoopsim/serve/natnet_server.cpp
@@ -20,7 +22,7 @@ add_library(hoop_tools_serve STATIC
   hoopsim/serve/serve_session.cpp
   hoopsim/serve/throw_control.cpp
 )
-target_link_libraries(hoop_tools_serve PUBLIC hoop_core hoop_io hoop_daemon)
+target_link_libraries(hoop_tools_serve PUBLIC hoop_core hoop_io hoop_daemon hoop_dds)
 target_link_libraries(hoopsim PRIVATE hoop_tools_serve)
 
 # The paper's figures as PNG files: a raster canvas with a built-in font and a store-only PNG

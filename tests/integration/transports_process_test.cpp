@@ -16,6 +16,8 @@
 #include <sstream>
 #include <string>
 
+#include "io/dds/dds_entities.hpp"
+#include "io/dds/dds_msgs.hpp"
 #include "tests/integration/process_rig.hpp"
 #include "tests/io/dds/dds_test_support.hpp"
 
@@ -185,6 +187,81 @@ TEST(TransportsProcess, FliesATrialAgainstHoopsimServeOverNatnetAndUdp) {
   EXPECT_NEAR(over_the_wire.error_cm, reference.error_cm, 10.0)
       << "NatNet+UDP " << over_the_wire.outcome << " " << over_the_wire.error_cm << " cm, sim:// "
       << reference.outcome << " " << reference.error_cm << " cm";
+}
+
+// The daemon flies from NamedPoseArray samples on a DDS topic, as motion_capture_tracking
+// publishes them (hoopsim serve --dds-poses: reliable, keep-last 1), and a ROS 2-style
+// subscriber reads its telemetry: the quad's pose with a 10 ms deadline requested (as
+// Crazyswarm2 asks), the state (transient-local: a late joiner gets it) and the trial.
+TEST(TransportsProcess, FliesFromDdsPosesAndPublishesTelemetry) {
+  namespace dds = hoop::io::testing;
+  namespace msg = hoop::io::dds_msg;
+  const std::string dir = scratch();
+  const Ports p = ports();
+  const int domain = dds::test_domain();
+  const std::string topic = dds::unique_topic("rt/poses");
+  const std::string cfg =
+      write_config(dir, "dds.yaml",
+                   "  mocap: \"dds://" + topic + "?domain=" + std::to_string(domain) +
+                       "\"\n  link: \"udp://127.0.0.1:" + std::to_string(p.crtp) +
+                       "\"\n  trigger_param: \"hoopsim.throw\"\n",
+                   "telemetry:\n  dds: true\n  domain: " + std::to_string(domain) + "\n");
+  Hoopsim sim(dir, {"--config", cfg, "--natnet", "127.0.0.1:" + std::to_string(p.natnet), "--crtp",
+                    "udp://127.0.0.1:" + std::to_string(p.crtp), "--seed", "1", "--dds-poses",
+                    topic, "--dds-domain", std::to_string(domain)});
+  ASSERT_TRUE(sim.wait_for("publishing dds", 10.0)) << sim.output();
+
+  const hoop::io::DdsParticipant participant = dds::make_participant();
+  dds::TestReader<msg::PoseStamped> quad(participant, msg::kPoseStampedDesc,
+                                         "rt/hoopd/cf1/quad_pose",
+                                         *hoop::io::sensor_qos(8, 10'000'000));
+  Daemon d(cfg);
+  ASSERT_TRUE(d.wait_up()) << d.log();
+  ASSERT_TRUE(quad.wait_matched(1, 10.0)) << d.log();
+  EXPECT_EQ(quad.incompatible_qos().total_count, 0u) << "the 10 ms deadline is offered";
+  int poses = 0;
+  double z = NAN;
+  quad.take(
+      [&](const msg::PoseStamped& m) {
+        ++poses;
+        z = m.pose.position.z;
+        EXPECT_STREQ(m.header.frame_id, "world");
+      },
+      5.0, 50);
+  EXPECT_GE(poses, 50) << "the quad's pose, from the DDS mocap, republished";
+  EXPECT_GE(z, -0.05) << "on or above the floor";
+  EXPECT_LT(z, 3.0);
+
+  const Trial trial = fly(d);
+  ASSERT_TRUE(sim.wait_for("result ", 30.0)) << sim.output();
+  const auto truth = sim.result();
+  ASSERT_TRUE(truth.count("outcome") && truth.count("error")) << sim.output();
+  EXPECT_TRUE(trial.crossed) << sim.output();
+  EXPECT_EQ(trial.outcome, truth.at("outcome")) << sim.output();
+  EXPECT_NEAR(trial.error_cm, std::stod(truth.at("error")) * 100.0, 2.0) << sim.output();
+
+  // Late joiners: the state and the trial are kept for them (transient-local).
+  dds::TestReader<msg::State> state(
+      participant, msg::kStateDesc, "rt/hoopd/cf1/state",
+      *hoop::io::reliable_qos(1, hoop::io::Durability::kTransientLocal));
+  std::string last_state;
+  EXPECT_GE(state.take([&](const msg::State& m) { last_state = m.state; }, 5.0, 1), 1);
+  EXPECT_EQ(last_state, d.state());
+  dds::TestReader<msg::TrialResult> trials(
+      participant, msg::kTrialResultDesc, "rt/hoopd/cf1/trial",
+      *hoop::io::reliable_qos(10, hoop::io::Durability::kTransientLocal));
+  std::string outcome;
+  double error = NAN;
+  EXPECT_GE(trials.take(
+                [&](const msg::TrialResult& m) {
+                  outcome = m.outcome;
+                  error = m.crossing_error;
+                },
+                5.0, 1),
+            1);
+  EXPECT_EQ(outcome, trial.outcome);
+  EXPECT_NEAR(error * 100.0, trial.error_cm, 0.01);
+  EXPECT_EQ(d.stop(), 0) << d.log();  // lands first
 }
 
 }  // namespace

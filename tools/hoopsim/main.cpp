@@ -193,6 +193,20 @@ CLI::App* add_serve(CLI::App& app, hoop::tools::ServeOptions& s) {
       ->type_name("S")
       ->check(CLI::NonNegativeNumber);
   serve->add_flag("--exit-after-trial", s.exit_after_trial, "Exit 1 s after the result line");
+  auto* dds_poses =
+      serve
+          ->add_option("--dds-poses", s.dds_poses,
+                       "Also publish every mocap frame on DDS on this topic (e.g. rt/poses, ROS "
+                       "2's /poses) as motion_capture_tracking does: a NamedPoseArray of the "
+                       "tracked bodies, reliable, keep-last 1")
+          ->type_name("TOPIC");
+  serve
+      ->add_option("--dds-domain", s.dds_domain,
+                   "DDS domain of --dds-poses (ROS_DOMAIN_ID), 0 to 232; Cyclone reads "
+                   "CYCLONEDDS_URI for its settings")
+      ->type_name("N")
+      ->capture_default_str()
+      ->needs(dds_poses);
   return serve;
 }
 

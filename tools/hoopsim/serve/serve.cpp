@@ -14,6 +14,7 @@
 #include "daemon/session.hpp"
 #include "io/link/udp_pipe.hpp"
 #include "io/monotonic_clock.hpp"
+#include "tools/hoopsim/serve/dds_pose_publisher.hpp"
 #include "tools/hoopsim/serve/natnet_server.hpp"
 #include "tools/hoopsim/serve/serve_endpoints.hpp"
 #include "tools/hoopsim/serve/serve_session.hpp"
@@ -96,6 +97,13 @@ int run_serve(const ServeOptions& o) {
   if (!natnet) return fail(natnet.error().message);
   auto crtp = io::UdpCrtpServer::bind(*crtp_at);
   if (!crtp) return fail("--crtp " + crtp.error().message);
+  // No participant at all without --dds-poses: a NatNet-only run never touches DDS.
+  std::unique_ptr<DdsPosePublisher> dds_poses;
+  if (o.dds_poses) {
+    auto opened = DdsPosePublisher::open(*o.dds_poses, o.dds_domain, *bodies);
+    if (!opened) return fail(opened.error().message);
+    dds_poses = std::move(opened).value();
+  }
 
   ServeWorldSettings settings;
   settings.vehicle = c.vehicle.model;
@@ -105,7 +113,7 @@ int run_serve(const ServeOptions& o) {
   settings.throw_after_s = o.throw_after;
   settings.bodies = *bodies;
   settings.epoch_ns = io::monotonic_ns();
-  ServeSession session(*scenario, settings, **natnet, **crtp, say);
+  ServeSession session(*scenario, settings, **natnet, **crtp, say, dds_poses.get());
 
   const NatnetListen& n = *natnet_at;
   std::string listening = "listening natnet " + n.address + ":" + std::to_string((*natnet)->port());
@@ -113,6 +121,9 @@ int run_serve(const ServeOptions& o) {
     listening += " frames " + n.address + ":" + std::to_string((*natnet)->port() + 1);
   }
   say(listening + " crtp " + crtp_text(*crtp_at, (*crtp)->port()));
+  if (dds_poses) {
+    say("publishing dds " + dds_poses->topic() + " domain " + std::to_string(dds_poses->domain()));
+  }
   char world[200];
   std::snprintf(world, sizeof world,
                 "world scenario=%s seed=%llu mocap=%g Hz start=[%g, %g, %g] throw_delay=%g s",

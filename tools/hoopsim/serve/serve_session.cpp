@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "io/dds/ros_conversions.hpp"
 #include "io/monotonic_clock.hpp"
 #include "io/wire/crtp_param.hpp"
 
@@ -31,11 +32,13 @@ io::CrazyflieEmulatorOptions emulator_options() {
 }  // namespace
 
 ServeSession::ServeSession(const sim::Scenario& scenario, const ServeWorldSettings& settings,
-                           NatnetServer& natnet, io::UdpCrtpServer& crtp, Log log)
+                           NatnetServer& natnet, io::UdpCrtpServer& crtp, Log log,
+                           DdsPosePublisher* dds_poses)
     : settings_(settings),
       natnet_(natnet),
       crtp_(crtp),
       log_(std::move(log)),
+      dds_poses_(dds_poses),
       world_(scenario, settings.vehicle, settings.rotors, sim::trial_rng(settings.seed, 0)),
       emulator_(emulator_options()),
       throws_(scenario.quad.start, settings.throw_delay_s, settings.throw_after_s),
@@ -117,6 +120,10 @@ void ServeSession::send_frames(double t) {
     const auto content = frame_content(*frame, settings_.bodies, stamps, frame_bodies_);
     const auto n = io::wire::encode_frame(content, kServeNatnetVersion, datagram_);
     if (n) natnet_.send_frame({datagram_.data(), *n});
+    if (dds_poses_) {
+      dds_poses_->publish(*frame,
+                          io::wall_ns_of(io::TimeBase{settings_.epoch_ns}, frame->capture_time));
+    }
   }
 }
 

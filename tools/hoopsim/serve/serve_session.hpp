@@ -8,7 +8,8 @@
 //   2. the setpoint in effect goes to the world when it is due (setpoint_relay.hpp);
 //   3. the battery discharges while the motors run; due log data goes out;
 //   4. NatNet requests are answered; the world steps; every frame that has arrived by t goes
-//      out as a FRAMEOFDATA; a due throw is released;
+//      out as a FRAMEOFDATA (and, with --dds-poses, as a NamedPoseArray: dds_pose_publisher.hpp);
+//      a due throw is released;
 //   5. once the thrown hoop has landed, the world's score is the result.
 // Events are reported through `log`, one line each.
 
@@ -24,6 +25,7 @@
 #include "io/emulation/crazyflie_emulator.hpp"
 #include "io/link/udp_pipe.hpp"
 #include "tools/hoopsim/serve/battery_model.hpp"
+#include "tools/hoopsim/serve/dds_pose_publisher.hpp"
 #include "tools/hoopsim/serve/natnet_frames.hpp"
 #include "tools/hoopsim/serve/natnet_server.hpp"
 #include "tools/hoopsim/serve/setpoint_relay.hpp"
@@ -49,9 +51,11 @@ class ServeSession {
  public:
   using Log = std::function<void(const std::string&)>;
 
-  // The scenario, the servers and the log must outlive the session.
+  // The scenario, the servers, the log and the DDS publisher (none: frames on NatNet only)
+  // must outlive the session.
   ServeSession(const sim::Scenario& scenario, const ServeWorldSettings& settings,
-               NatnetServer& natnet, io::UdpCrtpServer& crtp, Log log);
+               NatnetServer& natnet, io::UdpCrtpServer& crtp, Log log,
+               DdsPosePublisher* dds_poses = nullptr);
 
   void tick(double t);
   // SIGUSR1 arrived: a throw trigger at t.
@@ -71,6 +75,7 @@ class ServeSession {
   NatnetServer& natnet_;
   io::UdpCrtpServer& crtp_;
   Log log_;
+  DdsPosePublisher* dds_poses_;
   sim::SimWorld world_;
   io::CrazyflieEmulator emulator_;
   io::CrazyflieEmulator::Replies replies_;
