@@ -55,4 +55,15 @@ Result<DdsEntity> create_writer(const DdsParticipant& participant, const DdsEnti
   return DdsEntity(writer);
 }
 
+bool counted_write(const DdsEntity& writer, const void* sample, DdsWriteStats& stats) {
+  const dds_return_t rc = dds_write(writer.get(), sample);
+  if (rc < 0) {
+    ++stats.failed;
+    stats.last_error = rc;
+    return false;
+  }
+  ++stats.written;
+  return true;
+}
+
 }  // namespace hoop::io

@@ -38,4 +38,13 @@ Result<DdsEntity> create_reader(const DdsParticipant& participant, const DdsEnti
 Result<DdsEntity> create_writer(const DdsParticipant& participant, const DdsEntity& topic,
                                 const dds_qos_t& qos, const std::string& name_for_errors);
 
+// What a publisher's writes came to.
+struct DdsWriteStats {
+  std::uint64_t written = 0;
+  std::uint64_t failed = 0;     // dds_write errors
+  std::int32_t last_error = 0;  // dds_return_t of the last one
+};
+// dds_write, counted in `stats`; false when it failed.
+bool counted_write(const DdsEntity& writer, const void* sample, DdsWriteStats& stats);
+
 }  // namespace hoop::io

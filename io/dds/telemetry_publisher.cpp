@@ -64,14 +64,7 @@ TelemetryPublisher::TelemetryPublisher(DdsParticipant participant, std::string p
 TelemetryPublisher::~TelemetryPublisher() = default;
 
 bool TelemetryPublisher::write(const Channel& channel, const void* sample) {
-  const dds_return_t rc = dds_write(channel.writer.get(), sample);
-  if (rc < 0) {
-    ++stats_.failed;
-    stats_.last_error = rc;
-    return false;
-  }
-  ++stats_.written;
-  return true;
+  return counted_write(channel.writer, sample, stats_);
 }
 
 bool TelemetryPublisher::publish_poses(double stamp_s, const flight::BodyPose& quad,

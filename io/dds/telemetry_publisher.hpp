@@ -27,6 +27,7 @@
 
 #include "core/flight/mocap_frame.hpp"
 #include "core/util/result.hpp"
+#include "io/dds/dds_entities.hpp"
 #include "io/dds/dds_participant.hpp"
 #include "io/monotonic_clock.hpp"
 
@@ -60,11 +61,7 @@ struct TrialSample {
   int replans = 0;
 };
 
-struct TelemetryStats {
-  std::uint64_t written = 0;
-  std::uint64_t failed = 0;     // dds_write errors
-  std::int32_t last_error = 0;  // dds_return_t of the last one
-};
+using TelemetryStats = DdsWriteStats;
 
 class TelemetryPublisher {
  public:

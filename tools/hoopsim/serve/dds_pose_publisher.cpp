@@ -63,14 +63,7 @@ bool DdsPosePublisher::publish(const flight::MocapFrame& frame, std::int64_t cap
   msg.poses._length = n;
   msg.poses._maximum = n;
   msg.poses._release = false;  // ours, on the stack: Cyclone only reads it
-  const dds_return_t rc = dds_write(writer_.get(), &msg);
-  if (rc < 0) {
-    ++stats_.failed;
-    stats_.last_error = rc;
-    return false;
-  }
-  ++stats_.written;
-  return true;
+  return io::counted_write(writer_, &msg, stats_);
 }
 
 int DdsPosePublisher::subscribers() const {

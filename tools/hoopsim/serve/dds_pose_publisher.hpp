@@ -21,16 +21,13 @@
 
 #include "core/flight/mocap_frame.hpp"
 #include "core/util/result.hpp"
+#include "io/dds/dds_entities.hpp"
 #include "io/dds/dds_participant.hpp"
 #include "tools/hoopsim/serve/natnet_frames.hpp"
 
 namespace hoop::tools {
 
-struct DdsPosePublisherStats {
-  std::uint64_t written = 0;
-  std::uint64_t failed = 0;     // dds_write errors
-  std::int32_t last_error = 0;  // dds_return_t of the last one
-};
+using DdsPosePublisherStats = io::DdsWriteStats;
 
 class DdsPosePublisher {
  public:
