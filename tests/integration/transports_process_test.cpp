@@ -20,11 +20,14 @@
 #include "io/dds/dds_msgs.hpp"
 #include "tests/integration/process_rig.hpp"
 #include "tests/io/dds/dds_test_support.hpp"
+#include "tests/tools/hoopsim_process.hpp"
 
 namespace {
 
 using hoop::testing::Daemon;
 using hoop::testing::Output;
+using hoop::testing::read_file;
+using Hoopsim = hoop::testing::HoopsimProcess;
 using namespace std::chrono_literals;
 
 // Ports of this process's own (tests run in parallel): NatNet command, NatNet data, CRTP.
@@ -34,13 +37,6 @@ struct Ports {
 Ports ports() {
   const int base = 30000 + static_cast<int>(getpid() % 3000) * 10;
   return {base, base + 1, base + 2};
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // tests/integration/sim_ci.yaml with other transports (and more): the site both processes use.
@@ -55,61 +51,22 @@ std::string write_config(const std::string& dir, const std::string& name,
   return path;
 }
 
-// `hoopsim serve` with stdout into a file; stopped (SIGTERM) when it goes out of scope.
-class Hoopsim {
- public:
-  Hoopsim(const std::string& dir, const std::vector<std::string>& args)
-      : out_(dir + "/hoopsim.out") {
-    pid_ = fork();
-    if (pid_ == 0) {
-      const int fd = open(out_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      dup2(fd, 1);
-      dup2(fd, 2);
-      std::vector<char*> argv{const_cast<char*>(HOOPSIM), const_cast<char*>("serve")};
-      for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-      argv.push_back(nullptr);
-      execv(HOOPSIM, argv.data());
-      _exit(127);
+// hoopsim serve's "result ..." line as key=value pairs.
+std::map<std::string, std::string> result_of(const std::string& out) {
+  std::map<std::string, std::string> kv;
+  std::istringstream in(out);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("result ", 0) != 0) continue;
+    std::istringstream words(line.substr(7));
+    std::string w;
+    while (words >> w) {
+      const auto eq = w.find('=');
+      if (eq != std::string::npos) kv[w.substr(0, eq)] = w.substr(eq + 1);
     }
   }
-  ~Hoopsim() {
-    if (pid_ <= 0) return;
-    kill(pid_, SIGTERM);
-    for (int i = 0; i < 50 && waitpid(pid_, nullptr, WNOHANG) != pid_; ++i) {
-      std::this_thread::sleep_for(100ms);
-    }
-    kill(pid_, SIGKILL);
-    waitpid(pid_, nullptr, 0);
-  }
-  std::string output() const { return read_file(out_); }
-  bool wait_for(const std::string& text, double seconds) const {
-    for (int i = 0; i < static_cast<int>(seconds * 10); ++i) {
-      if (output().find(text) != std::string::npos) return true;
-      std::this_thread::sleep_for(100ms);
-    }
-    return false;
-  }
-  // key=value pairs of the "result ..." line.
-  std::map<std::string, std::string> result() const {
-    std::map<std::string, std::string> kv;
-    std::istringstream in(output());
-    std::string line;
-    while (std::getline(in, line)) {
-      if (line.rfind("result ", 0) != 0) continue;
-      std::istringstream words(line.substr(7));
-      std::string w;
-      while (words >> w) {
-        const auto eq = w.find('=');
-        if (eq != std::string::npos) kv[w.substr(0, eq)] = w.substr(eq + 1);
-      }
-    }
-    return kv;
-  }
-
- private:
-  std::string out_;
-  pid_t pid_ = -1;
-};
+  return kv;
+}
 
 struct Trial {
   std::string outcome;
@@ -157,20 +114,20 @@ TEST(TransportsProcess, FliesATrialAgainstHoopsimServeOverNatnetAndUdp) {
                    "  mocap: \"natnet://127.0.0.1:" + std::to_string(p.data) +
                        "?cmd=" + std::to_string(p.natnet) + "\"\n  link: \"udp://127.0.0.1:" +
                        std::to_string(p.crtp) + "\"\n  trigger_param: \"hoopsim.throw\"\n");
-  Hoopsim sim(dir, {"--config", cfg, "--natnet", "127.0.0.1:" + std::to_string(p.natnet), "--crtp",
-                    "udp://127.0.0.1:" + std::to_string(p.crtp), "--seed", "1"});
-  ASSERT_TRUE(sim.wait_for("listening", 10.0)) << sim.output();
+  Hoopsim sim({"serve", "--config", cfg, "--natnet", "127.0.0.1:" + std::to_string(p.natnet),
+               "--crtp", "udp://127.0.0.1:" + std::to_string(p.crtp), "--seed", "1"});
+  ASSERT_TRUE(sim.wait_for("listening", 10s)) << sim.out();
 
   Daemon d(cfg);
   const Trial over_the_wire = fly(d);
-  ASSERT_TRUE(sim.wait_for("result ", 30.0)) << sim.output();
-  const auto truth = sim.result();
-  ASSERT_TRUE(truth.count("outcome") && truth.count("error")) << sim.output();
+  ASSERT_TRUE(sim.wait_for("result ", 30s)) << sim.out();
+  const auto truth = result_of(sim.out());
+  ASSERT_TRUE(truth.count("outcome") && truth.count("error")) << sim.out();
   // The daemon's score (from the NatNet frames it received) against the world's truth.
-  EXPECT_TRUE(over_the_wire.crossed) << sim.output();
-  EXPECT_EQ(over_the_wire.outcome, truth.at("outcome")) << sim.output();
-  EXPECT_NEAR(over_the_wire.error_cm, std::stod(truth.at("error")) * 100.0, 2.0) << sim.output();
-  EXPECT_NE(sim.output().find("throw at"), std::string::npos) << "the trigger reached the world";
+  EXPECT_TRUE(over_the_wire.crossed) << sim.out();
+  EXPECT_EQ(over_the_wire.outcome, truth.at("outcome")) << sim.out();
+  EXPECT_NEAR(over_the_wire.error_cm, std::stod(truth.at("error")) * 100.0, 2.0) << sim.out();
+  EXPECT_NE(sim.out().find("throw at"), std::string::npos) << "the trigger reached the world";
   EXPECT_NE(d.log().find("mocap:"), std::string::npos) << "the NatNet handshake is logged";
   EXPECT_EQ(d.ctl("land").rc, 0);
   EXPECT_TRUE(d.wait_state("Disarmed", 30.0)) << d.log();
@@ -206,10 +163,10 @@ TEST(TransportsProcess, FliesFromDdsPosesAndPublishesTelemetry) {
                        "\"\n  link: \"udp://127.0.0.1:" + std::to_string(p.crtp) +
                        "\"\n  trigger_param: \"hoopsim.throw\"\n",
                    "telemetry:\n  dds: true\n  domain: " + std::to_string(domain) + "\n");
-  Hoopsim sim(dir, {"--config", cfg, "--natnet", "127.0.0.1:" + std::to_string(p.natnet), "--crtp",
-                    "udp://127.0.0.1:" + std::to_string(p.crtp), "--seed", "1", "--dds-poses",
-                    topic, "--dds-domain", std::to_string(domain)});
-  ASSERT_TRUE(sim.wait_for("publishing dds", 10.0)) << sim.output();
+  Hoopsim sim({"serve", "--config", cfg, "--natnet", "127.0.0.1:" + std::to_string(p.natnet),
+               "--crtp", "udp://127.0.0.1:" + std::to_string(p.crtp), "--seed", "1", "--dds-poses",
+               topic, "--dds-domain", std::to_string(domain)});
+  ASSERT_TRUE(sim.wait_for("publishing dds", 10s)) << sim.out();
 
   const hoop::io::DdsParticipant participant = dds::make_participant();
   dds::TestReader<msg::PoseStamped> quad(participant, msg::kPoseStampedDesc,
@@ -233,12 +190,12 @@ TEST(TransportsProcess, FliesFromDdsPosesAndPublishesTelemetry) {
   EXPECT_LT(z, 3.0);
 
   const Trial trial = fly(d);
-  ASSERT_TRUE(sim.wait_for("result ", 30.0)) << sim.output();
-  const auto truth = sim.result();
-  ASSERT_TRUE(truth.count("outcome") && truth.count("error")) << sim.output();
-  EXPECT_TRUE(trial.crossed) << sim.output();
-  EXPECT_EQ(trial.outcome, truth.at("outcome")) << sim.output();
-  EXPECT_NEAR(trial.error_cm, std::stod(truth.at("error")) * 100.0, 2.0) << sim.output();
+  ASSERT_TRUE(sim.wait_for("result ", 30s)) << sim.out();
+  const auto truth = result_of(sim.out());
+  ASSERT_TRUE(truth.count("outcome") && truth.count("error")) << sim.out();
+  EXPECT_TRUE(trial.crossed) << sim.out();
+  EXPECT_EQ(trial.outcome, truth.at("outcome")) << sim.out();
+  EXPECT_NEAR(trial.error_cm, std::stod(truth.at("error")) * 100.0, 2.0) << sim.out();
 
   // Late joiners: the state and the trial are kept for them (transient-local).
   dds::TestReader<msg::State> state(

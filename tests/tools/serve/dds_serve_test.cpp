@@ -24,6 +24,7 @@
 
 #include "io/dds/ros_conversions.hpp"
 #include "tests/io/dds/dds_test_support.hpp"
+#include "tests/tools/hoopsim_process.hpp"
 
 namespace {
 
@@ -32,69 +33,7 @@ using Clock = std::chrono::steady_clock;
 using hoop::io::dds_msg::NamedPoseArray;
 namespace dds_testing = hoop::io::testing;
 
-// hoopsim with these arguments, stdout and stderr to files; SIGKILLed if still running at the
-// end.
-class Child {
- public:
-  explicit Child(const std::vector<std::string>& args) {
-    char dir[] = "/tmp/hoopsim-dds-XXXXXX";
-    dir_ = mkdtemp(dir);
-    pid_ = fork();
-    if (pid_ == 0) {
-      for (const auto& [name, fd] : {std::pair{"/out", 1}, std::pair{"/err", 2}}) {
-        const int file = open((dir_ + name).c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        dup2(file, fd);
-        close(file);
-      }
-      std::vector<char*> argv{const_cast<char*>(HOOPSIM)};
-      for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-      argv.push_back(nullptr);
-      execv(HOOPSIM, argv.data());
-      _exit(127);
-    }
-  }
-  ~Child() {
-    if (pid_ > 0) {
-      kill(pid_, SIGKILL);
-      waitpid(pid_, nullptr, 0);
-    }
-    std::filesystem::remove_all(dir_);
-  }
-  std::string out() const { return read(dir_ + "/out"); }
-  std::string err() const { return read(dir_ + "/err"); }
-  bool wait_for(const std::string& text, std::chrono::milliseconds timeout) const {
-    const auto give_up = Clock::now() + timeout;
-    while (out().find(text) == std::string::npos) {
-      if (Clock::now() > give_up) return false;
-      std::this_thread::sleep_for(10ms);
-    }
-    return true;
-  }
-  void signal(int sig) const { kill(pid_, sig); }
-  // The exit status (-1: killed by a signal, -2: still running after `timeout`).
-  int wait_exit(std::chrono::milliseconds timeout) {
-    const auto give_up = Clock::now() + timeout;
-    int status = 0;
-    while (Clock::now() < give_up) {
-      if (waitpid(pid_, &status, WNOHANG) == pid_) {
-        pid_ = -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      }
-      std::this_thread::sleep_for(10ms);
-    }
-    return -2;
-  }
-
- private:
-  static std::string read(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  }
-  std::string dir_;
-  pid_t pid_ = -1;
-};
+using Child = hoop::testing::HoopsimProcess;
 
 // The CRTP port: hoopsim_serve_test.cpp takes base + 0..14 of the same per-pid block of 16
 // (its tests and these run one after another in one process, or in processes of their own).
