@@ -3,12 +3,14 @@
 
 #include <grp.h>
 #include <gtest/gtest.h>
+
 #include <signal.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/un.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <cerrno>
 
 #include <cstring>
 #include <random>
@@ -242,7 +244,12 @@ TEST(ControlServerAbuse, APeerOutsideTheGroupIsRefusedEvenWhenTheFileLetsItIn) {
     const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
     if (::connect(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0) _exit(3);
     const char request[] = "{\"v\":1,\"cmd\":\"kill\"}\n";
-    if (::write(fd, request, sizeof request - 1) < 0) _exit(4);
+    // The server may refuse and close before the request is written: the write then fails
+    // (EPIPE, not SIGPIPE), and the refusal it sent is still there to read.
+    ::signal(SIGPIPE, SIG_IGN);
+    if (::write(fd, request, sizeof request - 1) < 0 && errno != EPIPE && errno != ECONNRESET) {
+      _exit(4);
+    }
     char reply[512];
     ssize_t n = 0, got = 0;
     while ((n = ::read(fd, reply + got, sizeof reply - 1 - static_cast<std::size_t>(got))) > 0) {
