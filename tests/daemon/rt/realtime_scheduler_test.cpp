@@ -149,6 +149,8 @@ TEST(RealtimeScheduler, AWakeWordRunsTheTaskAtOnceAndRestartsItsGrid) {
   ASSERT_TRUE(wait_until([&] { return task.runs() == 5; }));
   EXPECT_DOUBLE_EQ(task.now(3), 12.5);
   EXPECT_DOUBLE_EQ(task.now(4), 22.5);
+  // The scheduler counts a run after its body returns: wait for the count, not only the run.
+  ASSERT_TRUE(wait_until([&] { return scheduler.stats(0).runs == 5; }));
   const TaskStatsSummary stats = scheduler.stats(0);
   EXPECT_EQ(stats.runs, 5u);
   EXPECT_EQ(stats.woken, 4u);
