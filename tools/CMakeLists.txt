@@ -21,6 +21,7 @@ add_library(hoop_tools_serve STATIC
   hoopsim/serve/serve_endpoints.cpp
   hoopsim/serve/serve_session.cpp
   hoopsim/serve/throw_control.cpp
+  hoopsim/serve/truth_log.cpp
 )
 target_link_libraries(hoop_tools_serve PUBLIC hoop_core hoop_io hoop_daemon hoop_dds)
 target_link_libraries(hoopsim PRIVATE hoop_tools_serve)

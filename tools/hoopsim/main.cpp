@@ -211,6 +211,12 @@ CLI::App* add_serve(CLI::App& app, hoop::tools::ServeOptions& s) {
       ->type_name("N")
       ->capture_default_str()
       ->needs(dds_poses);
+  serve
+      ->add_option("--truth", s.truth,
+                   "Write the world's truth to FILE as CSV every 10 ms, flushed row by row: t, "
+                   "position, velocity, on the floor, thrust in effect, motors locked (for "
+                   "judging a failsafe from outside the daemon)")
+      ->type_name("FILE");
   return serve;
 }
 

@@ -105,6 +105,13 @@ int run_serve(const ServeOptions& o) {
     dds_poses = std::move(opened).value();
   }
 
+  std::unique_ptr<TruthLog> truth;
+  if (!o.truth.empty()) {
+    auto opened = TruthLog::open(o.truth);
+    if (!opened) return fail(opened.error().message);
+    truth = std::move(opened).value();
+  }
+
   ServeWorldSettings settings;
   settings.vehicle = c.vehicle.model;
   settings.rotors = config::rotor_params(c.vehicle);
@@ -113,7 +120,7 @@ int run_serve(const ServeOptions& o) {
   settings.throw_after_s = o.throw_after;
   settings.bodies = *bodies;
   settings.epoch_ns = io::monotonic_ns();
-  ServeSession session(*scenario, settings, **natnet, **crtp, say, dds_poses.get());
+  ServeSession session(*scenario, settings, **natnet, **crtp, say, dds_poses.get(), truth.get());
 
   const NatnetListen& n = *natnet_at;
   std::string listening = "listening natnet " + n.address + ":" + std::to_string((*natnet)->port());

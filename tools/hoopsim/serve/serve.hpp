@@ -25,6 +25,7 @@ struct ServeOptions {
   // The mocap frames also on DDS on this topic (dds_pose_publisher.hpp); none: no DDS at all.
   std::optional<std::string> dds_poses;
   int dds_domain = 0;
+  std::string truth;  // the world's truth as CSV to this file (truth_log.hpp); "": none
 };
 
 // Runs until SIGINT/SIGTERM (0), --duration (0), or 1 s after the result with

@@ -33,12 +33,13 @@ io::CrazyflieEmulatorOptions emulator_options() {
 
 ServeSession::ServeSession(const sim::Scenario& scenario, const ServeWorldSettings& settings,
                            NatnetServer& natnet, io::UdpCrtpServer& crtp, Log log,
-                           DdsPosePublisher* dds_poses)
+                           DdsPosePublisher* dds_poses, TruthLog* truth)
     : settings_(settings),
       natnet_(natnet),
       crtp_(crtp),
       log_(std::move(log)),
       dds_poses_(dds_poses),
+      truth_(truth),
       world_(scenario, settings.vehicle, settings.rotors, sim::trial_rng(settings.seed, 0)),
       emulator_(emulator_options()),
       throws_(scenario.quad.start, settings.throw_delay_s, settings.throw_after_s),
@@ -71,6 +72,10 @@ void ServeSession::tick(double t) {
   }
   world_.finish_step(t);
   report_result(t);
+  if (truth_) {
+    truth_->record(
+        {t, &world_.plant(), emulator_.setpoint_in_effect(t).thrust, emulator_.locked()});
+  }
 }
 
 void ServeSession::signal_throw(double t) {

@@ -10,7 +10,8 @@
 //   4. NatNet requests are answered; the world steps; every frame that has arrived by t goes
 //      out as a FRAMEOFDATA (and, with --dds-poses, as a NamedPoseArray: dds_pose_publisher.hpp);
 //      a due throw is released;
-//   5. once the thrown hoop has landed, the world's score is the result.
+//   5. once the thrown hoop has landed, the world's score is the result; with a truth log,
+//      the vehicle's true state is recorded (truth_log.hpp).
 // Events are reported through `log`, one line each.
 
 #include <array>
@@ -30,6 +31,7 @@
 #include "tools/hoopsim/serve/natnet_server.hpp"
 #include "tools/hoopsim/serve/setpoint_relay.hpp"
 #include "tools/hoopsim/serve/throw_control.hpp"
+#include "tools/hoopsim/serve/truth_log.hpp"
 
 namespace hoop::tools {
 
@@ -51,11 +53,11 @@ class ServeSession {
  public:
   using Log = std::function<void(const std::string&)>;
 
-  // The scenario, the servers, the log and the DDS publisher (none: frames on NatNet only)
-  // must outlive the session.
+  // The scenario, the servers, the log, the DDS publisher (none: frames on NatNet only) and
+  // the truth log (none: not written) must outlive the session.
   ServeSession(const sim::Scenario& scenario, const ServeWorldSettings& settings,
                NatnetServer& natnet, io::UdpCrtpServer& crtp, Log log,
-               DdsPosePublisher* dds_poses = nullptr);
+               DdsPosePublisher* dds_poses = nullptr, TruthLog* truth = nullptr);
 
   void tick(double t);
   // SIGUSR1 arrived: a throw trigger at t.
@@ -76,6 +78,7 @@ class ServeSession {
   io::UdpCrtpServer& crtp_;
   Log log_;
   DdsPosePublisher* dds_poses_;
+  TruthLog* truth_;
   sim::SimWorld world_;
   io::CrazyflieEmulator emulator_;
   io::CrazyflieEmulator::Replies replies_;
