@@ -5,28 +5,71 @@
 
 namespace hoop::flight {
 
-double blind_touchdown_time(const BlindDescentProfile& p, double height, double g) {
-  const double h = std::max(0.0, height);
-  const double a_push = g * (1.0 - p.push_fraction);
-  const double pushed = 0.5 * a_push * p.push_time * p.push_time;
-  if (h <= pushed) return a_push > 0.0 ? std::sqrt(2.0 * h / a_push) : 0.0;
-  const double v = a_push * p.push_time;
-  const double a = g * (1.0 - p.hold_fraction);
-  const double rest = h - pushed;
-  // rest = v·t + a·t²/2
-  const double t = a > 0.0 ? (-v + std::sqrt(v * v + 2.0 * a * rest)) / a
-                           : (v > 0.0 ? rest / v : 0.0);
-  return p.push_time + t;
+double blind_fraction(const BlindDescentProfile& p, double since, double climb_brake) {
+  if (since < climb_brake) return p.brake_fraction;
+  since -= climb_brake;
+  if (since < p.push_time) return p.push_fraction;
+  return std::max(p.hold_floor, p.hold_fraction - p.hold_ramp * (since - p.push_time));
 }
 
-BlindCommand blind_descent(const BlindDescentProfile& p, double since, double height,
-                           double hover, double g) {
+double blind_touchdown_time(const BlindDescentProfile& p, double height, double g,
+                            double drag_per_mass, double estimate_high, double v_up,
+                            double climb_brake) {
+  // Integrated rather than solved: the ramp, the floor and the drag make a closed form longer
+  // than the loop. 1 ms steps; at most a minute (a profile that never descends).
+  constexpr double dt = 1e-3;
+  constexpr double kMaxS = 60.0;
+  const double over = 1.0 + estimate_high;
+  double drop = 0.0, v = -v_up, t = 0.0;  // v: downwards
+  const double h = std::max(0.0, height);
+  while (drop < h && t < kMaxS) {
+    const double a = g * (1.0 - blind_fraction(p, t, climb_brake) * over) - drag_per_mass * v;
+    v += a * dt;
+    drop += v * dt;
+    t += dt;
+  }
+  return t;
+}
+
+BlindPlan plan_blind_descent(const BlindDescentProfile& p, const BlindStart& s) {
+  BlindPlan plan;
+  plan.hover = std::clamp(s.used_hover, s.nominal_hover * (1.0 - p.hover_band),
+                          s.nominal_hover * (1.0 + p.hover_band));
+  const double v_up = s.velocity.z();
+  if (v_up > p.brake_from) plan.climb_brake = v_up / (s.g * (1.0 - p.brake_fraction));
+  const Eigen::Vector2d vh = s.velocity.head<2>();
+  const double speed = vh.norm();
+  if (speed > p.brake_from) {
+    // A deceleration along −v̂ in the yaw frame: +pitch tilts the thrust to +x_yaw, +roll to
+    // −y_yaw (core/control/position_controller.cpp).
+    const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
+    const Eigen::Vector2d away = -vh / speed;
+    const double ax = c * away.x() + sn * away.y();
+    const double ay = -sn * away.x() + c * away.y();
+    const double tilt = std::tan(p.brake_tilt);
+    plan.pitch = std::atan(ax * tilt);
+    plan.roll = -std::atan(ay * tilt);
+    plan.tilt_time = speed / (s.g * tilt);
+  }
+  plan.stop_at = blind_touchdown_time(p, s.height, s.g, s.drag_per_mass, p.estimate_high, v_up,
+                                      plan.climb_brake) +
+                 p.margin;
+  return plan;
+}
+
+BlindCommand blind_descent(const BlindDescentProfile& p, const BlindPlan& plan, double since) {
   BlindCommand c;
-  if (since >= blind_touchdown_time(p, height, g) + p.margin) {
+  if (since >= plan.stop_at) {
     c.done = true;
     return c;  // zero thrust, level
   }
-  c.command.thrust = hover * (since < p.push_time ? p.push_fraction : p.hold_fraction);
+  c.command.thrust = plan.hover * blind_fraction(p, since, plan.climb_brake);
+  if (since < plan.tilt_time) {
+    c.command.roll = plan.roll;
+    c.command.pitch = plan.pitch;
+    // The tilt's lost lift made good, so that braking does not also drop the vehicle.
+    c.command.thrust /= std::cos(plan.roll) * std::cos(plan.pitch);
+  }
   return c;
 }
 

@@ -19,8 +19,19 @@ constexpr double kSettledFor = 0.3;        // ... for this long (s): hovering
 constexpr double kPassedAfter = 0.15;      // s after t_wp the crossing is behind us
 constexpr double kGoalSettleFor = 1.0;     // s at the goal after the plan ends
 constexpr double kLandingSpeed = 0.4;      // m/s down
-constexpr double kLandedHeight = 0.06;     // m
-constexpr double kFellAbove = 0.3;         // m of landing still to go: on the floor, it fell
+// No new quad sample for this long (six frames at 120 Hz, whatever the mocap's latency): the
+// loop coasts. Feedback on a position that no longer moves chased the plan's reference to a
+// 60° tilt within the 0.25 s a stall is ridden out (the fault harness's mocap cut in Tracking
+// left at 1.9 m/s with nothing to brake by). Coasting, the plan's feed-forward is flown with
+// the tracking error held at its last measured value: the vehicle does what the plan expects,
+// and the plan's velocity is what the vehicle is believed to have.
+constexpr double kCoastAfter = 0.05;  // s
+// A take-off climbs to the start along a reference at this speed rather than stepping to it:
+// a step saturated the thrust (60000 for 0.4 s, 3.7 m/s up at 0.6 m), and a fault in that
+// climb left the vehicle metres above its hover (docs/failsafes.md).
+constexpr double kTakeoffSpeed = 0.6;   // m/s
+constexpr double kLandedHeight = 0.06;  // m
+constexpr double kFellAbove = 0.3;      // m of landing still to go: on the floor, it fell
 // The outlier gate (core/estimation/outlier_gate.hpp): a sample more than 10 cm plus 2 m/s
 // times its age from where the body's velocity said it would be is not believed; three in a
 // row and it is. 2 m/s per second of age covers 20 m/s² of manoeuvre over a 0.2 s gap; mocap
@@ -103,7 +114,7 @@ Result<State, trial::Refusal> FlightPipeline::event(Event e, trial::FailsafeActi
       hover_point_ = settings_.start;
       controller_.reset();
       takeoff_started_ = -1.0;  // the next tick stamps it
-      takeoff_height_ = quad_position_.value()[2];
+      takeoff_from_ = quad_position_.value();
       break;
     case State::kTracking:
       stats_.replans = 0;
@@ -134,8 +145,12 @@ Result<State, trial::Refusal> FlightPipeline::event(Event e, trial::FailsafeActi
       break;
     case State::kBlindDescent:
       stats_.blind_since = -1.0;  // the next tick stamps it
-      blind_height_ = quad_position_.value()[2];
-      blind_hover_ = used_hover_thrust();
+      blind_ = plan_blind_descent(
+          settings_.blind_descent,
+          {quad_position_.value()[2], coast_.velocity,
+           quad_angles_.valid() ? quad_angles_.value()[2] : 0.0, used_hover_thrust(),
+           settings_.vehicle.hover_thrust(), settings_.vehicle.gravity,
+           settings_.vehicle.drag.z() / settings_.vehicle.mass});
       break;
     default:
       break;
@@ -143,6 +158,10 @@ Result<State, trial::Refusal> FlightPipeline::event(Event e, trial::FailsafeActi
   if (e == Event::kFault || e == Event::kMocapLost || e == Event::kDescentEnded) ++stats_.faults;
   if (state_ != State::kBlindDescent) stats_.blind_since = -1.0;
   return next;
+}
+
+bool FlightPipeline::coasting(double t) const {
+  return coast_.seen_at >= 0.0 && t - coast_.seen_at > kCoastAfter;
 }
 
 double FlightPipeline::used_hover_thrust() const {
@@ -302,6 +321,17 @@ control::Reference FlightPipeline::reference(double t) {
         return r;
       }
       return control::hover_reference(flying_.valid ? settings_.goal : hover_point_, 0.0, hover);
+    case State::kTakingOff: {
+      const Eigen::Vector3d path = hover_point_ - takeoff_from_;
+      const double length = path.norm();
+      const double along = takeoff_started_ < 0.0 ? 0.0 : kTakeoffSpeed * (t - takeoff_started_);
+      if (length < 1e-6 || along >= length)
+        return control::hover_reference(hover_point_, 0.0, hover);
+      control::Reference r =
+          control::hover_reference(takeoff_from_ + path * (along / length), 0.0, hover);
+      r.velocity = path * (kTakeoffSpeed / length);
+      return r;
+    }
     case State::kLanding: {
       Eigen::Vector3d p = hover_point_;
       p[2] = std::max(0.0, landing_height_ - kLandingSpeed * (t - landing_started_));
@@ -349,6 +379,10 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
   tick_dt_ =
       since > 0.0 && since <= 2.0 * settings_.control_period ? since : settings_.control_period;
   last_tick_ = t;
+  if (quad_position_.last_time() != coast_.sample_time) {
+    coast_.sample_time = quad_position_.last_time();
+    coast_.seen_at = t;
+  }
   check_failsafes(t);
   if (state_ == State::kLanding && landing_started_ < 0.0) landing_started_ = t;
   if (state_ == State::kTakingOff && takeoff_started_ < 0.0) takeoff_started_ = t;
@@ -365,7 +399,7 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
         settled_since_ = -1.0;
       }
       if (state_ != State::kTakingOff) break;
-      if (t - takeoff_started_ >= kRespondWithin && p[2] - takeoff_height_ < kRespondRise) {
+      if (t - takeoff_started_ >= kRespondWithin && p[2] - takeoff_from_[2] < kRespondRise) {
         stats_.last_fault =
             "the vehicle does not respond: it has not risen in 3 s of take-off thrust (locked "
             "by its firmware, a flat battery, or held down)";
@@ -413,8 +447,7 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
       break;
     case State::kBlindDescent: {
       const BlindCommand blind =
-          blind_descent(settings_.blind_descent, t - stats_.blind_since, blind_height_,
-                        blind_hover_, settings_.vehicle.gravity);
+          blind_descent(settings_.blind_descent, blind_, t - stats_.blind_since);
       if (blind.done) {
         stats_.last_fault = "the blind descent ended without mocap: the motors are stopped";
         (void)event(Event::kDescentEnded);
@@ -432,10 +465,22 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
   }
   control::Measurement m;
   const model::State x = quad_state(t);
-  m.position = x.segment<3>(model::kPos);
-  m.velocity = x.segment<3>(model::kVel);
+  const control::Reference r = reference(t);
   m.euler = x.segment<3>(model::kEuler);
-  const control::AttitudeCommand c = controller_.update(m, reference(t), tick_dt_);
+  if (coasting(t)) {
+    m.position = r.position + coast_.position_error;
+    m.velocity = r.velocity + coast_.velocity_error;
+    ++stats_.coasted_ticks;
+  } else {
+    m.position = x.segment<3>(model::kPos);
+    m.velocity = x.segment<3>(model::kVel);
+    if (coast_.seen_at == t) {  // the error as a new sample shows it, not as extrapolated
+      coast_.position_error = m.position - r.position;
+      coast_.velocity_error = m.velocity - r.velocity;
+    }
+  }
+  coast_.velocity = m.velocity;
+  const control::AttitudeCommand c = controller_.update(m, r, tick_dt_);
   return control::to_legacy(c, settings_.thrust_coefficients);
 }
 

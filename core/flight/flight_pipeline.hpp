@@ -35,11 +35,12 @@ struct PipelineStats {
   static constexpr int kMaxSolves = 16;
   std::array<double, kMaxSolves> solve_ms{};  // per replan of the current trial
   int faults = 0;
-  std::string_view last_fault;  // why the last fault was raised (static text)
-  double blind_since = -1.0;    // s the current blind descent began; -1 when not in one
-  bool dry = false;             // the trial under way is a dry run
-  int planner_busy = 0;         // replan slots skipped because the last request had no answer yet
-  long outliers = 0;            // mocap samples of either body not believed (OutlierGate)
+  std::string_view last_fault;      // why the last fault was raised (static text)
+  std::uint64_t coasted_ticks = 0;  // ticks flown on the plan alone, no new sample for 50 ms
+  double blind_since = -1.0;        // s the current blind descent began; -1 when not in one
+  bool dry = false;                 // the trial under way is a dry run
+  int planner_busy = 0;  // replan slots skipped because the last request had no answer yet
+  long outliers = 0;     // mocap samples of either body not believed (OutlierGate)
 };
 
 class FlightPipeline {
@@ -119,9 +120,17 @@ class FlightPipeline {
   double landing_height_ = 0.0;
   double landing_started_ = -1.0;
   double takeoff_started_ = -1.0;
-  double takeoff_height_ = 0.0;
-  double blind_height_ = 0.0;
-  double blind_hover_ = 0.0;
+  Eigen::Vector3d takeoff_from_ = Eigen::Vector3d::Zero();  // where the take-off began
+  BlindPlan blind_;
+  // The loop's memory for coasting through a mocap gap (kCoastAfter in the .cpp).
+  struct Coast {
+    double sample_time = -1.0;  // capture time of the last quad sample the loop saw...
+    double seen_at = -1.0;      // ...and the tick time it first saw it
+    Eigen::Vector3d position_error = Eigen::Vector3d::Zero();  // measured - reference
+    Eigen::Vector3d velocity_error = Eigen::Vector3d::Zero();
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // what the loop last flew on
+  } coast_;
+  bool coasting(double t) const;
   double waiting_since_ = -1.0;
   double goal_reached_at_ = -1.0;
   Eigen::Vector3d hover_point_;

@@ -42,7 +42,12 @@ struct Hovering {
     for (; t < 0.05; t += 0.01) pipeline.on_mocap(frame(t, floor));
     EXPECT_TRUE(pipeline.command(Event::kArm));
     EXPECT_TRUE(pipeline.command(Event::kTakeoff));
-    steady(start, 100);
+    // The quad follows the take-off's climb (0.6 m/s), then holds the start.
+    const double length = (start - floor).norm();
+    for (int i = 0; i < 1000 && pipeline.state() == State::kTakingOff; ++i) {
+      steady(floor + (start - floor) * std::min(1.0, 0.6 * i * 0.01 / length), 1);
+    }
+    steady(start, 50);
     EXPECT_EQ(pipeline.state(), State::kHovering);
   }
   void steady(const Eigen::Vector3d& at, int ticks) {
@@ -63,41 +68,105 @@ std::uint16_t hover_command(const PipelineSettings& s) {
   return control::to_legacy(c, s.thrust_coefficients).thrust;
 }
 
-TEST(BlindDescent, ThePushThenTheHoldThenTheStop) {
+BlindStart at_rest(double height) {
+  BlindStart b;
+  b.height = height;
+  b.used_hover = b.nominal_hover = 0.3;
+  b.drag_per_mass = 0.27;
+  return b;
+}
+
+TEST(BlindDescent, ThePushThenAHoldThatKeepsFallingThenTheStop) {
   const BlindDescentProfile p;
-  const double hover = 0.3, g = 9.81;
-  EXPECT_DOUBLE_EQ(blind_descent(p, 0.0, 2.0, hover, g).command.thrust, 0.9 * hover);
-  EXPECT_DOUBLE_EQ(blind_descent(p, 0.49, 2.0, hover, g).command.thrust, 0.9 * hover);
-  EXPECT_DOUBLE_EQ(blind_descent(p, 0.5, 2.0, hover, g).command.thrust, 0.97 * hover);
-  const BlindCommand mid = blind_descent(p, 1.0, 2.0, hover, g);
+  const BlindPlan plan = plan_blind_descent(p, at_rest(2.0));
+  const double hover = 0.3;
+  EXPECT_EQ(plan.climb_brake, 0.0);
+  EXPECT_EQ(plan.tilt_time, 0.0);
+  EXPECT_DOUBLE_EQ(blind_descent(p, plan, 0.0).command.thrust, 0.9 * hover);
+  EXPECT_DOUBLE_EQ(blind_descent(p, plan, 0.49).command.thrust, 0.9 * hover);
+  EXPECT_DOUBLE_EQ(blind_descent(p, plan, 0.5).command.thrust, 0.96 * hover);
+  EXPECT_NEAR(blind_descent(p, plan, 2.5).command.thrust, 0.93 * hover, 1e-12);
+  EXPECT_DOUBLE_EQ(blind_fraction(p, 100.0), 0.85) << "never under the floor";
+  const BlindCommand mid = blind_descent(p, plan, 1.0);
   EXPECT_FALSE(mid.done);
   EXPECT_EQ(mid.command.roll, 0.0);
   EXPECT_EQ(mid.command.pitch, 0.0);
   EXPECT_EQ(mid.command.yaw_rate, 0.0);
-  const double end = blind_touchdown_time(p, 2.0, g) + p.margin;
-  EXPECT_FALSE(blind_descent(p, end - 1e-6, 2.0, hover, g).done);
-  const BlindCommand stop = blind_descent(p, end, 2.0, hover, g);
-  EXPECT_TRUE(stop.done);
-  EXPECT_EQ(stop.command.thrust, 0.0);
+  EXPECT_FALSE(blind_descent(p, plan, plan.stop_at - 1e-6).done);
+  const BlindCommand end = blind_descent(p, plan, plan.stop_at);
+  EXPECT_TRUE(end.done);
+  EXPECT_EQ(end.command.thrust, 0.0);
 }
 
-// The touchdown time is the profile's own kinematics: integrate them and land on the floor.
-TEST(BlindDescent, TheTouchdownTimeIsWhereTheProfilesKinematicsMeetTheFloor) {
+// The touchdown time is the profile's own kinematics: an independent integration (finer
+// steps, written out) lands on the floor at the same time, for a right hover estimate and for
+// one 4 % high; the stop waits for the slow one.
+TEST(BlindDescent, TheStopWaitsForAVehicleWhoseHoverEstimateIsFourPercentHigh) {
   const BlindDescentProfile p;
-  const double g = 9.81;
-  for (const double h : {0.05, 0.5, 1.0, 2.0, 3.0}) {
-    double z = h, v = 0.0, t = 0.0;
-    const double dt = 1e-5;
-    while (z > 0.0) {
-      const double f = t < p.push_time ? p.push_fraction : p.hold_fraction;
-      v += (f - 1.0) * g * dt;
-      z += v * dt;
-      t += dt;
+  const double g = 9.81, k = 0.27;
+  for (const double high : {0.0, 0.04}) {
+    for (const double h : {0.05, 0.5, 1.0, 2.0, 3.0}) {
+      double z = h, v = 0.0, t = 0.0;
+      const double dt = 1e-5;
+      while (z > 0.0) {
+        const double f = t < 0.5 ? 0.9 : std::max(0.85, 0.96 - 0.015 * (t - 0.5));
+        v += ((f * (1.0 + high) - 1.0) * g - k * v) * dt;
+        z += v * dt;
+        t += dt;
+      }
+      EXPECT_NEAR(blind_touchdown_time(p, h, g, k, high), t, 3e-3) << "from " << h << " m";
     }
-    EXPECT_NEAR(blind_touchdown_time(p, h, g), t, 2e-3) << "from " << h << " m";
   }
-  // From 2 m: about 2.8 s at about 1.2 m/s, a few centimetres' drop for a Crazyflie.
-  EXPECT_NEAR(blind_touchdown_time(p, 2.0, g), 2.77, 0.02);
+  // From 2 m: about 2.8 s with a right estimate (drag included).
+  EXPECT_NEAR(blind_touchdown_time(p, 2.0, g, k), 2.8, 0.1);
+  const BlindPlan plan = plan_blind_descent(p, at_rest(2.0));
+  EXPECT_NEAR(plan.stop_at, blind_touchdown_time(p, 2.0, g, k, 0.04) + 0.5, 1e-12);
+  EXPECT_GT(blind_touchdown_time(p, 2.0, g, k, 0.04), blind_touchdown_time(p, 2.0, g, k) + 0.8);
+}
+
+// Issue 13's harness: mocap lost in a take-off's climb left the vehicle coasting up to 8 m on
+// a wound-up hover estimate. The climb is braked first, and the estimate kept near nominal.
+TEST(BlindDescent, AClimbIsBrakedFirstAndTheHoverEstimateIsKeptNearNominal) {
+  const BlindDescentProfile p;
+  BlindStart s = at_rest(0.6);
+  s.velocity = {0.0, 0.0, 2.4};  // 2.4 m/s up: 0.6 · g · (1 − 0.6)... about 0.61 s of brake
+  s.used_hover = 0.45;           // 50 % over nominal: the integral of a climb
+  const BlindPlan plan = plan_blind_descent(p, s);
+  EXPECT_NEAR(plan.hover, 0.3 * 1.15, 1e-12);
+  EXPECT_NEAR(plan.climb_brake, 2.4 / (9.81 * 0.4), 1e-12);
+  EXPECT_DOUBLE_EQ(blind_descent(p, plan, 0.3).command.thrust, 0.6 * plan.hover);
+  EXPECT_DOUBLE_EQ(blind_descent(p, plan, plan.climb_brake + 0.1).command.thrust, 0.9 * plan.hover);
+  // Simulated with the profile's own kinematics (the plan's hover estimate 15 % high): the
+  // vehicle tops out under 1.5 m and is down before the stop.
+  double z = s.height, v = s.velocity.z(), top = z, t = 0.0;
+  while (z > 0.0 && t < plan.stop_at) {
+    v += (blind_descent(p, plan, t).command.thrust / 0.3 * 9.81 / 1.15 - 9.81 - 0.27 * v) * 1e-3;
+    z += v * 1e-3;
+    top = std::max(top, z);
+    t += 1e-3;
+  }
+  EXPECT_LT(top, 1.5);
+  EXPECT_LE(z, 0.0) << "still " << z << " m up when the motors stop at " << plan.stop_at << " s";
+}
+
+// A dash is braked with a tilt against it, in the vehicle's yaw frame, for as long as its
+// deceleration takes, with the tilt's lost lift made good; then level.
+TEST(BlindDescent, ADashIsBrakedWithATiltAgainstIt) {
+  const BlindDescentProfile p;
+  BlindStart s = at_rest(2.0);
+  s.velocity = {2.6, 0.0, 0.0};
+  const BlindPlan plan = plan_blind_descent(p, s);
+  EXPECT_NEAR(plan.tilt_time, 2.6 / (9.81 * std::tan(p.brake_tilt)), 1e-9);
+  const BlindCommand c = blind_descent(p, plan, 0.1);
+  EXPECT_NEAR(c.command.pitch, -p.brake_tilt, 1e-9) << "+pitch tilts thrust to +x: brake is −";
+  EXPECT_NEAR(c.command.roll, 0.0, 1e-12);
+  EXPECT_NEAR(c.command.thrust, 0.9 * 0.3 / std::cos(p.brake_tilt), 1e-9);
+  EXPECT_EQ(blind_descent(p, plan, plan.tilt_time + 0.01).command.pitch, 0.0);
+  // Yawed 90°: +x world is −y in the yaw frame, braked by +roll... tilting thrust to −x world.
+  s.yaw = M_PI / 2;
+  const BlindCommand yawed = blind_descent(p, plan_blind_descent(p, s), 0.1);
+  EXPECT_NEAR(yawed.command.pitch, 0.0, 1e-9);
+  EXPECT_NEAR(yawed.command.roll, -p.brake_tilt, 1e-9);
 }
 
 // The fly-away of issue 13: frames cut during a landing. No position is flown on past the
@@ -138,9 +207,13 @@ TEST(Failsafes, MocapLostWhileLandingIsABlindDescentThatStopsTheMotors) {
   ASSERT_GT(stopped_at, 0.0) << "the blind descent never ended";
   // From 1.6 m: the profile's touchdown plus the margin, after the stale limit.
   const BlindDescentProfile profile;
+  const auto& vehicle = settings().vehicle;
   EXPECT_NEAR(stopped_at - lost_at,
-              settings().mocap_stale + blind_touchdown_time(profile, 1.6, 9.81) + profile.margin,
-              0.03);
+              settings().mocap_stale +
+                  blind_touchdown_time(profile, 1.6, vehicle.gravity,
+                                       vehicle.drag.z() / vehicle.mass, 0.04, -0.4) +
+                  profile.margin,
+              0.05);
   EXPECT_EQ(h.pipeline.stats().last_fault,
             "the blind descent ended without mocap: the motors are stopped");
 }
@@ -286,6 +359,41 @@ TEST(Failsafes, AOneFrameGlitchIsNotFlownOn) {
   h.steady(start + Eigen::Vector3d(0.3, 0, 0), 3);  // it was bumped and stays there
   h.steady(start + Eigen::Vector3d(0.3, 0, 0), 1);
   EXPECT_GT(std::abs(h.last.pitch_deg), 3.0f) << "the new position is believed and corrected";
+}
+
+// A take-off climbs along a reference at 0.6 m/s instead of stepping to the start: the step
+// saturated the motors (thrust 60000, 3.7 m/s up in the harness), and a fault in that climb
+// left the vehicle far above its hover. Held on the floor for the first 0.3 s, the command
+// stays within half a hover of hover thrust; the old step asked for full thrust at once.
+TEST(Failsafes, ATakeOffClimbsAlongAReferenceInsteadOfSteppingToTheStart) {
+  const PipelineSettings s = settings();
+  FlightPipeline pipeline(s);
+  const Eigen::Vector3d floor(s.start.x(), s.start.y(), 0.0);
+  double t = 0.0;
+  for (; t < 0.05; t += 0.01) pipeline.on_mocap(frame(t, floor));
+  ASSERT_TRUE(pipeline.command(Event::kArm));
+  ASSERT_TRUE(pipeline.command(Event::kTakeoff));
+  const std::uint16_t hover = hover_command(s);
+  for (int i = 0; i < 30; ++i, t += 0.01) {
+    pipeline.on_mocap(frame(t, floor));
+    const control::LegacySetpoint sp = pipeline.tick(t);
+    EXPECT_LT(sp.thrust, hover * 1.5) << "at " << i * 10 << " ms of take-off";
+  }
+}
+
+// Frames stop just as a landing starts (its reference goes from still to 0.4 m/s down):
+// inside the stale limit the loop coasts on the landing's own reference with the last
+// tracking error held, instead of chasing that reference with a position that no longer moves
+// (which ramps the command away: the harness's cut at the start of Tracking reached a 60°
+// tilt). 0.2 s into the gap the command is still about a hover's.
+TEST(Failsafes, AGapInsideTheStaleLimitIsCoastedOnThePlanNotChased) {
+  Hovering h;
+  ASSERT_TRUE(h.pipeline.command(Event::kLand));
+  control::LegacySetpoint end;
+  for (int i = 0; i < 20; ++i, h.t += 0.01) end = h.pipeline.tick(h.t);  // 0.2 s, no frames
+  ASSERT_EQ(h.pipeline.state(), State::kLanding);
+  EXPECT_GT(h.pipeline.stats().coasted_ticks, 10u);
+  EXPECT_NEAR(end.thrust, hover_command(settings()), 1500) << "the landing's feed-forward";
 }
 
 }  // namespace
