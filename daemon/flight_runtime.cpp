@@ -291,12 +291,15 @@ void FlightRuntime::RadioTask::run(double now) {
     stopped_at_ = now;
     last_stop_ = now;
   }
-  if (r_.airborne_pending_.exchange(false, std::memory_order_acq_rel)) link.resume_airborne();
   Sent s;
   while (r_.setpoints_.pop(s)) {
     // After a kill nothing but stops goes out, so that a setpoint computed before it cannot
     // start the motors again; it ends once the operator has disarmed.
     if (stopped_) continue;
+    // Read after the pop: the control thread raises it before it pushes the take-over's first
+    // setpoint, so that setpoint cannot overtake it (read before the pop, it could, and the
+    // link led with its thrust-lock zero in mid-air: the fault harness's restart case).
+    if (r_.airborne_pending_.exchange(false, std::memory_order_acq_rel)) link.resume_airborne();
     link.send(s.t, s.setpoint);
     if (s.frame_received_ns != 0) {
       frame_to_link_.record(r_.time_.now_ns() - s.frame_received_ns);

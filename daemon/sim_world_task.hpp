@@ -85,6 +85,8 @@ class SimRadioLink final : public io::RadioLink {
   explicit SimRadioLink(SimWorldTask& world) : world_(world) {}
   void send(double t, const control::LegacySetpoint& setpoint) override;
   void send_stop(double t) override;
+  // The simulated world's vehicle has no thrust lock to keep released: nothing to do.
+  void resume_airborne() override {}
   void service(double) override {}
   io::LinkStatus status(double t) const override;
 

@@ -41,7 +41,9 @@ class RadioLink {
   // out as it is, without the thrust-0 setpoint that releases the thrust lock after connect,
   // which in the air would drop the vehicle. The firmware's lock is still released from the
   // flight it is in (crtp_commander_rpyt.c re-locks only once no setpoint source is active).
-  virtual void resume_airborne() {}
+  // Pure: a wrapper that forgot to pass it on (the factory's owning link did, and a restarted
+  // daemon led its take-over with that zero in mid-air) does not compile.
+  virtual void resume_airborne() = 0;
 };
 
 }  // namespace hoop::io

@@ -23,6 +23,7 @@ class OwningCrtpLink final : public RadioLink {
   void service(double t) override { link_.service(t); }
   LinkStatus status(double t) const override { return link_.status(t); }
   void notify_trigger(double t) override { link_.notify_trigger(t); }
+  void resume_airborne() override { link_.resume_airborne(); }
 
  private:
   std::unique_ptr<PacketPipe> pipe_;  // declared first: the link's reference stays valid
