@@ -127,6 +127,7 @@ if(HOOP_BUILD_TESTS)
   add_subdirectory(daemon/service)
   add_subdirectory(io)
   add_subdirectory(timing)
+  add_subdirectory(faults)
 
   add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.sh ${PROJECT_SOURCE_DIR})
 

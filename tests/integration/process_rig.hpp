@@ -10,7 +10,10 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -44,9 +47,10 @@ inline Output run(const std::string& command) {
 class Daemon {
  public:
   // `config`: the file hoopd flies; `notify`: a NOTIFY_SOCKET path for sd_notify, with a
-  // watchdog of `watchdog_usec`.
+  // watchdog of `watchdog_usec`; `in_child` runs in the child just before the exec (limits).
   explicit Daemon(const std::string& config = HOOP_SOURCE_DIR "/tests/integration/sim_ci.yaml",
-                  const std::string& notify = "", int watchdog_usec = 0) {
+                  const std::string& notify = "", int watchdog_usec = 0,
+                  const std::function<void()>& in_child = {}) {
     char dir[] = "/tmp/hoopd-it-XXXXXX";
     dir_ = mkdtemp(dir);
     socket_ = dir_ + "/c.sock";
@@ -62,6 +66,7 @@ class Daemon {
       const int fd = open(log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       dup2(fd, 2);
       dup2(fd, 1);
+      if (in_child) in_child();
       execl(HOOPD, HOOPD, "--config", config.c_str(), "--socket", socket_.c_str(),
             static_cast<char*>(nullptr));
       _exit(127);
@@ -71,6 +76,12 @@ class Daemon {
     if (pid_ > 0) {
       kill(pid_, SIGKILL);
       waitpid(pid_, nullptr, 0);
+    }
+    // HOOP_KEEP_TEST_FILES=1 keeps the daemon's log and flight logs for a look afterwards.
+    if (const char* keep = std::getenv("HOOP_KEEP_TEST_FILES"); keep && std::string(keep) == "1") {
+      std::printf("[daemon files] %s\n", dir_.c_str());
+    } else {
+      std::filesystem::remove_all(dir_);
     }
   }
   // Waits (to a generous deadline, tests/wait_until.hpp) until the socket answers.
@@ -103,15 +114,27 @@ class Daemon {
     return hoop::testing::wait_until([&] { return log().find(text) != std::string::npos; });
   }
   void signal(int sig) const { kill(pid_, sig); }
-  // SIGTERM, then the exit status.
-  int stop() {
-    kill(pid_, SIGTERM);
+  pid_t pid() const { return pid_; }
+  // SIGKILL, and the child reaped (a crash, as systemd would see it).
+  void kill9() {
+    if (pid_ <= 0) return;
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+  }
+  // The exit status once it has exited by itself (-2: still running at a generous deadline).
+  int wait_exit() {
     int status = 0;
     if (!hoop::testing::wait_until([&] { return waitpid(pid_, &status, WNOHANG) == pid_; })) {
       return -2;
     }
     pid_ = -1;
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  // SIGTERM, then the exit status.
+  int stop() {
+    kill(pid_, SIGTERM);
+    return wait_exit();
   }
   std::string log() const {
     std::ifstream in(log_);
