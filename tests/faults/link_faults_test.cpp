@@ -14,12 +14,6 @@ namespace {
 
 using namespace hoop::testing;
 
-Faults loss(double p) {
-  Faults f;
-  f.loss = p;
-  return f;
-}
-
 // Random loss: at 10 and 30 % the link is ridden out; at 60 % either ridden out or landed on
 // a link fault (the loss is random: a 0.25 s run of failures both ways is possible). Either
 // way the vehicle is under control and lands.
@@ -30,7 +24,7 @@ TEST_P(LinkLoss, IsRiddenOutOrLanded) {
   FaultRig rig;
   ASSERT_TRUE(reach(rig, "Hovering")) << rig.daemon().log();
   rig.mark();
-  rig.link().set_both(loss(p));
+  rig.link().set_both(lossy(p));
   rig.hold(5.0);
   const std::string during = rig.log_since_mark();
   const bool faulted = during.find("-> Landing") != std::string::npos;

@@ -241,15 +241,14 @@ TEST(Faults, AHoopdKilledInHoverIsRestartedAndLandsTheVehicle) {
     std::atomic<unsigned> thrust{0};
   };
   auto first = std::make_shared<First>();
-  Faults watch;
-  watch.rewrite = [first](std::vector<std::uint8_t>& bytes) {
+  const Faults watch = rewritten([first](std::vector<std::uint8_t>& bytes) {
     if (bytes.size() >= 15 && (bytes[0] >> 4) == 3 && (bytes[0] & 0x03) == 0 &&
         first->at.load() == 0) {
       first->thrust.store(bytes[13] | (bytes[14] << 8));
       first->at.store(FaultRig::wall_ns());
     }
     return true;
-  };
+  });
   rig.mark();
   rig.daemon().kill9();
   std::this_thread::sleep_for(100ms);  // systemd's RestartSec, not a synchronisation

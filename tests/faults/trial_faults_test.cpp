@@ -30,20 +30,17 @@ struct QualityCase {
   const char* warning;  // what the log must say ("" = nothing expected)
 };
 
-Faults delayed() {
-  Faults f;
-  f.delay_s = 0.05;
-  return f;
-}
-Faults duplicated() {
-  Faults f;
-  f.duplicate = true;
-  return f;
-}
-Faults reordered() {
-  Faults f;
-  f.reorder = true;
-  return f;
+// A trial flown through its fault raised none, and, the fault gone, the vehicle lands; the
+// records are whole and hold the trial.
+FaultRig::Records end_of_one_trial(FaultRig& rig, Verdict& v) {
+  EXPECT_EQ(rig.log_since_mark().find("fault:"), std::string::npos) << rig.log_since_mark();
+  rig.mocap().clear();
+  v = land_after(rig);
+  EXPECT_EQ(v.outcome, "landed") << v.to_string();
+  const auto records = rig.records();
+  EXPECT_TRUE(records.whole);
+  EXPECT_EQ(records.trials, 1);
+  return records;
 }
 
 class MocapQuality : public ::testing::TestWithParam<QualityCase> {};
@@ -63,13 +60,8 @@ TEST_P(MocapQuality, IsFlownAndSaid) {
   if (*c.warning) {
     EXPECT_TRUE(rig.daemon().wait_log(c.warning)) << rig.log_since_mark();
   }
-  EXPECT_EQ(rig.log_since_mark().find("fault:"), std::string::npos) << rig.log_since_mark();
-  rig.mocap().clear();
-  const Verdict v = land_after(rig);
-  EXPECT_EQ(v.outcome, "landed") << v.to_string();
-  const auto records = rig.records();
-  EXPECT_TRUE(records.whole);
-  EXPECT_EQ(records.trials, 1);
+  Verdict v;
+  const auto records = end_of_one_trial(rig, v);
   const auto* err = trial.find("error_cm");
   rig.report(
       std::string("mocap ") + c.name + " in a trial",
@@ -82,7 +74,7 @@ TEST_P(MocapQuality, IsFlownAndSaid) {
 
 INSTANTIATE_TEST_SUITE_P(
     Faults, MocapQuality,
-    ::testing::Values(QualityCase{"delayed_50ms", delayed(), "later than they did at best"},
+    ::testing::Values(QualityCase{"delayed_50ms", delayed(0.05), "later than they did at best"},
                       QualityCase{"duplicated", duplicated(), ""},
                       QualityCase{"reordered", reordered(), "arrived out of order"}),
     [](const ::testing::TestParamInfo<QualityCase>& i) { return std::string(i.param.name); });
@@ -94,9 +86,7 @@ TEST(Faults, AOneFrameGlitchOfOneMetreIsNotFlown) {
   rig.hold(0.0);
   rig.mark();
   const TruthRow before = rig.truth().back();
-  Faults f;
-  f.rewrite = shift_body_once(1, 1.0f);
-  rig.mocap().set(UdpRelay::kDown, f);
+  rig.mocap().set(UdpRelay::kDown, rewritten(shift_body_once(1, 1.0f)));
   rig.hold(1.5);
   double worst = 0.0;
   for (const TruthRow& r : rig.truth()) {
@@ -120,19 +110,12 @@ TEST(Faults, TheHoopLostInMidTrialIsFlownOnTheLastPlanAndUnscored) {
   FaultRig rig;
   ASSERT_TRUE(reach(rig, "Tracking")) << rig.daemon().log();
   rig.mark();
-  Faults f;
-  f.rewrite = untrack_body(2);
-  rig.mocap().set(UdpRelay::kDown, f);
+  rig.mocap().set(UdpRelay::kDown, rewritten(untrack_body(2)));
   ASSERT_TRUE(rig.daemon().wait_trial()) << rig.daemon().log();
   const hoop::io::Json trial = last_trial(rig);
   EXPECT_EQ(text(trial, "outcome"), "unscored") << rig.daemon().ctl("trial").text;
-  EXPECT_EQ(rig.log_since_mark().find("fault:"), std::string::npos) << rig.log_since_mark();
-  rig.mocap().clear();
-  const Verdict v = land_after(rig);
-  EXPECT_EQ(v.outcome, "landed") << v.to_string();
-  const auto records = rig.records();
-  EXPECT_TRUE(records.whole);
-  EXPECT_EQ(records.trials, 1);
+  Verdict v;
+  const auto records = end_of_one_trial(rig, v);
   rig.report("hoop lost in mid-trial", "last plan flown; trial " + text(trial, "outcome"),
              std::nullopt, v, records_text(records));
 }

@@ -50,6 +50,10 @@ UdpRelay::UdpRelay(int listen_port, int server_port, std::uint64_t seed) : rng_(
     close(back_);
     throw std::runtime_error("relay bind 127.0.0.1:" + std::to_string(listen_port) + ": " + why);
   }
+  sockaddr_in bound{};
+  socklen_t bound_len = sizeof bound;
+  getsockname(front_, reinterpret_cast<sockaddr*>(&bound), &bound_len);
+  port_ = ntohs(bound.sin_port);
   const sockaddr_in server = loopback(server_port);
   if (connect(back_, reinterpret_cast<const sockaddr*>(&server), sizeof server) != 0) {
     close(front_);

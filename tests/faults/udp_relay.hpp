@@ -31,9 +31,35 @@ struct Faults {
   std::function<bool(std::vector<std::uint8_t>&)> rewrite;
 };
 
+// The faults the campaign uses, one each.
 inline Faults cut() {
   Faults f;
   f.cut = true;
+  return f;
+}
+inline Faults lossy(double p) {
+  Faults f;
+  f.loss = p;
+  return f;
+}
+inline Faults delayed(double seconds) {
+  Faults f;
+  f.delay_s = seconds;
+  return f;
+}
+inline Faults duplicated() {
+  Faults f;
+  f.duplicate = true;
+  return f;
+}
+inline Faults reordered() {
+  Faults f;
+  f.reorder = true;
+  return f;
+}
+inline Faults rewritten(std::function<bool(std::vector<std::uint8_t>&)> rewrite) {
+  Faults f;
+  f.rewrite = std::move(rewrite);
   return f;
 }
 
@@ -45,8 +71,8 @@ class UdpRelay {
  public:
   enum Direction { kUp = 0, kDown = 1 };  // up: client (hoopd) to server; down: back
 
-  // Listens on 127.0.0.1:`listen_port`, forwards to 127.0.0.1:`server_port`. Throws when the
-  // port cannot be bound.
+  // Listens on 127.0.0.1:`listen_port` (0: a free port, see port()), forwards to
+  // 127.0.0.1:`server_port`. Throws when the port cannot be bound.
   UdpRelay(int listen_port, int server_port, std::uint64_t seed = 1);
   ~UdpRelay();
   UdpRelay(const UdpRelay&) = delete;
@@ -59,6 +85,7 @@ class UdpRelay {
   }
   void clear() { set_both({}); }
   RelayCounts counts(Direction d) const;
+  int port() const { return port_; }  // where hoopd is to send
 
  private:
   struct Held {
@@ -70,6 +97,7 @@ class UdpRelay {
   void pass(Direction d, std::vector<std::uint8_t> bytes, std::int64_t now_ns);
   void send(Direction d, const std::vector<std::uint8_t>& bytes);
 
+  int port_ = 0;
   int front_ = -1;  // hoopd's side
   int back_ = -1;   // connected to the server
   sockaddr_in client_{};

@@ -16,17 +16,23 @@
 
 namespace {
 
-using hoop::testing::Faults;
 using hoop::testing::UdpRelay;
 
-int bound(int port) {
+// A socket on a free loopback port (no fixed port: tests run side by side).
+int bound() {
   const int fd = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   sockaddr_in a{};
   a.sin_family = AF_INET;
-  a.sin_port = htons(static_cast<std::uint16_t>(port));
   a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  EXPECT_EQ(bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a), 0) << port;
+  EXPECT_EQ(bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a), 0);
   return fd;
+}
+
+int port_of(int fd) {
+  sockaddr_in a{};
+  socklen_t len = sizeof a;
+  getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+  return ntohs(a.sin_port);
 }
 
 void send_to(int fd, int port, std::uint8_t byte) {
@@ -50,16 +56,13 @@ std::optional<std::uint8_t> next(int fd, int ms = 5000) {
 
 struct Rig {
   Rig()
-      : base(45000 + static_cast<int>(getpid() % 1000) * 4),
-        client(bound(base)),
-        server(bound(base + 1)),
-        relay(base + 2, base + 1) {}
+      : client(bound()), server(bound()), relay(0, port_of(server)) {}
   ~Rig() {
     close(client);
     close(server);
   }
   // Client to server through the relay, and the server's answer back (to the relay's port).
-  void up(std::uint8_t b) { send_to(client, base + 2, b); }
+  void up(std::uint8_t b) { send_to(client, relay.port(), b); }
   std::optional<std::uint8_t> at_server() { return next(server); }
   void down(std::uint8_t b) {
     // The server answers whoever wrote to it: the relay's upstream socket.
@@ -78,7 +81,7 @@ struct Rig {
     last_from = from;
     return b;
   }
-  int base, client, server;
+  int client, server;
   UdpRelay relay;
   std::optional<sockaddr_in> last_from;
 };
@@ -110,15 +113,11 @@ TEST(UdpRelay, DuplicatesAndReordersWhenAsked) {
   Rig r;
   r.up(1);
   ASSERT_EQ(r.at_server_noting_sender(), 1);
-  Faults dup;
-  dup.duplicate = true;
-  r.relay.set(UdpRelay::kDown, dup);
+  r.relay.set(UdpRelay::kDown, hoop::testing::duplicated());
   r.down(7);
   EXPECT_EQ(next(r.client), 7);
   EXPECT_EQ(next(r.client), 7);
-  Faults swap;
-  swap.reorder = true;
-  r.relay.set(UdpRelay::kDown, swap);
+  r.relay.set(UdpRelay::kDown, hoop::testing::reordered());
   r.down(8);
   r.down(9);
   EXPECT_EQ(next(r.client), 9);
@@ -129,9 +128,7 @@ TEST(UdpRelay, LossDropsAboutItsShare) {
   Rig r;
   r.up(0);
   ASSERT_EQ(r.at_server_noting_sender(), 0);
-  Faults f;
-  f.loss = 0.5;
-  r.relay.set(UdpRelay::kUp, f);
+  r.relay.set(UdpRelay::kUp, hoop::testing::lossy(0.5));
   for (std::uint64_t i = 0; i < 400; ++i) {
     r.up(1);
     // One at a time: a burst would overflow the sockets' buffers, a loss of the kernel's own.
