@@ -97,7 +97,8 @@ transports:
 failsafes:
   mocap_stale: 0.25               # s: older quad positions are not flown on (docs/failsafes.md)
   link_loss: 0.25                 # s without an ack from the vehicle
-  takeoff_timeout: 10             # s in TakingOff without settling at the hover point: a fault
+  takeoff_timeout: 10             # s after the take-off's climb reached the hover point, still
+                                  # not settled there: a fault
   battery:
     arm_min: 3.8                  # V; arming is refused below this
     land: 3.4                     # V; in flight, the failsafe action is taken below this

@@ -140,7 +140,7 @@ struct BatteryLimits {
 struct FailsafeConfig {
   double mocap_stale = 0.25;    // s: the quad's position older than this is not flown on
   double link_loss = 0.25;      // s without an ack from the vehicle
-  double takeoff_timeout = 10;  // s in TakingOff without settling at the hover point
+  double takeoff_timeout = 10;  // s after the climb (at 0.6 m/s) reached the hover point, unsettled
   BatteryLimits battery;
   FailsafeAction action = FailsafeAction::kLand;
   bool operator==(const FailsafeConfig&) const = default;

@@ -404,7 +404,8 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
             "the vehicle does not respond: it has not risen in 3 s of take-off thrust (locked "
             "by its firmware, a flat battery, or held down)";
         (void)event(Event::kFault);
-      } else if (t - takeoff_started_ > settings_.takeoff_timeout) {
+      } else if (t - takeoff_started_ > settings_.takeoff_timeout +
+                                            (hover_point_ - takeoff_from_).norm() / kTakeoffSpeed) {
         stats_.last_fault = "the take-off did not settle at the hover point in takeoff_timeout";
         (void)event(Event::kFault);
       }

@@ -305,7 +305,9 @@ TEST(Failsafes, ATakeOffThatNeverSettlesTimesOut) {
     if (pipeline.stats().faults > 0) faulted_at = t;
   }
   ASSERT_GT(faulted_at, 0.0);
-  EXPECT_NEAR(faulted_at - started, s.takeoff_timeout, 0.011);
+  // The timeout runs from when the climb's reference (0.6 m/s) reached the hover point.
+  const double climb = (s.start - Eigen::Vector3d(-1, 0, 0)).norm() / 0.6;
+  EXPECT_NEAR(faulted_at - started, climb + s.takeoff_timeout, 0.011);
   EXPECT_EQ(pipeline.state(), State::kLanding);
 }
 
