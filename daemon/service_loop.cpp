@@ -47,6 +47,12 @@ void stop_motors(FlightRuntime& rt) {
   nanosleep(&settle, nullptr);
 }
 
+// Five control ticks and their sends: the disarmed pipeline's thrust-0 setpoints go out.
+void settle_zero_thrust() {
+  const timespec settle{0, 50'000'000};
+  nanosleep(&settle, nullptr);
+}
+
 std::string status_text(trial::State s) {
   return "state " + std::string(trial::to_string(s));
 }
@@ -103,7 +109,13 @@ int run_service(const ServiceOptions& options) {
       shown = state;
     }
     if (landing_deadline >= 0.0) {
-      if (!trial::is_flying(state)) break;
+      if (!trial::is_flying(state)) {
+        // Landed: the ticks after the landing send thrust 0, and those must reach the vehicle
+        // before the link closes, or it keeps the landing's last thrust a few centimetres up
+        // until its own 2 s watchdog (the fault harness caught that race).
+        settle_zero_thrust();
+        break;
+      }
       if (now > landing_deadline) {
         spdlog::error("not landed {:g} s after the stop signal: stopping the motors",
                       options.landing_timeout_s);
@@ -117,9 +129,10 @@ int run_service(const ServiceOptions& options) {
       if (!trial::is_flying(state)) break;
       if (landing_deadline >= 0.0) {
         // Said, not ignored; and not a stop: the vehicle is in the air and on its way down.
-        spdlog::warn("{} again: already landing before exit ({:.0f} s left before the motors are "
-                     "stopped); `hoopctl kill` stops them now",
-                     *sig == SIGTERM ? "SIGTERM" : "SIGINT", landing_deadline - now);
+        spdlog::warn(
+            "{} again: already landing before exit ({:.0f} s left before the motors are "
+            "stopped); `hoopctl kill` stops them now",
+            *sig == SIGTERM ? "SIGTERM" : "SIGINT", landing_deadline - now);
         continue;
       }
       spdlog::warn("{} while {}: landing before exit", *sig == SIGTERM ? "SIGTERM" : "SIGINT",

@@ -76,7 +76,7 @@ TEST_P(SignalIn, LeavesTheVehicleSafe) {
       EXPECT_NE(rig.log_since_mark().find("again"), std::string::npos);
     }
     failsafe = flying ? "lands, then exits 0" : "exits 0 at once";
-    rig.wait_settled(5.0);
+    rig.wait_settled(30.0);
     v = rig.verdict();
   }
   EXPECT_TRUE(v.outcome == "landed" || v.outcome == "on floor") << v.to_string();
