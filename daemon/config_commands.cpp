@@ -25,8 +25,8 @@ int check_config(const std::string& path, std::ostream& out, std::ostream& err) 
   if (!loaded->sim.scenario.empty()) {
     const auto scenario = config::load_scenario_file(loaded->sim.scenario);
     if (!scenario) {
-      config::ConfigErrors errors{config::ConfigError{
-          path, 0, 0, "sim.scenario", loaded->sim.scenario + " does not load:"}};
+      config::ConfigErrors errors{config::ConfigError{path, 0, 0, "sim.scenario",
+                                                      loaded->sim.scenario + " does not load:"}};
       errors.insert(errors.end(), scenario.error().begin(), scenario.error().end());
       return report_errors(errors, err);
     }

@@ -89,10 +89,9 @@ void ControlServer::say(LogLevel level, const std::string& text, bool essential)
   if (!log_) return;
   if (!essential && level != LogLevel::kError && level != LogLevel::kDebug) {
     const auto t = now();
-    log_tokens_ = std::min(kLogBurst, log_tokens_ + kLogPerSecond *
-                                                        std::chrono::duration<double>(
-                                                            t - log_refilled_)
-                                                            .count());
+    log_tokens_ = std::min(
+        kLogBurst,
+        log_tokens_ + kLogPerSecond * std::chrono::duration<double>(t - log_refilled_).count());
     log_refilled_ = t;
     if (log_tokens_ < 1.0) {
       ++log_suppressed_;
@@ -102,8 +101,7 @@ void ControlServer::say(LogLevel level, const std::string& text, bool essential)
     if (log_suppressed_ > 0) {
       log_(LogLevel::kWarning, "control: " + std::to_string(log_suppressed_) +
                                    " log lines left out (more than " +
-                                   std::to_string(static_cast<int>(kLogPerSecond)) +
-                                   " a second)");
+                                   std::to_string(static_cast<int>(kLogPerSecond)) + " a second)");
       log_suppressed_ = 0;
     }
   }

@@ -55,8 +55,7 @@ std::optional<std::uint8_t> next(int fd, int ms = 5000) {
 }
 
 struct Rig {
-  Rig()
-      : client(bound()), server(bound()), relay(0, port_of(server)) {}
+  Rig() : client(bound()), server(bound()), relay(0, port_of(server)) {}
   ~Rig() {
     close(client);
     close(server);

@@ -380,7 +380,6 @@ TEST(ControlServerAbuse, APeerOutsideTheGroupIsRefusedEvenWhenTheFileLetsItIn) {
   EXPECT_TRUE(log.wait_for("control: refused pid "));
 }
 
-
 // Issue 13: the log had no global limit (6.2 MB in 3.5 minutes under abuse). In virtual time:
 // a hundred clients with five bad lines each make 50 warnings and a count of the rest; a
 // second later the count is said and lines flow again; operators' commands always get in.
