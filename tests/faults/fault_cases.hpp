@@ -24,6 +24,12 @@ inline bool reach(FaultRig& rig, const std::string& state) {
     rig.hold(1.0);
     return rig.daemon().state() == "Landing";
   }
+  if (state == "Committed") {
+    // It lasts about 0.2 s, too short to catch by polling the state: its log line is enough
+    // (the cut then falls in Committed or within a poll of its end, near the crossing).
+    if (rig.daemon().ctl("trigger").rc != 0) return false;
+    return rig.daemon().wait_log("-> Committed");
+  }
   return rig.trial_to(state);
 }
 
