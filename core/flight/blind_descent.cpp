@@ -5,16 +5,17 @@
 
 namespace hoop::flight {
 
-double blind_fraction(const BlindDescentProfile& p, double since, double climb_brake) {
+double blind_fraction(const BlindDescentProfile& p, double since, double climb_brake, double push) {
+  if (push < 0.0) push = p.push_time;
   if (since < climb_brake) return p.brake_fraction;
   since -= climb_brake;
-  if (since < p.push_time) return p.push_fraction;
-  return std::max(p.hold_floor, p.hold_fraction - p.hold_ramp * (since - p.push_time));
+  if (since < push) return p.push_fraction;
+  return std::max(p.hold_floor, p.hold_fraction - p.hold_ramp * (since - push));
 }
 
 double blind_touchdown_time(const BlindDescentProfile& p, double height, double g,
                             double drag_per_mass, double estimate_high, double v_up,
-                            double climb_brake) {
+                            double climb_brake, double push) {
   // Integrated rather than solved: the ramp, the floor and the drag make a closed form longer
   // than the loop. 1 ms steps; at most a minute (a profile that never descends).
   constexpr double dt = 1e-3;
@@ -23,7 +24,7 @@ double blind_touchdown_time(const BlindDescentProfile& p, double height, double 
   double drop = 0.0, v = -v_up, t = 0.0;  // v: downwards
   const double h = std::max(0.0, height);
   while (drop < h && t < kMaxS) {
-    const double a = g * (1.0 - blind_fraction(p, t, climb_brake) * over) - drag_per_mass * v;
+    const double a = g * (1.0 - blind_fraction(p, t, climb_brake, push) * over) - drag_per_mass * v;
     v += a * dt;
     drop += v * dt;
     t += dt;
@@ -37,6 +38,10 @@ BlindPlan plan_blind_descent(const BlindDescentProfile& p, const BlindStart& s) 
                           s.nominal_hover * (1.0 + p.hover_band));
   const double v_up = s.velocity.z();
   if (v_up > p.brake_from) plan.climb_brake = v_up / (s.g * (1.0 - p.brake_fraction));
+  // The push only starts a descent: one already under way needs the rest of it, or none (a
+  // loss in a trial's descending pass touched down at 1.9 m/s with the whole push on top).
+  const double pushed_speed = s.g * (1.0 - p.push_fraction) * p.push_time;
+  plan.push = p.push_time * std::clamp(1.0 + v_up / pushed_speed, 0.0, 1.0);
   const Eigen::Vector2d vh = s.velocity.head<2>();
   const double speed = vh.norm();
   if (speed > p.brake_from) {
@@ -52,7 +57,7 @@ BlindPlan plan_blind_descent(const BlindDescentProfile& p, const BlindStart& s) 
     plan.tilt_time = speed / (s.g * tilt);
   }
   plan.stop_at = blind_touchdown_time(p, s.height, s.g, s.drag_per_mass, p.estimate_high, v_up,
-                                      plan.climb_brake) +
+                                      plan.climb_brake, plan.push) +
                  p.margin;
   return plan;
 }
@@ -63,7 +68,7 @@ BlindCommand blind_descent(const BlindDescentProfile& p, const BlindPlan& plan, 
     c.done = true;
     return c;  // zero thrust, level
   }
-  c.command.thrust = plan.hover * blind_fraction(p, since, plan.climb_brake);
+  c.command.thrust = plan.hover * blind_fraction(p, since, plan.climb_brake, plan.push);
   if (since < plan.tilt_time) {
     c.command.roll = plan.roll;
     c.command.pitch = plan.pitch;

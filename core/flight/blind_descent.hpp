@@ -54,6 +54,7 @@ struct BlindDescentProfile {
 struct BlindPlan {
   double hover = 0.0;        // N, the hover thrust the fractions apply to
   double climb_brake = 0.0;  // s under brake_fraction first (0: not climbing)
+  double push = 0.5;         // s of push_fraction next: less for a descent under way
   double roll = 0.0;         // rad, the horizontal brake's tilt...
   double pitch = 0.0;
   double tilt_time = 0.0;  // s ...held this long
@@ -78,8 +79,9 @@ struct BlindCommand {
 };
 
 // The fraction of the hover thrust commanded `since` seconds into the descent after a climb
-// brake of `climb_brake` seconds.
-double blind_fraction(const BlindDescentProfile& profile, double since, double climb_brake = 0.0);
+// brake of `climb_brake` seconds, with a push of `push` seconds (< 0: the profile's).
+double blind_fraction(const BlindDescentProfile& profile, double since, double climb_brake = 0.0,
+                      double push = -1.0);
 
 // The time from the start of the descent to the floor (z = 0) from `height` (m) rising at
 // `v_up` (m/s), by the profile's kinematics with vertical drag `drag_per_mass` (1/s) and
@@ -87,7 +89,7 @@ double blind_fraction(const BlindDescentProfile& profile, double since, double c
 // (1 + `estimate_high`).
 double blind_touchdown_time(const BlindDescentProfile& profile, double height, double g,
                             double drag_per_mass, double estimate_high = 0.0, double v_up = 0.0,
-                            double climb_brake = 0.0);
+                            double climb_brake = 0.0, double push = -1.0);
 
 // The command `since` seconds into the descent.
 BlindCommand blind_descent(const BlindDescentProfile& profile, const BlindPlan& plan, double since);

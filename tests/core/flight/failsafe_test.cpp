@@ -149,6 +149,23 @@ TEST(BlindDescent, AClimbIsBrakedFirstAndTheHoverEstimateIsKeptNearNominal) {
   EXPECT_LE(z, 0.0) << "still " << z << " m up when the motors stop at " << plan.stop_at << " s";
 }
 
+// A descent already under way gets only the rest of the push: none at the push's own final
+// speed (0.49 m/s), half at half of it. A loss in a trial's descending pass (GoalHover)
+// touched down at 1.9 m/s with the whole push on top.
+TEST(BlindDescent, ADescentUnderWayGetsOnlyTheRestOfThePush) {
+  const BlindDescentProfile p;
+  BlindStart s = at_rest(2.0);
+  const double pushed = 9.81 * 0.1 * 0.5;
+  s.velocity = {0.0, 0.0, -pushed};
+  const BlindPlan none = plan_blind_descent(p, s);
+  EXPECT_NEAR(none.push, 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(blind_descent(p, none, 0.0).command.thrust, 0.96 * 0.3) << "straight to hold";
+  s.velocity.z() = -pushed / 2;
+  EXPECT_NEAR(plan_blind_descent(p, s).push, 0.25, 1e-12);
+  s.velocity.z() = 1.0;  // climbing: braked first, then the whole push
+  EXPECT_DOUBLE_EQ(plan_blind_descent(p, s).push, 0.5);
+}
+
 // A dash is braked with a tilt against it, in the vehicle's yaw frame, for as long as its
 // deceleration takes, with the tilt's lost lift made good; then level.
 TEST(BlindDescent, ADashIsBrakedWithATiltAgainstIt) {
@@ -208,10 +225,12 @@ TEST(Failsafes, MocapLostWhileLandingIsABlindDescentThatStopsTheMotors) {
   // From 1.6 m: the profile's touchdown plus the margin, after the stale limit.
   const BlindDescentProfile profile;
   const auto& vehicle = settings().vehicle;
+  // Landing at 0.4 m/s down: most of the push is done already (0.4 of its 0.49 m/s).
+  const double push = 0.5 * (1.0 - 0.4 / (vehicle.gravity * 0.1 * 0.5));
   EXPECT_NEAR(stopped_at - lost_at,
               settings().mocap_stale +
                   blind_touchdown_time(profile, 1.6, vehicle.gravity,
-                                       vehicle.drag.z() / vehicle.mass, 0.04, -0.4) +
+                                       vehicle.drag.z() / vehicle.mass, 0.04, -0.4, 0.0, push) +
                   profile.margin,
               0.05);
   EXPECT_EQ(h.pipeline.stats().last_fault,
