@@ -19,6 +19,7 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "tests/faults/udp_relay.hpp"
@@ -233,6 +234,7 @@ class FaultRig {
     std::string text = read_file(HOOP_SOURCE_DIR "/config/hoopsim.yaml");
     auto replace_line = [&](const std::string& key, const std::string& value) {
       const auto at = text.find("\n  " + key + ":");
+      if (at == std::string::npos) throw std::runtime_error("config/hoopsim.yaml has no " + key);
       const auto end = text.find('\n', at + 1);
       text = text.substr(0, at) + "\n  " + key + ": " + value + text.substr(end);
     };

@@ -46,7 +46,6 @@ TEST_P(MocapCutIn, LeavesTheVehicleSafe) {
     v = land_after(rig);
     EXPECT_EQ(v.outcome, "landed") << v.to_string() << "\n" << rig.log_since_mark();
   } else {
-    latency = rig.latency_ms("-> BlindDescent");
     ASSERT_TRUE(rig.daemon().wait_log("-> BlindDescent")) << rig.daemon().log();
     latency = rig.latency_ms("-> BlindDescent");
     ASSERT_TRUE(latency) << rig.log_since_mark();

@@ -60,6 +60,11 @@ struct Rig {
     close(client);
     close(server);
   }
+  // The first datagram up: the server learns where the relay writes from, the relay its client.
+  void open() {
+    up(0);
+    ASSERT_EQ(at_server_noting_sender(), 0);
+  }
   // Client to server through the relay, and the server's answer back (to the relay's port).
   void up(std::uint8_t b) { send_to(client, relay.port(), b); }
   std::optional<std::uint8_t> at_server() { return next(server); }
@@ -87,16 +92,14 @@ struct Rig {
 
 TEST(UdpRelay, PassesBothWaysUntouchedWithoutFaults) {
   Rig r;
-  r.up(1);
-  EXPECT_EQ(r.at_server_noting_sender(), 1);
+  r.open();
   r.down(2);
   EXPECT_EQ(next(r.client), 2) << "back to the client that wrote";
 }
 
 TEST(UdpRelay, ACutDropsEverythingAndClearingRestoresIt) {
   Rig r;
-  r.up(1);
-  ASSERT_EQ(r.at_server_noting_sender(), 1);
+  r.open();
   r.relay.set(UdpRelay::kUp, hoop::testing::cut());
   r.up(2);
   // Faults apply when the relay reads a datagram: clear only once it has read this one.
@@ -110,8 +113,7 @@ TEST(UdpRelay, ACutDropsEverythingAndClearingRestoresIt) {
 
 TEST(UdpRelay, DuplicatesAndReordersWhenAsked) {
   Rig r;
-  r.up(1);
-  ASSERT_EQ(r.at_server_noting_sender(), 1);
+  r.open();
   r.relay.set(UdpRelay::kDown, hoop::testing::duplicated());
   r.down(7);
   EXPECT_EQ(next(r.client), 7);
@@ -125,8 +127,7 @@ TEST(UdpRelay, DuplicatesAndReordersWhenAsked) {
 
 TEST(UdpRelay, LossDropsAboutItsShare) {
   Rig r;
-  r.up(0);
-  ASSERT_EQ(r.at_server_noting_sender(), 0);
+  r.open();
   r.relay.set(UdpRelay::kUp, hoop::testing::lossy(0.5));
   for (std::uint64_t i = 0; i < 400; ++i) {
     r.up(1);
