@@ -14,10 +14,13 @@ vehicle:
   thrust_max: 0.5                 # N, collective thrust the planner may use
   torque_max: [0.01, 0.01, 0.002] # N m, planner's limits on |tau_phi|, |tau_theta|, |tau_psi|
   radius: 0.065                   # m, collision radius including propellers
+  power_path: linear_0.120        # what a thrust command means on the firmware: raw_duty (2015.08 and
+                                  # earlier), battery_scaled (2016.09-2025.02), linear_0.1125 (2025.09,
+                                  # 2025.12), linear_0.120 (2026.04 and later)
   rotor:
     thrust_coefficients: [2.130295e-11, 1.032633e-06, 0.00054845600]  # N per motor = a p^2 + b p + c, p in [0, 65535]
     yaw_torque_per_thrust: 0.006  # m, yaw torque per newton of motor thrust
-    time_constant: 0.03           # s, first-order motor lag
+    time_constant: 0.0625         # s, first-order motor lag (identified: 62-65 ms)
     arm_length: 0.046             # m, motor to centre
 
 estimation:

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "core/control/tracking_gains.hpp"
+#include "core/firmware/release.hpp"
 #include "core/model/quad_params.hpp"
 #include "core/slq/slq_settings.hpp"
 #include "core/trial/state_machine.hpp"
@@ -26,7 +27,7 @@ struct RotorConfig {
   // N per motor = a p² + b p + c for PWM p in [0, 65535] (Förster 2015).
   Vec3 thrust_coefficients{2.130295e-11, 1.032633e-6, 5.484560e-4};
   double yaw_torque_per_thrust = 0.006;  // m
-  double time_constant = 0.03;           // s, first-order motor lag
+  double time_constant = 0.0625;         // s, first-order motor lag (Förster; firmware INDI model)
   double arm_length = 0.046;             // m, motor to centre
   bool operator==(const RotorConfig&) const = default;
 };
@@ -35,6 +36,9 @@ struct VehicleConfig {
   std::string name = "cf1";  // namespaces DDS topics and logs; [A-Za-z0-9_]
   model::QuadParams model;   // mass, inertia, drag, gravity, thrust and torque limits
   double radius = 0.065;     // m, collision radius including propellers
+  // What a legacy thrust command means on the vehicle's firmware (core/firmware/release.hpp);
+  // the link refuses to arm a vehicle whose release runs another one.
+  firmware::PowerPath power_path = firmware::PowerPath::kLinear120;
   RotorConfig rotor;
   bool operator==(const VehicleConfig&) const = default;
 };

@@ -50,6 +50,12 @@ inline constexpr ChoiceTable<LogLevel, 5> kLogLevels{{{"trace", LogLevel::kTrace
                                                       {"warn", LogLevel::kWarn},
                                                       {"error", LogLevel::kError}}};
 
+inline constexpr ChoiceTable<firmware::PowerPath, 4> kPowerPaths{
+    {{"raw_duty", firmware::PowerPath::kRawDuty},
+     {"battery_scaled", firmware::PowerPath::kBatteryScaled},
+     {"linear_0.1125", firmware::PowerPath::kLinear1125},
+     {"linear_0.120", firmware::PowerPath::kLinear120}}};
+
 constexpr auto kRequired = Need::kRequired;
 constexpr auto kOptional = Need::kOptional;
 
@@ -72,6 +78,7 @@ void visit(V& v, VehicleConfig& c) {
   v.number("thrust_max", c.model.thrust_max, positive_up_to(100.0), "N", kOptional);
   v.vec3("torque_max", c.model.torque_max, positive_up_to(10.0), "N m", kOptional);
   v.number("radius", c.radius, positive_up_to(1.0), "m", kOptional);
+  v.choice("power_path", c.power_path, kPowerPaths);
   v.section("rotor", c.rotor, kOptional);
 }
 

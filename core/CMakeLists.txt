@@ -12,6 +12,7 @@ add_library(hoop_core STATIC
   model/quad_model.cpp
   model/quad_params.cpp
   model/thrust_map.cpp
+  firmware/release.cpp
   sim/crazyflie_plant.cpp
   scoring/forecast_scorer.cpp
   scoring/mocap_trial_scorer.cpp

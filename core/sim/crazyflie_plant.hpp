@@ -23,7 +23,12 @@ struct RotorParams {
   double speed_offset = 380.8359;
   Eigen::Vector3d drag{9.1785e-7, 9.1785e-7, 10.311e-7};  // F = −K (Σω) v_body
   double yaw_torque_per_thrust = 0.006;                   // m
-  double time_constant = 0.03;                            // s
+  // First-order command-to-thrust lag: Förster's identified poles (64.7 / 77.5 ms) and the
+  // firmware's INDI actuator model (62.5 ms) agree on about 62 ms.
+  double time_constant = 0.0625;  // s
+  // The true thrust over the nominal (battery, propeller wear, a heavier motor): the scenario's
+  // vehicle section draws it per trial; the flight software never sees it.
+  double thrust_scale = 1.0;
   double arm_length = 0.046;                              // m, motor to centre
 };
 

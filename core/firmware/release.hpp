@@ -1,0 +1,49 @@
+#pragma once
+// Which Crazyflie firmware a vehicle runs, and what that means for the two behaviours that
+// changed between releases and that the ground station must follow
+// (docs/protocols/crazyflie.md "Power path" and "Logging protocol versions"):
+//   - the power path: what a legacy thrust command becomes at the motors;
+//   - whether the log block's v2 start command is understood (2024.10 and later).
+// Releases are named year.month, as Bitcraze tag them (2025.02, 2026.08.1, 2024.10-rc1).
+
+#include <optional>
+#include <string_view>
+
+namespace hoop::firmware {
+
+// A release as year and month; later releases compare greater.
+struct Release {
+  int year = 0;
+  int month = 0;
+  auto operator<=>(const Release&) const = default;
+};
+
+// The release a version string names: its leading "YYYY.MM" (the platform service's firmware
+// version, e.g. "2026.08", "2024.10.2 +12", "2025.02+emulated"). nullopt when it does not start
+// so (a development build, "dirty", an empty string).
+std::optional<Release> parse_release(std::string_view version);
+
+// The power paths, oldest first (bitcraze/crazyflie-firmware motors.c, stabilizer.c,
+// platform_defaults_cf2.h of the releases named).
+enum class PowerPath {
+  kRawDuty,        // 2015.08 and earlier: the mixer output is the motor duty
+  kBatteryScaled,  // 2016.09 to 2025.02: duty scaled by a grams-to-volts fit over the battery
+  kLinear1125,     // 2025.09, 2025.12: thrust linear in the command, 0.1125 N per motor at full
+  kLinear120,      // 2026.04 and later: the same with 0.120 N per motor at full scale
+};
+
+// The power path a release runs with its defaults (battery compensation on, where it exists).
+PowerPath power_path_of(const Release& release);
+
+// The config's and the docs' name of a power path, and back.
+std::string_view power_path_name(PowerPath path);
+std::optional<PowerPath> parse_power_path(std::string_view name);
+
+// The newest release of each power path's era, for the simulated vehicle and the emulator.
+Release newest_release_with(PowerPath path);
+
+// The log block's v2 start command (period in ms) exists from 2024.10; older firmware answers
+// it with ENOEXEC and only knows the original (period in 10 ms units).
+bool has_log_start_v2(const Release& release);
+
+}  // namespace hoop::firmware
