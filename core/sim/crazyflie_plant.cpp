@@ -58,6 +58,11 @@ void CrazyfliePlant::receive(const control::LegacySetpoint& setpoint) {
   setpoint_time_ = t_;
 }
 
+void CrazyfliePlant::receive_pose(const firmware::ExternalPose& pose) {
+  last_pose_ = pose;
+  pose_time_ = t_;
+}
+
 void CrazyfliePlant::advance_to(double t) {
   while (t_ + 0.5 * kPhysicsDt < t) step();
 }

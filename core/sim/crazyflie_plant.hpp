@@ -13,6 +13,7 @@
 #include <array>
 
 #include "core/control/legacy_setpoint.hpp"
+#include "core/firmware/external_pose.hpp"
 #include "core/model/quad_params.hpp"
 
 namespace hoop::sim {
@@ -53,6 +54,8 @@ class CrazyfliePlant {
 
   // A setpoint arriving over the radio at the plant's current time.
   void receive(const control::LegacySetpoint& setpoint);
+  // An external pose arriving over the radio at the plant's current time.
+  void receive_pose(const firmware::ExternalPose& pose);
 
   // Advance by whole physics steps until `t` (s).
   void advance_to(double t);
@@ -92,6 +95,8 @@ class CrazyfliePlant {
   control::LegacySetpoint setpoint_{};
   double setpoint_time_ = -1e9;
   bool thrust_locked_ = true;
+  firmware::ExternalPose last_pose_{};
+  double pose_time_ = -1e9;
   bool cut_off_ = false;
 
   // Controller state (firmware units: degrees, deg/s).

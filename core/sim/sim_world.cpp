@@ -68,6 +68,10 @@ void SimWorld::step(double t) {
     plant_.receive(radio_.front().setpoint);
     radio_.pop_front();
   }
+  while (!poses_.empty() && poses_.front().at <= t + 1e-12) {
+    plant_.receive_pose(poses_.front().pose);
+    poses_.pop_front();
+  }
   plant_.advance_to(t);
   if (hoop_ && t < hoop_down_) {
     scorer_.update(t, plant_.position(), hoop_->centre(t), hoop_->normal(t));
@@ -106,6 +110,12 @@ std::optional<flight::MocapFrame> SimWorld::arrived_frame(double t) {
 void SimWorld::send(double t, const control::LegacySetpoint& setpoint) {
   if (chance_(rng_) >= sc_.radio.loss_probability) {
     radio_.push_back({t + draw_.radio_latency, setpoint});
+  }
+}
+
+void SimWorld::send_pose(double t, const firmware::ExternalPose& pose) {
+  if (chance_(rng_) >= sc_.radio.loss_probability) {
+    poses_.push_back({t + draw_.radio_latency, pose});
   }
 }
 

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "core/control/legacy_setpoint.hpp"
+#include "core/firmware/external_pose.hpp"
 #include "core/flight/mocap_frame.hpp"
 #include "core/sim/crazyflie_plant.hpp"
 #include "core/sim/crossing_scorer.hpp"
@@ -33,6 +34,9 @@ class SimWorld {
   std::optional<flight::MocapFrame> arrived_frame(double t);
   // A setpoint sent at t: lost with the radio's probability, else received after its latency.
   void send(double t, const control::LegacySetpoint& setpoint);
+  // An external pose streamed at t: over the same radio (latency and loss) to the vehicle's
+  // onboard estimator.
+  void send_pose(double t, const firmware::ExternalPose& pose);
   // The hoop leaves the hand at t (once).
   void throw_hoop_at(double t);
   // After the flight software's turn at t: releases the hoop when due.
@@ -55,6 +59,10 @@ class SimWorld {
     double at;
     control::LegacySetpoint setpoint;
   };
+  struct RadioedPose {
+    double at;
+    firmware::ExternalPose pose;
+  };
 
   const Scenario& sc_;
   Rng rng_;
@@ -69,6 +77,7 @@ class SimWorld {
   long next_frame_ = 0;
   std::deque<Delivery> mocap_;
   std::deque<Radioed> radio_;
+  std::deque<RadioedPose> poses_;
   std::uniform_real_distribution<double> chance_{0.0, 1.0};
 };
 
