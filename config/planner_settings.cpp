@@ -68,7 +68,6 @@ flight::PipelineSettings pipeline_settings(const Config& c) {
 
 sim::RotorParams rotor_params(const VehicleConfig& v) {
   sim::RotorParams r;
-  r.thrust_coefficients = v.rotor.thrust_coefficients;
   r.yaw_torque_per_thrust = v.rotor.yaw_torque_per_thrust;
   r.time_constant = v.rotor.time_constant;
   r.arm_length = v.rotor.arm_length;

@@ -12,7 +12,13 @@ add_library(hoop_core STATIC
   model/quad_model.cpp
   model/quad_params.cpp
   model/thrust_map.cpp
+  firmware/attitude_controller.cpp
+  firmware/attitude_estimator.cpp
+  firmware/commander.cpp
+  firmware/crazyflie_firmware.cpp
+  firmware/power_distribution.cpp
   firmware/release.cpp
+  sim/battery.cpp
   sim/crazyflie_plant.cpp
   scoring/forecast_scorer.cpp
   scoring/mocap_trial_scorer.cpp

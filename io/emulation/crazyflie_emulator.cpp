@@ -15,26 +15,25 @@ namespace hoop::io {
 using wire::CrtpPacket;
 using wire::CrtpPort;
 
-CrazyflieEmulator::CrazyflieEmulator(const CrazyflieEmulatorOptions& options)
-    : options_(options), battery_v_(options.battery_v), armed_(!options.requires_arming) {}
+namespace {
 
-void CrazyflieEmulator::advance(double t) {
-  if (t <= now_) return;
-  now_ = t;
-  if (estop_watchdog_started_ && t - estop_watchdog_t_ > kEmergencyStopWatchdogS) {
-    emergency_stop();
-  }
-  // The commander watchdog's cut locks the vehicle only when it was flying (the supervisor's
-  // transition from flying to locked); on the ground the motors were idle anyway.
-  if (!locked_ && std::isfinite(last_setpoint_t_) && t - last_setpoint_t_ > kWatchdogShutdownS &&
-      motors_running()) {
-    locked_ = true;
-  }
+firmware::FirmwareSettings own_firmware(const CrazyflieEmulatorOptions& options) {
+  firmware::FirmwareSettings s;
+  s.requires_arming = options.requires_arming;
+  return s;
 }
 
-bool CrazyflieEmulator::motors_running() const {
-  return last_legacy_.has_value() && !stopped_ && !emergency_stopped_ && !locked_ && armed_ &&
-         effective_.thrust > 0 && now_ < released_at_;
+}  // namespace
+
+CrazyflieEmulator::CrazyflieEmulator(const CrazyflieEmulatorOptions& options,
+                                     firmware::CrazyflieFirmware* vehicle)
+    : options_(options),
+      battery_v_(options.battery_v),
+      own_(own_firmware(options)),
+      vehicle_(vehicle != nullptr ? vehicle : &own_) {}
+
+float CrazyflieEmulator::battery() const {
+  return vehicle_ == &own_ ? battery_v_ : static_cast<float>(vehicle_->battery_voltage());
 }
 
 void CrazyflieEmulator::handle(const CrtpPacket& in, double t, Replies& out) {
@@ -88,7 +87,7 @@ void CrazyflieEmulator::poll(double t, Replies& out) {
   var(EmulatedLogVar::kRoll) = s.roll_deg;
   var(EmulatedLogVar::kPitch) = s.pitch_deg;
   var(EmulatedLogVar::kThrust) = s.thrust;
-  var(EmulatedLogVar::kVbat) = battery_v_;
+  var(EmulatedLogVar::kVbat) = battery();
   var(EmulatedLogVar::kSupervisorInfo) = supervisor_bits(t);
   if (last_pose_) {
     var(EmulatedLogVar::kLocX) = last_pose_->x;
@@ -105,44 +104,22 @@ void CrazyflieEmulator::poll(double t, Replies& out) {
   }
 }
 
-control::LegacySetpoint CrazyflieEmulator::setpoint_in_effect(double t) const {
-  if (!last_legacy_ || stopped_ || emergency_stopped_ || locked_ || !armed_ || t >= released_at_) {
-    return {};
-  }
-  const double age = t - last_setpoint_t_;
-  if (age > kWatchdogShutdownS) return {};
-  control::LegacySetpoint s = effective_;
-  if (age > kWatchdogLevelS) {
-    s.roll_deg = 0;
-    s.pitch_deg = 0;
-    s.yaw_rate_deg_s = 0;
-  }
-  return s;
-}
-
-CommanderWatchdog CrazyflieEmulator::watchdog(double t) const {
-  if (!std::isfinite(last_setpoint_t_) || stopped_ || t >= released_at_) {
-    return CommanderWatchdog::kIdle;
-  }
-  const double age = t - last_setpoint_t_;
-  if (age > kWatchdogShutdownS) return CommanderWatchdog::kShutdown;
-  if (age > kWatchdogLevelS) return CommanderWatchdog::kLevelled;
-  return CommanderWatchdog::kActive;
-}
-
 std::uint16_t CrazyflieEmulator::supervisor_bits(double t) const {
-  const bool down = locked_ || emergency_stopped_;
+  const firmware::Commander& c = commander();
+  const bool down = c.locked() || c.emergency_stopped();
   std::uint16_t bits = 0;
-  if (!down) bits |= wire::kSupervisorBitCanBeArmed;
-  if (armed_) bits |= wire::kSupervisorBitArmed;
-  if (!options_.requires_arming) bits |= wire::kSupervisorBitAutoArmed;
-  if (armed_ && !down) bits |= wire::kSupervisorBitCanFly;
+  if (!down && !c.crashed()) bits |= wire::kSupervisorBitCanBeArmed;
+  if (c.armed()) bits |= wire::kSupervisorBitArmed;
+  if (!c.requires_arming()) bits |= wire::kSupervisorBitAutoArmed;
+  if (c.armed() && !down && !c.crashed()) bits |= wire::kSupervisorBitCanFly;
   if (setpoint_in_effect(t).thrust > 0) bits |= wire::kSupervisorBitFlying;
+  if (c.crashed()) bits |= wire::kSupervisorBitCrashed;
   if (down) bits |= wire::kSupervisorBitLocked;
   return bits;
 }
 
 void CrazyflieEmulator::handle_setpoint_port(const CrtpPacket& in, double t) {
+  firmware::Commander& c = vehicle_->commander();
   if (in.port() == static_cast<std::uint8_t>(CrtpPort::kCommander)) {
     auto s = wire::decode_legacy_setpoint(in);
     if (!s) {
@@ -150,17 +127,7 @@ void CrazyflieEmulator::handle_setpoint_port(const CrtpPacket& in, double t) {
       return;
     }
     ++counters_.legacy_setpoints;
-    last_legacy_ = *s;
-    last_setpoint_t_ = t;
-    stopped_ = false;
-    released_at_ = INFINITY;
-    if (s->thrust == 0) thrust_locked_ = false;
-    effective_ = *s;
-    if (thrust_locked_ || s->thrust < control::kLegacyThrustMin) {
-      effective_.thrust = 0;
-    } else {
-      effective_.thrust = std::min(s->thrust, control::kLegacyThrustMax);
-    }
+    c.legacy(*s, t);
     return;
   }
   if (in.channel() == wire::kGenericChannelMeta) {
@@ -169,7 +136,7 @@ void CrazyflieEmulator::handle_setpoint_port(const CrtpPacket& in, double t) {
       ++counters_.malformed;
       return;
     }
-    released_at_ = std::min(released_at_, t + *ms * 1e-3);
+    c.notify_stop(*ms * 1e-3, t);
     return;
   }
   auto type = wire::decode_generic_setpoint_type(in);
@@ -177,17 +144,17 @@ void CrazyflieEmulator::handle_setpoint_port(const CrtpPacket& in, double t) {
     ++counters_.malformed;
     return;
   }
-  last_setpoint_t_ = t;
   if (*type == wire::kGenericTypeStop) {
     ++counters_.stops;
-    stopped_ = true;
+    c.generic_stop(t);
   } else {
     ++counters_.other_setpoints;
+    c.generic_other(t);
   }
 }
 
 void CrazyflieEmulator::handle_localization(const CrtpPacket& in, double t) {
-  (void)t;
+  firmware::Commander& c = vehicle_->commander();
   if (in.channel() == wire::kLocChannelExtPosition) {
     auto p = wire::decode_external_position(in);
     if (!p) {
@@ -201,6 +168,8 @@ void CrazyflieEmulator::handle_localization(const CrtpPacket& in, double t) {
     pose.y = p->y;
     pose.z = p->z;
     last_pose_ = pose;
+    vehicle_->receive_pose(
+        {Eigen::Vector3d(p->x, p->y, p->z), Eigen::Quaterniond::Identity(), false}, t);
     return;
   }
   auto type = wire::decode_localization_type(in);
@@ -210,11 +179,10 @@ void CrazyflieEmulator::handle_localization(const CrtpPacket& in, double t) {
   }
   switch (*type) {
     case wire::kLocTypeEmergencyStop:
-      emergency_stop();
+      c.emergency_stop();
       break;
     case wire::kLocTypeEmergencyStopWatchdog:
-      estop_watchdog_started_ = true;
-      estop_watchdog_t_ = t;
+      c.kick_emergency_stop_watchdog(t);
       break;
     case wire::kLocTypeExtPose: {
       auto pose = wire::decode_external_pose(in);
@@ -224,6 +192,9 @@ void CrazyflieEmulator::handle_localization(const CrtpPacket& in, double t) {
       }
       ++counters_.poses;
       last_pose_ = *pose;
+      vehicle_->receive_pose({Eigen::Vector3d(pose->x, pose->y, pose->z),
+                              Eigen::Quaterniond(pose->qw, pose->qx, pose->qy, pose->qz), true},
+                             t);
       break;
     }
     default:
@@ -239,7 +210,7 @@ void CrazyflieEmulator::handle_supervisor(const CrtpPacket& in, double t, Replie
     return;
   }
   const std::uint8_t cmd = in.payload[0];
-  const bool down = locked_ || emergency_stopped_;
+  firmware::Commander& c = vehicle_->commander();
   if (in.channel() == wire::kSupervisorChannelInfo) {
     if (cmd == 0 || cmd > wire::kSupervisorQueryBitfield) {
       ++counters_.ignored;
@@ -262,24 +233,23 @@ void CrazyflieEmulator::handle_supervisor(const CrtpPacket& in, double t, Replie
         ++counters_.malformed;
         return;
       }
-      const bool arm = in.payload[1] != 0;
-      const bool success = !(arm && down);
-      if (success) armed_ = arm;
-      out.push(
-          wire::encode_supervisor_command_reply({wire::SupervisorCommand::kArm, success, armed_}));
+      const bool success = c.request_arming(in.payload[1] != 0);
+      out.push(wire::encode_supervisor_command_reply(
+          {wire::SupervisorCommand::kArm, success, c.armed()}));
       return;
     }
-    case wire::SupervisorCommand::kRecover:
-      // No crash to recover from here; a locked or emergency-stopped vehicle stays so.
-      out.push(
-          wire::encode_supervisor_command_reply({wire::SupervisorCommand::kRecover, !down, !down}));
+    case wire::SupervisorCommand::kRecover: {
+      // A locked or emergency-stopped vehicle stays so; a crashed one recovers when upright.
+      const bool success = c.request_recovery();
+      out.push(wire::encode_supervisor_command_reply(
+          {wire::SupervisorCommand::kRecover, success, !c.crashed() && success}));
       return;
+    }
     case wire::SupervisorCommand::kEmergencyStop:
-      emergency_stop();
+      c.emergency_stop();
       return;
     case wire::SupervisorCommand::kEmergencyStopWatchdog:
-      estop_watchdog_started_ = true;
-      estop_watchdog_t_ = t;
+      c.kick_emergency_stop_watchdog(t);
       return;
   }
   ++counters_.ignored;

@@ -1,25 +1,21 @@
 #pragma once
 // A Crazyflie at the packet level: what its firmware answers and does for each CRTP packet,
 // for the tests of every carrier and for `hoopsim serve` (a simulated Crazyflie on a UDP port).
-// Behaviour follows bitcraze/crazyflie-firmware (docs/protocols/crtp.md):
-//   - legacy setpoints (crtp_commander_rpyt.c): thrust stays locked (0) until one setpoint
-//     with thrust 0 arrives; thrust below 1000 is 0, above 60000 clamped;
-//   - the commander watchdog (commander.c): 500 ms without a setpoint levels the attitude out
-//     (roll, pitch, yaw rate 0; thrust kept), 2 s cuts the motors; a cut while the motors ran
-//     locks the vehicle until reboot (the supervisor's "locked"); while idle it only cuts;
-//   - the generic stop setpoint (crtp_commander_generic.c) stops the motors until the next
-//     setpoint; notify-setpoint-stop hands priority back (to a high-level commander, which
-//     this emulator does not have: motors off once remain_valid_ms has passed);
-//   - the emergency stop latches until reboot: the supervisor's (port 9, only when the
-//     protocol version is 12 or more) or the localization port's (type 3, every version);
-//     its watchdog (supervisor 0x04 or localization type 4) stops the motors when not repeated
-//     within 1 s once started;
+// Behaviour follows bitcraze/crazyflie-firmware (docs/protocols/crtp.md). What the packets
+// do to the vehicle is the firmware model's (core/firmware/crazyflie_firmware.hpp): setpoints,
+// stops, emergency stops and their watchdog, arming and crash recovery go to its commander
+// (core/firmware/commander.hpp), external poses to its estimator. The emulator is that
+// firmware's CRTP face: the ports and their replies,
+//   - the supervisor port only when the protocol version is 12 or more; the localization
+//     port's emergency stop (type 3) and its watchdog (type 4) on every version;
 //   - arm/disarm and crash recovery (supervisor.c), parameters by name (param_logic.c), log
 //     TOC, blocks and data (log.c), the protocol and firmware version (platformservice.c),
 //     the link echo and source (crtpservice.c), external position and pose
 //     (crtp_localization_service.c).
 // Safelink is the radio's business (the Crazyflie's nRF51): handle() echoes the FF 05 01
 // handshake so that a Crazyradio fake can run it; null packets get no reply.
+// It drives the firmware of a simulated vehicle (`hoopsim serve`: the world's plant), or a
+// firmware of its own that no vehicle steps (the carriers' tests).
 // No allocation after construction; one thread.
 
 #include <array>
@@ -30,6 +26,7 @@
 #include <string_view>
 
 #include "core/control/legacy_setpoint.hpp"
+#include "core/firmware/crazyflie_firmware.hpp"
 #include "io/emulation/emulated_log.hpp"
 #include "io/emulation/emulated_params.hpp"
 #include "io/wire/crtp_localization.hpp"
@@ -73,28 +70,24 @@ struct CrazyflieEmulatorOptions {
   double boot_time = 0.0;  // daemon seconds at which it started: log timestamps count from it
 };
 
-enum class CommanderWatchdog : std::uint8_t {
-  kIdle,      // no setpoint in effect (none yet, stopped, or priority handed back)
-  kActive,    // the last setpoint is under 500 ms old
-  kLevelled,  // 500 ms to 2 s: attitude levelled out, thrust kept
-  kShutdown,  // over 2 s: motors cut (and locked, if they were running)
-};
+using firmware::CommanderWatchdog;
 
 class CrazyflieEmulator {
  public:
   using Replies = EmulatorReplies;
-  static constexpr double kWatchdogLevelS = 0.5;
-  static constexpr double kWatchdogShutdownS = 2.0;
-  static constexpr double kEmergencyStopWatchdogS = 1.0;
-
-  explicit CrazyflieEmulator(const CrazyflieEmulatorOptions& options = {});
+  // `vehicle`: the firmware of the simulated vehicle it speaks for, which must outlive the
+  // emulator; none: a firmware of its own (the options' arming and battery).
+  explicit CrazyflieEmulator(const CrazyflieEmulatorOptions& options = {},
+                             firmware::CrazyflieFirmware* vehicle = nullptr);
 
   // One uplink packet at daemon time `t` (non-decreasing); replies are appended to `out`.
   void handle(const wire::CrtpPacket& in, double t, Replies& out);
   // Time passes: the watchdogs, and the data of started log blocks that are due.
   void poll(double t, Replies& out);
 
+  // The battery voltage it reports: the vehicle's, or this value when it has none.
   void set_battery(float volts) { battery_v_ = volts; }
+  float battery() const;
   EmulatedParams& params() { return params_; }
   const EmulatedParams& params() const { return params_; }
   std::optional<double> param(std::string_view group, std::string_view name) const {
@@ -103,16 +96,20 @@ class CrazyflieEmulator {
 
   // What the motors get at `t`: the last legacy setpoint after the thrust lock, the firmware's
   // cut and clamp and the watchdog; zero when stopped, disarmed, locked or emergency stopped.
-  control::LegacySetpoint setpoint_in_effect(double t) const;
+  control::LegacySetpoint setpoint_in_effect(double t) const { return commander().in_effect(t); }
   // The last legacy setpoint as received (before the lock); nullopt before the first.
-  std::optional<control::LegacySetpoint> last_legacy_setpoint() const { return last_legacy_; }
-  double last_setpoint_time() const { return last_setpoint_t_; }  // any setpoint; NaN: none
-  bool thrust_locked() const { return thrust_locked_; }
-  bool stopped() const { return stopped_; }
-  bool emergency_stopped() const { return emergency_stopped_; }
-  bool locked() const { return locked_; }  // the watchdog cut the motors in flight
-  bool armed() const { return armed_; }
-  CommanderWatchdog watchdog(double t) const;
+  std::optional<control::LegacySetpoint> last_legacy_setpoint() const {
+    return commander().last_legacy();
+  }
+  double last_setpoint_time() const { return commander().last_setpoint_time(); }
+  bool thrust_locked() const { return commander().thrust_locked(); }
+  bool stopped() const { return commander().stopped(); }
+  bool emergency_stopped() const { return commander().emergency_stopped(); }
+  bool locked() const { return commander().locked(); }  // the watchdog cut the motors in flight
+  bool armed() const { return commander().armed(); }
+  CommanderWatchdog watchdog(double t) const { return commander().watchdog(t); }
+  const firmware::Commander& commander() const { return vehicle_->commander(); }
+  const firmware::CrazyflieFirmware& vehicle() const { return *vehicle_; }
   std::optional<wire::ExternalPose> last_pose() const { return last_pose_; }
   std::optional<wire::ExternalPosition> last_position() const { return last_position_; }
   std::uint16_t supervisor_bits(double t) const;
@@ -132,8 +129,7 @@ class CrazyflieEmulator {
   const Counters& counters() const { return counters_; }
 
  private:
-  void advance(double t);
-  bool motors_running() const;
+  void advance(double t) { vehicle_->commander().advance(t); }
   void handle_setpoint_port(const wire::CrtpPacket& in, double t);
   void handle_localization(const wire::CrtpPacket& in, double t);
   void handle_supervisor(const wire::CrtpPacket& in, double t, Replies& out);
@@ -141,26 +137,14 @@ class CrazyflieEmulator {
   void handle_log(const wire::CrtpPacket& in, double t, Replies& out);
   void handle_platform(const wire::CrtpPacket& in, Replies& out);
   void handle_link(const wire::CrtpPacket& in, Replies& out);
-  void emergency_stop() { emergency_stopped_ = true; }
 
   CrazyflieEmulatorOptions options_;
   EmulatedParams params_;
   EmulatedLog log_;
   Counters counters_;
-  double now_ = -INFINITY;
   float battery_v_;
-
-  std::optional<control::LegacySetpoint> last_legacy_;
-  control::LegacySetpoint effective_{};  // last legacy setpoint after lock, cut and clamp
-  double last_setpoint_t_ = NAN;
-  bool thrust_locked_ = true;
-  bool stopped_ = false;
-  double released_at_ = INFINITY;  // notify-setpoint-stop: the setpoint is void from then on
-  bool locked_ = false;
-  bool emergency_stopped_ = false;
-  bool estop_watchdog_started_ = false;
-  double estop_watchdog_t_ = 0;
-  bool armed_;
+  firmware::CrazyflieFirmware own_;  // used when no vehicle is given
+  firmware::CrazyflieFirmware* vehicle_;
   std::optional<wire::ExternalPose> last_pose_;
   std::optional<wire::ExternalPosition> last_position_;
 };

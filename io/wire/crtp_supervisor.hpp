@@ -32,6 +32,7 @@ inline constexpr std::uint16_t kSupervisorBitAutoArmed = 1 << 2;
 inline constexpr std::uint16_t kSupervisorBitCanFly = 1 << 3;
 inline constexpr std::uint16_t kSupervisorBitFlying = 1 << 4;
 inline constexpr std::uint16_t kSupervisorBitLocked = 1 << 6;
+inline constexpr std::uint16_t kSupervisorBitCrashed = 1 << 7;
 
 CrtpPacket encode_supervisor_arm(bool arm);              // [0x01][0 = disarm, 1 = arm]
 CrtpPacket encode_supervisor_recover();                  // [0x02]

@@ -17,9 +17,11 @@ struct Loop {
   model::QuadParams body;
   RotorParams rotors;
   CrazyfliePlant plant{body, rotors};
+  // The current firmware's linear power path (0.120 N per motor at full scale) as a
+  // quadratic map with a = c = 0.
+  Vector3d linear{0.0, 0.120 / model::kMotorCommandMax, 0.0};
   control::PositionController controller{
-      control::TrackingGains{},
-      4 * model::motor_thrust(rotors.thrust_coefficients, model::kLegacyThrustCommandMax)};
+      control::TrackingGains{}, 4 * model::motor_thrust(linear, model::kLegacyThrustCommandMax)};
 
   void hold(const Vector3d& target, double yaw, double seconds) {
     const control::Reference r = control::hover_reference(target, yaw, body.hover_thrust());
@@ -30,7 +32,7 @@ struct Loop {
       m.velocity = plant.velocity();
       m.euler = plant.euler();
       const control::AttitudeCommand c = controller.update(m, r, 0.01);
-      plant.receive(control::to_legacy(c, rotors.thrust_coefficients));
+      plant.receive(control::to_legacy(c, linear));
       plant.advance_to(plant.time() + 0.01);
     }
   }
