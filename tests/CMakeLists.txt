@@ -28,6 +28,10 @@ if(HOOP_BUILD_TESTS)
     core/math/euler_zyx_test.cpp
     core/model/quad_model_test.cpp
     core/sim/crazyflie_plant_test.cpp
+    core/sim/battery_test.cpp
+    core/firmware/attitude_test.cpp
+    core/firmware/commander_test.cpp
+    core/firmware/power_distribution_test.cpp
     core/scoring/forecast_scorer_test.cpp
     core/scoring/mocap_trial_scorer_test.cpp
     core/sim/closed_loop_test.cpp
