@@ -37,6 +37,12 @@ class SimWorld {
   // An external pose streamed at t: over the same radio (latency and loss) to the vehicle's
   // onboard estimator.
   void send_pose(double t, const firmware::ExternalPose& pose);
+  // The world's radio for packets a carrier brings (hoopsim serve): whether one sent now is
+  // lost (drawn with the scenario's probability) and how long the others take.
+  bool radio_loses() { return chance_(rng_) < sc_.radio.loss_probability; }
+  double radio_latency() const { return draw_.radio_latency; }
+  // The vehicle's firmware, for the packet emulator that speaks for it.
+  firmware::CrazyflieFirmware& vehicle_firmware() { return plant_.firmware(); }
   // The hoop leaves the hand at t (once).
   void throw_hoop_at(double t);
   // After the flight software's turn at t: releases the hoop when due.

@@ -339,8 +339,9 @@ TEST(HoopsimServe, ServesNatnetAndACrazyflieOverUdp) {
   const auto volts = wire::log_value(*data, 0, wire::LogType::kFloat);
   ASSERT_TRUE(volts);
   EXPECT_GT(*volts, 3.0);
-  // Full is 4.15 V; the motors ran for most of a second at 0.1 V a minute.
-  EXPECT_LT(*volts, 4.15 - 0.0005);
+  // The world's battery (core/sim/battery.hpp) is full at 4.2 V; the motors ran for most of a
+  // second, which draws charge (and sags the cell while they run).
+  EXPECT_LT(*volts, 4.2 - 0.0005);
 
   sim.signal(SIGTERM);
   EXPECT_EQ(sim.wait_exit(), 0) << sim.err();

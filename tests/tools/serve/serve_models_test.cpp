@@ -1,45 +1,13 @@
-// hoopsim serve's small models: the battery's discharge, when setpoints reach the world's
-// plant, and the throw triggers (once per run, the hover timer).
+// hoopsim serve's small models: the throw triggers (once per run, the hover timer).
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "tools/hoopsim/serve/battery_model.hpp"
-#include "tools/hoopsim/serve/setpoint_relay.hpp"
 #include "tools/hoopsim/serve/throw_control.hpp"
 
 namespace hoop::tools {
 namespace {
-
-TEST(BatteryModel, FallsOnlyWhileTheMotorsRunDownToTheFloor) {
-  BatteryModel b;
-  EXPECT_DOUBLE_EQ(b.volts(), 4.15);
-  b.advance(120.0, false);
-  EXPECT_DOUBLE_EQ(b.volts(), 4.15);
-  b.advance(30.0, true);  // half a minute: 0.05 V
-  EXPECT_NEAR(b.volts(), 4.10, 1e-12);
-  b.advance(3600.0, true);
-  EXPECT_DOUBLE_EQ(b.volts(), 3.0);
-}
-
-TEST(SetpointRelay, EveryArrivalChangesAndARefresh) {
-  SetpointRelay r;
-  const control::LegacySetpoint zero{};
-  control::LegacySetpoint hover{};
-  hover.thrust = 40000;
-  EXPECT_TRUE(r.due(0.000, zero, NAN));    // the first: the plant starts fed
-  EXPECT_FALSE(r.due(0.001, zero, NAN));   // nothing new
-  EXPECT_TRUE(r.due(0.010, zero, 0.010));  // a setpoint arrived, even one equal to the last
-  EXPECT_FALSE(r.due(0.011, zero, 0.010));
-  EXPECT_TRUE(r.due(0.020, hover, 0.020));
-  // No new packet, but the emulator's watchdog levelled or cut: the change goes out.
-  EXPECT_TRUE(r.due(0.600, zero, 0.020));
-  EXPECT_FALSE(r.due(0.700, zero, 0.020));
-  // Silence: a refresh every kRefreshS keeps the plant's own watchdog from firing.
-  EXPECT_TRUE(r.due(0.600 + SetpointRelay::kRefreshS, zero, 0.020));
-  EXPECT_LT(SetpointRelay::kRefreshS, 0.5);
-}
 
 TEST(ThrowControl, OncePerRunWithTheDelay) {
   ThrowControl c({-1, 0, 2}, 0.5, -1.0);

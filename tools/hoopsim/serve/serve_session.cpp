@@ -8,6 +8,7 @@
 
 #include "io/dds/ros_conversions.hpp"
 #include "io/monotonic_clock.hpp"
+#include "io/wire/crtp_link_bits.hpp"
 #include "io/wire/crtp_param.hpp"
 
 namespace hoop::tools {
@@ -24,9 +25,18 @@ std::string seconds(double t) {
 
 io::CrazyflieEmulatorOptions emulator_options() {
   io::CrazyflieEmulatorOptions o;
-  o.battery_v = static_cast<float>(BatteryModel::kFullV);
   o.boot_time = 0.0;  // the vehicle boots with the world
   return o;
+}
+
+// The streams the world's radio model describes (SimWorld::send, send_pose): sent without
+// retry, so a lost one is gone. Everything else a host retries until it is acked.
+bool may_be_lost(const io::wire::CrtpPacket& p) {
+  using io::wire::CrtpPort;
+  const auto port = static_cast<CrtpPort>(p.port());
+  return !io::wire::is_null_header(p.header) &&
+         (port == CrtpPort::kCommander || port == CrtpPort::kGenericSetpoint ||
+          port == CrtpPort::kLocalization);
 }
 
 }  // namespace
@@ -41,7 +51,7 @@ ServeSession::ServeSession(const sim::Scenario& scenario, const ServeWorldSettin
       dds_poses_(dds_poses),
       truth_(truth),
       world_(scenario, settings.vehicle, settings.rotors, sim::trial_rng(settings.seed, 0)),
-      emulator_(emulator_options()),
+      emulator_(emulator_options(), &world_.vehicle_firmware()),
       throws_(scenario.quad.start, settings.throw_delay_s, settings.throw_after_s),
       datagram_(io::wire::kNatnetMaxDatagram) {
   // Not among the emulator's defaults: only this simulated Crazyflie throws hoops.
@@ -50,11 +60,7 @@ ServeSession::ServeSession(const sim::Scenario& scenario, const ServeWorldSettin
 
 void ServeSession::tick(double t) {
   drain_crtp(t);
-  const control::LegacySetpoint in_effect = emulator_.setpoint_in_effect(t);
-  if (relay_.due(t, in_effect, emulator_.last_setpoint_time())) world_.send(t, in_effect);
-  battery_.advance(t - last_t_, in_effect.thrust > 0);
-  last_t_ = t;
-  emulator_.set_battery(static_cast<float>(battery_.volts()));
+  deliver_crtp(t);
   replies_.clear();
   emulator_.poll(t, replies_);
   for (const auto& p : replies_.packets()) crtp_.send_to_peer(p);
@@ -90,8 +96,17 @@ void ServeSession::drain_crtp(double t) {
       had_peer_ = true;
       log_("crtp peer connected");
     }
+    if (may_be_lost(*packet) && world_.radio_loses()) continue;
+    uplink_.push_back({t + world_.radio_latency(), *packet});
+  }
+}
+
+void ServeSession::deliver_crtp(double t) {
+  while (!uplink_.empty() && uplink_.front().at <= t + 1e-12) {
+    const io::wire::CrtpPacket packet = uplink_.front().packet;
+    uplink_.pop_front();
     replies_.clear();
-    emulator_.handle(*packet, t, replies_);
+    emulator_.handle(packet, t, replies_);
     for (const auto& p : replies_.packets()) crtp_.send_to_peer(p);
     const std::uint32_t sets = emulator_.params().set_count(kThrowParamGroup, kThrowParamName);
     if (sets != throw_sets_) {

@@ -3,10 +3,13 @@
 // simulated world (core/sim/sim_world.hpp) with the packet-level Crazyflie
 // (io/emulation/crazyflie_emulator.hpp) as its firmware on the CRTP UDP port, and its mocap
 // frames out as NatNet. Each 1 ms tick at world time t:
-//   1. every waiting CRTP datagram goes through the emulator; its replies go back to the peer;
-//      a set of hoopsim.throw to 1 is a throw trigger;
-//   2. the setpoint in effect goes to the world when it is due (setpoint_relay.hpp);
-//   3. the battery discharges while the motors run; due log data goes out;
+//   1. every waiting CRTP datagram crosses the world's radio: setpoints and poses may be lost
+//      (the scenario's radio.loss_probability; the radio's retries carry the rest), and all
+//      arrive after the trial's radio latency;
+//   2. the packets that have arrived go through the emulator, which drives the world's own
+//      vehicle firmware (one commander, one estimator: core/firmware); its replies go back to
+//      the peer; a set of hoopsim.throw to 1 is a throw trigger;
+//   3. due log data goes out (the battery voltage is the world's, sagging under load);
 //   4. NatNet requests are answered; the world steps; every frame that has arrived by t goes
 //      out as a FRAMEOFDATA (and, with --dds-poses, as a NamedPoseArray: dds_pose_publisher.hpp);
 //      a due throw is released;
@@ -21,15 +24,15 @@
 #include <string>
 #include <vector>
 
+#include <deque>
 #include "core/sim/scenario.hpp"
 #include "core/sim/sim_world.hpp"
 #include "io/emulation/crazyflie_emulator.hpp"
 #include "io/link/udp_pipe.hpp"
-#include "tools/hoopsim/serve/battery_model.hpp"
+
 #include "tools/hoopsim/serve/dds_pose_publisher.hpp"
 #include "tools/hoopsim/serve/natnet_frames.hpp"
 #include "tools/hoopsim/serve/natnet_server.hpp"
-#include "tools/hoopsim/serve/setpoint_relay.hpp"
 #include "tools/hoopsim/serve/throw_control.hpp"
 #include "tools/hoopsim/serve/truth_log.hpp"
 
@@ -69,6 +72,7 @@ class ServeSession {
 
  private:
   void drain_crtp(double t);
+  void deliver_crtp(double t);
   void trigger(ThrowTrigger trigger, double t);
   void send_frames(double t);
   void report_result(double t);
@@ -82,13 +86,15 @@ class ServeSession {
   sim::SimWorld world_;
   io::CrazyflieEmulator emulator_;
   io::CrazyflieEmulator::Replies replies_;
-  BatteryModel battery_;
-  SetpointRelay relay_;
+  struct InFlight {
+    double at;
+    io::wire::CrtpPacket packet;
+  };
+  std::deque<InFlight> uplink_;  // crossing the world's radio
   ThrowControl throws_;
   std::uint32_t throw_sets_ = 0;
   bool had_peer_ = false;
   bool announced_hover_ = false;
-  double last_t_ = 0.0;
   std::int32_t frame_number_ = 0;
   std::array<io::wire::NatnetRigidBody, 2> frame_bodies_{};
   std::vector<std::uint8_t> datagram_;
