@@ -27,8 +27,8 @@ vehicle:
   thrust_max: 0.5                 # N, collective thrust the planner may use
   torque_max: [0.01, 0.01, 0.002] # N m, planner's limits on |tau_phi|, |tau_theta|, |tau_psi|
   radius: 0.065                   # m, collision radius including propellers
-  power_path: linear_0.120        # what a thrust command means on the firmware: raw_duty (2015.08 and
-                                  # earlier), battery_scaled (2016.09-2025.02), linear_0.1125 (2025.09,
+  power_path: linear_0.120        # what a thrust command means on the firmware: raw_duty (up to 2015.1),
+                                  # battery_scaled (2015.08-2025.02), linear_0.1125 (2025.09,
                                   # 2025.12), linear_0.120 (2026.04 and later)
   rotor:
     thrust_coefficients: [2.130295e-11, 1.032633e-06, 0.00054845600]  # N per motor = a p^2 + b p + c, p in [0, 65535]

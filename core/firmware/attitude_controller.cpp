@@ -31,7 +31,9 @@ void AttitudeController::idle(const Eigen::Vector3d& e, const Eigen::Vector3d& r
   rate_integral_.setZero();
   yaw_target_ = e[2];
   last_rate_ = rate;
+  last_rate_error_.setZero();
   last_yaw_ = e[2];
+  last_yaw_error_ = 0.0;
 }
 
 std::array<double, 4> AttitudeController::update(const control::LegacySetpoint& s,
@@ -61,8 +63,11 @@ std::array<double, 4> AttitudeController::update(const control::LegacySetpoint& 
       std::clamp(att_integral_[1] + att_error[1] * dt, -gains_.att_i_limit, gains_.att_i_limit);
   att_integral_[2] =
       std::clamp(att_integral_[2] + att_error[2] * dt, -gains_.yaw_i_limit, gains_.yaw_i_limit);
-  const double yaw_change = wrap_deg(e[2] - last_yaw_) / dt;
+  // The D term's input: minus the measurement's change, or (before 2024.10) the error's.
+  const double yaw_change =
+      d_on_measurement_ ? wrap_deg(e[2] - last_yaw_) / dt : -(att_error[2] - last_yaw_error_) / dt;
   last_yaw_ = e[2];
+  last_yaw_error_ = att_error[2];
   const Eigen::Vector3d rate_des(
       gains_.att_kp * att_error[0] + gains_.att_ki * att_integral_[0],
       gains_.att_kp * att_error[1] + gains_.att_ki * att_integral_[1],
@@ -70,8 +75,11 @@ std::array<double, 4> AttitudeController::update(const control::LegacySetpoint& 
 
   // Rate loop on the gyro, D on the measurement.
   const Eigen::Vector3d rate_error = rate_des - rate;
-  const Eigen::Vector3d rate_change = (rate - last_rate_) / dt;
+  const Eigen::Vector3d rate_change = d_on_measurement_
+                                          ? Eigen::Vector3d((rate - last_rate_) / dt)
+                                          : Eigen::Vector3d(-(rate_error - last_rate_error_) / dt);
   last_rate_ = rate;
+  last_rate_error_ = rate_error;
   rate_integral_[0] =
       std::clamp(rate_integral_[0] + rate_error[0] * dt, -gains_.rate_i_limit, gains_.rate_i_limit);
   rate_integral_[1] =

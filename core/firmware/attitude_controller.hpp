@@ -2,10 +2,11 @@
 // The stock PID attitude and rate loops at 500 Hz and the quad-X legacy mixer, with the
 // firmware's default gains (controller_pid.c, attitude_pid_controller.c, pid.c,
 // platform_defaults_cf2.h, power_distribution_quadrotor.c; docs/protocols/crazyflie.md).
-// Every PID differentiates the measurement, not the error (pid.c), so a yaw-rate command is no
-// feed-forward of kd × rate. Units are the firmware's: degrees, deg/s, and the legacy pitch,
-// positive nose up (the negative of the right-handed pitch). The rate PIDs' D low-pass
-// filter is left out. Outputs saturate to int16, as the firmware's do.
+// From 2024.10 every PID differentiates the measurement, not the error (pid.c), so a yaw-rate
+// command is no feed-forward of kd × rate; earlier releases differentiated the error. Units are the
+// firmware's: degrees, deg/s, and the legacy pitch, positive nose up (the negative of the
+// right-handed pitch). The rate PIDs' D low-pass filter is left out. Outputs saturate to int16, as
+// the firmware's do.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -26,7 +27,8 @@ class AttitudeController {
  public:
   static constexpr double kPeriod = 0.002;  // s: 500 Hz
 
-  explicit AttitudeController(const PidGains& gains = {}) : gains_(gains) {}
+  explicit AttitudeController(const PidGains& gains = {}, bool d_on_measurement = true)
+      : gains_(gains), d_on_measurement_(d_on_measurement) {}
 
   // One 500 Hz update: the setpoint in effect, the estimated attitude and the gyro (rad/s,
   // right-handed body frame). Returns the mixer's four motor commands, uncapped (they may
@@ -38,11 +40,14 @@ class AttitudeController {
   void idle(const Eigen::Vector3d& euler_deg, const Eigen::Vector3d& rate_deg);
 
   PidGains gains_;
+  bool d_on_measurement_;
   double yaw_target_ = 0.0;  // deg
   Eigen::Vector3d att_integral_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d rate_integral_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d last_rate_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d last_rate_error_ = Eigen::Vector3d::Zero();
   double last_yaw_ = 0.0;  // deg, the measured yaw of the last update
+  double last_yaw_error_ = 0.0;
 };
 
 }  // namespace hoop::firmware

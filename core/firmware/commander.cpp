@@ -6,11 +6,13 @@
 
 namespace hoop::firmware {
 
-Commander::Commander(bool requires_arming)
-    : requires_arming_(requires_arming), armed_(!requires_arming) {}
+Commander::Commander(bool requires_arming, bool lock_on_timeout)
+    : requires_arming_(requires_arming),
+      lock_on_timeout_(lock_on_timeout),
+      armed_(!requires_arming) {}
 
 void Commander::reset() {
-  *this = Commander(requires_arming_);
+  *this = Commander(requires_arming_, lock_on_timeout_);
 }
 
 double Commander::tick_at_or_before(double t) {
@@ -38,7 +40,7 @@ void Commander::supervise(double tick) {
     emergency_stopped_ = true;
   }
   const bool was_flying = tick - last_thrust_t_ < kFlyingHysteresis;
-  if (!locked_ && was_flying && std::isfinite(last_setpoint_t_) &&
+  if (lock_on_timeout_ && !locked_ && was_flying && std::isfinite(last_setpoint_t_) &&
       tick - last_setpoint_t_ > kShutdownAfter && tick < released_at_ && !stopped_) {
     locked_ = true;
   }

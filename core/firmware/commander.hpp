@@ -48,7 +48,9 @@ class Commander {
   static constexpr double kUpsideDownAccZ = -0.2, kUpsideDownTime = 0.1;
   static constexpr double kFreeFallAcc = 0.1;
 
-  explicit Commander(bool requires_arming = false);
+  // `lock_on_timeout`: the supervisor's lock (2023.06 and later); without it the 2 s timeout
+  // only nulls the setpoint, in any state, as the commander of earlier releases did.
+  explicit Commander(bool requires_arming = false, bool lock_on_timeout = true);
   // A reboot: everything back to power-on.
   void reset();
 
@@ -93,6 +95,7 @@ class Commander {
   void supervise(double tick);
 
   bool requires_arming_;
+  bool lock_on_timeout_;
   double now_ = -INFINITY;
   double last_tick_ = -INFINITY;
 

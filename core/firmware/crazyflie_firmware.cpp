@@ -6,14 +6,14 @@ namespace hoop::firmware {
 
 CrazyflieFirmware::CrazyflieFirmware(const FirmwareSettings& settings)
     : settings_(settings),
-      commander_(settings.requires_arming),
-      controller_(settings.gains),
-      power_(power_path_of(settings.release)) {}
+      commander_(settings.requires_arming, has_supervisor_lock(settings.release)),
+      controller_(settings.gains, differentiates_measurement(settings.release)),
+      power_(power_path_of(settings.release), caps_after_compensation(settings.release)) {}
 
 void CrazyflieFirmware::reboot() {
   commander_.reset();
   estimator_ = AttitudeEstimator();
-  controller_ = AttitudeController(settings_.gains);
+  controller_ = AttitudeController(settings_.gains, differentiates_measurement(settings_.release));
   power_.reset();
   ticks_ = 0;
   mixer_.fill(0.0);

@@ -50,6 +50,13 @@ std::array<double, 4> PowerDistribution::duty(const std::array<double, 4>& mixer
                                               double battery_v) {
   filtered_v_ += kFilterGain * (battery_v - filtered_v_);
   std::array<double, 4> d{};
+  if (!cap_after_) {
+    for (std::size_t i = 0; i < 4; ++i) {
+      d[i] = std::clamp(compensate(std::clamp(mixer[i], 0.0, model::kMotorCommandMax), battery_v),
+                        0.0, model::kMotorCommandMax);
+    }
+    return d;
+  }
   for (std::size_t i = 0; i < 4; ++i) d[i] = compensate(mixer[i], battery_v);
   const double over = *std::max_element(d.begin(), d.end()) - model::kMotorCommandMax;
   for (double& di : d) di = std::clamp(over > 0.0 ? di - over : di, 0.0, model::kMotorCommandMax);

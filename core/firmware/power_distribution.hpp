@@ -2,7 +2,7 @@
 // From the mixer's motor commands to the motor duty, by power path
 // (core/firmware/release.hpp; docs/protocols/crazyflie.md "Power path"). Per stabilizer tick:
 //   raw_duty        the command is the duty;
-//   battery_scaled  (2016.09-2025.02, motors.c) the command is read as grams, 60 g at full
+//   battery_scaled  (2015.08-2025.02, motors.c) the command is read as grams, 60 g at full
 //                   scale, turned into volts by -0.0006239 t² + 0.088 t and divided by the
 //                   battery voltage as measured (unfiltered);
 //   linear_*        (2025.09 and later) the command is N per motor, full × p / 65535; a request
@@ -10,8 +10,10 @@
 //                   motor voltage for it is the inverse of the firmware's cubic thrust-voltage
 //                   fit, divided by the battery voltage through a first-order filter
 //                   (b = 0.01 per 1 kHz tick, from 4.2 V at boot; stabilizer.c).
-// Then the cap (after compensation, powerDistributionCap): the excess of the highest motor
-// over 65535 is taken off all four, and none goes below 0. Below 2 V the compensation is off.
+// Then the cap (after compensation from 2022.12, powerDistributionCap): the excess of the
+// highest motor over 65535 is taken off all four, and none goes below 0. Before 2022.12 each
+// motor was clamped to 0-65535 on its own, before the compensation. Below 2 V the compensation
+// is off.
 
 #include <Eigen/Core>
 #include <array>
@@ -33,7 +35,8 @@ class PowerDistribution {
   static constexpr double kBootVoltage = 4.2;
   static constexpr double kCompensationFloor = 2.0;  // V
 
-  explicit PowerDistribution(PowerPath path) : path_(path) {}
+  explicit PowerDistribution(PowerPath path, bool cap_after_compensation = true)
+      : path_(path), cap_after_(cap_after_compensation) {}
   void reset() { filtered_v_ = kBootVoltage; }
   PowerPath path() const { return path_; }
 
@@ -45,6 +48,7 @@ class PowerDistribution {
   double compensate(double command, double battery_v) const;
 
   PowerPath path_;
+  bool cap_after_;
   double filtered_v_ = kBootVoltage;
 };
 

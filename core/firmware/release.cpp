@@ -29,12 +29,15 @@ int leading_number(std::string_view s, std::size_t count) {
 
 std::optional<Release> parse_release(std::string_view version) {
   const int year = leading_number(version, 4);
-  if (year < 2013 || version.size() < 7 || version[4] != '.') return std::nullopt;
-  const int month = leading_number(version.substr(5), 2);
+  if (year < 2013 || version.size() < 6 || version[4] != '.') return std::nullopt;
+  // The month has two digits ("2026.08"), or one in the early tags ("2015.1", January 2015).
+  const bool two = version.size() >= 7 && version[6] >= '0' && version[6] <= '9';
+  const int month = leading_number(version.substr(5), two ? 2 : 1);
   if (month < 1 || month > 12) return std::nullopt;
   // "2026.081" is not a release: after the month comes the end, a dot, a dash or a space/plus.
-  if (version.size() > 7) {
-    const char next = version[7];
+  const std::size_t after = two ? 7 : 6;
+  if (version.size() > after) {
+    const char next = version[after];
     if (next >= '0' && next <= '9') return std::nullopt;
   }
   return Release{year, month};
@@ -43,7 +46,7 @@ std::optional<Release> parse_release(std::string_view version) {
 PowerPath power_path_of(const Release& r) {
   if (r >= Release{2026, 4}) return PowerPath::kLinear120;
   if (r >= Release{2025, 9}) return PowerPath::kLinear1125;
-  if (r >= Release{2016, 9}) return PowerPath::kBatteryScaled;
+  if (r >= Release{2015, 8}) return PowerPath::kBatteryScaled;
   return PowerPath::kRawDuty;
 }
 
@@ -64,7 +67,7 @@ std::optional<PowerPath> parse_power_path(std::string_view name) {
 Release newest_release_with(PowerPath path) {
   switch (path) {
     case PowerPath::kRawDuty:
-      return {2015, 8};
+      return {2015, 1};
     case PowerPath::kBatteryScaled:
       return {2025, 2};
     case PowerPath::kLinear1125:
@@ -73,6 +76,18 @@ Release newest_release_with(PowerPath path) {
       break;
   }
   return {2026, 8};
+}
+
+bool differentiates_measurement(const Release& r) {
+  return r >= Release{2024, 10};
+}
+
+bool has_supervisor_lock(const Release& r) {
+  return r >= Release{2023, 6};
+}
+
+bool caps_after_compensation(const Release& r) {
+  return r >= Release{2022, 12};
 }
 
 bool has_log_start_v2(const Release& r) {

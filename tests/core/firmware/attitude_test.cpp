@@ -78,6 +78,17 @@ TEST(AttitudeController, TheYawDTermActsOnTheMeasurementNotTheError) {
   EXPECT_GT(std::abs(yaw), 0.0) << "the P term still acts on the moved target";
 }
 
+// Before 2024.10 the D term differentiated the error: the same command kicks the yaw loop by
+// about kd × rate.
+TEST(AttitudeController, OlderReleasesDifferentiatedTheError) {
+  AttitudeController c({}, false);
+  const control::LegacySetpoint hover{0, 0, 0, 40000};
+  c.update(hover, Quaterniond::Identity(), Vector3d::Zero());
+  const auto m = c.update({0, 0, -90.0f, 40000}, Quaterniond::Identity(), Vector3d::Zero());
+  const double yaw = (m[0] - m[1] + m[2] - m[3]) / 4.0;
+  EXPECT_GT(std::abs(yaw), 3000.0) << yaw;
+}
+
 TEST(AttitudeController, ZeroThrustResetsAndGivesNothing) {
   AttitudeController c;
   const auto m = c.update({10, 0, 0, 0}, roll(5 * kDeg), Vector3d(1, 0, 0));

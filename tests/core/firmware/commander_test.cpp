@@ -53,6 +53,18 @@ TEST(Commander, ThrustZeroThenSilenceOnTheGroundIsNotLocked) {
   EXPECT_EQ(c.in_effect(10.0).thrust, 30000);
 }
 
+// Before 2023.06 the commander nulled a 2 s old setpoint in any state, and nothing locked.
+TEST(Commander, BeforeTheSupervisorTheTimeoutOnlyNullsTheSetpoint) {
+  Commander c(false, false);
+  c.legacy({}, 0.0);
+  c.legacy({0, 0, 0, 40000}, 0.1);
+  c.advance(2.2);
+  EXPECT_FALSE(c.locked());
+  EXPECT_EQ(c.in_effect(2.2).thrust, 0);
+  c.legacy({0, 0, 0, 40000}, 2.3);
+  EXPECT_EQ(c.in_effect(2.3).thrust, 40000) << "flies again";
+}
+
 TEST(Commander, FlyingLastsTwoSecondsAfterTheMotorsStop) {
   Commander c;
   c.legacy({}, 0.0);

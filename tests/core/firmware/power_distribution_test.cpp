@@ -22,8 +22,8 @@ std::array<double, 4> settled(PowerDistribution& p, double command, double volts
 }
 
 TEST(PowerPath, ReleasesMapToTheirPaths) {
-  EXPECT_EQ(power_path_of({2015, 8}), PowerPath::kRawDuty);
-  EXPECT_EQ(power_path_of({2016, 9}), PowerPath::kBatteryScaled);
+  EXPECT_EQ(power_path_of({2015, 1}), PowerPath::kRawDuty);
+  EXPECT_EQ(power_path_of({2015, 8}), PowerPath::kBatteryScaled);
   EXPECT_EQ(power_path_of({2025, 2}), PowerPath::kBatteryScaled);
   EXPECT_EQ(power_path_of({2025, 9}), PowerPath::kLinear1125);
   EXPECT_EQ(power_path_of({2025, 12}), PowerPath::kLinear1125);
@@ -38,6 +38,7 @@ TEST(PowerPath, VersionStringsParseToTheirRelease) {
   EXPECT_EQ(parse_release("2024.10.2 +12"), (Release{2024, 10}));
   EXPECT_EQ(parse_release("2025.02+emulated"), (Release{2025, 2}));
   EXPECT_EQ(parse_release("2024.10-rc1"), (Release{2024, 10}));
+  EXPECT_EQ(parse_release("2015.1"), (Release{2015, 1}));
   EXPECT_FALSE(parse_release(""));
   EXPECT_FALSE(parse_release("dirty"));
   EXPECT_FALSE(parse_release("2026.13"));
@@ -97,6 +98,15 @@ TEST(PowerPath, BatteryScaledDividesTheFitsVoltsByTheBattery) {
   const double volts = -0.0006239 * grams * grams + 0.088 * grams;
   EXPECT_NEAR(p.duty(all(40000), 4.0)[0], 65535 * volts / 4.0, 1e-6);
   EXPECT_NEAR(p.duty(all(40000), 3.5)[0], 65535 * volts / 3.5, 1e-6);
+}
+
+// Before 2022.12 each motor was clamped on its own, before the compensation.
+TEST(PowerPath, BeforeTheCapReworkEachMotorWasClampedAlone) {
+  PowerDistribution p(PowerPath::kRawDuty, false);
+  const auto d = p.duty({70000, 60000, 60000, -100}, 3.7);
+  EXPECT_EQ(d[0], 65535);
+  EXPECT_EQ(d[1], 60000) << "no reduction shared with the others";
+  EXPECT_EQ(d[3], 0);
 }
 
 TEST(PowerPath, RawDutyIsTheCommandCappedAt65535) {

@@ -137,6 +137,27 @@ TEST_F(PlantTest, OnTheComplementaryFilterASustainedTiltOvershootsTheCommand) {
   EXPECT_NEAR(plant.euler()[0] / kDeg, 10.0, 1.0);
 }
 
+// The motors reach 63 % of a thrust step after one time constant: 62.5 ms, the firmware's INDI
+// actuator model (Förster's identified poles: 64.7 and 77.5 ms).
+TEST_F(PlantTest, MotorsLagAThrustStepByTheIdentifiedTimeConstant) {
+  plant.reset({0, 0, 0});
+  fly(LegacySetpoint{}, 0.2);
+  plant.receive(LegacySetpoint{0, 0, 0, 40000});
+  const double start = plant.time();
+  plant.advance_to(start + 0.5);
+  const auto total = [&] {
+    const auto& f = plant.motor_thrusts();
+    return f[0] + f[1] + f[2] + f[3];
+  };
+  const double settled = total();
+  plant.reset({0, 0, 0});
+  fly(LegacySetpoint{}, 0.2);
+  plant.receive(LegacySetpoint{0, 0, 0, 40000});
+  plant.advance_to(plant.time() + rotors.time_constant);
+  EXPECT_NEAR(total() / settled, 1.0 - std::exp(-1.0), 0.03);
+  EXPECT_DOUBLE_EQ(rotors.time_constant, 0.0625);
+}
+
 TEST_F(PlantTest, TheFloorHoldsARestingVehicle) {
   plant.reset({0, 0, 0});
   fly(LegacySetpoint{}, 1.0);
