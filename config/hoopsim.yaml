@@ -24,7 +24,7 @@ vehicle:
   inertia: [1.657e-05, 1.666e-05, 2.926e-05]   # principal moments Ixx Iyy Izz, kg m^2
   drag: [0.0075, 0.0075, 0.0085]  # translational drag A (world frame), N s/m
   gravity: 9.81                   # m/s^2
-  thrust_max: 0.5                 # N, collective thrust the planner may use
+  thrust_max: 0.4                 # N, collective thrust the planner may use
   torque_max: [0.01, 0.01, 0.002] # N m, planner's limits on |tau_phi|, |tau_theta|, |tau_psi|
   radius: 0.065                   # m, collision radius including propellers
   power_path: linear_0.120        # what a thrust command means on the firmware: raw_duty (2015.08 and
@@ -88,7 +88,7 @@ tracking:                         # the 100 Hz position loop
   yaw_kp: 2                       # 1/s, yaw-rate command per rad of yaw error
   lookahead: 0                    # s ahead in the trajectory for the position and velocity tracked
   feedforward_lookahead: 0.03     # s ahead for the feed-forward attitude and thrust (attitude lag)
-  max_tilt_deg: 60                # deg, roll and pitch command limit
+  max_tilt_deg: 40                # deg, roll and pitch command limit
 
 trial:
   hoop_radius: 0.44               # m, radius of the hoop's centre line

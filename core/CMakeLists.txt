@@ -3,10 +3,12 @@ add_library(hoop_core STATIC
   control/legacy_setpoint.cpp
   control/position_controller.cpp
   estimation/hoop_predictor.cpp
+  estimation/motion_window.cpp
   flight/blind_descent.cpp
   flight/flight_pipeline.cpp
   flight/replanner.cpp
   estimation/outlier_gate.cpp
+  estimation/thrust_scale.cpp
   estimation/velocity_observer.cpp
   math/euler_zyx.cpp
   model/quad_model.cpp

@@ -21,9 +21,12 @@ if(HOOP_BUILD_TESTS)
     core/control/legacy_setpoint_test.cpp
     core/control/position_controller_test.cpp
     core/estimation/hoop_predictor_test.cpp
+    core/estimation/motion_window_test.cpp
     core/estimation/outlier_gate_test.cpp
+    core/estimation/thrust_scale_test.cpp
     core/flight/failsafe_test.cpp
     core/flight/flight_pipeline_test.cpp
+    core/flight/noisy_mocap_test.cpp
     core/estimation/velocity_observer_test.cpp
     core/math/euler_zyx_test.cpp
     core/model/quad_model_test.cpp

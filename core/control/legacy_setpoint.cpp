@@ -3,21 +3,18 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/model/thrust_map.hpp"
-
 namespace hoop::control {
 
 namespace {
 constexpr double kDeg = 180.0 / M_PI;
 }
 
-LegacySetpoint to_legacy(const AttitudeCommand& c, const Eigen::Vector3d& thrust_coefficients) {
+LegacySetpoint to_legacy(const AttitudeCommand& c, const model::ThrustMap& map) {
   LegacySetpoint s;
   s.roll_deg = static_cast<float>(c.roll * kDeg);
   s.pitch_deg = static_cast<float>(-c.pitch * kDeg);
   s.yaw_rate_deg_s = static_cast<float>(-c.yaw_rate * kDeg);
-  const double command =
-      model::motor_command(thrust_coefficients, c.thrust / 4.0, kLegacyThrustMax);
+  const double command = std::min(map.command(c.thrust / 4.0), double{kLegacyThrustMax});
   s.thrust = static_cast<std::uint16_t>(std::lround(command));
   return s;
 }

@@ -15,6 +15,7 @@
 #include <cstdint>
 
 #include "core/control/position_controller.hpp"
+#include "core/model/thrust_map.hpp"
 
 namespace hoop::control {
 
@@ -29,10 +30,9 @@ struct LegacySetpoint {
 inline constexpr std::uint16_t kLegacyThrustMin = 1000;   // below: 0
 inline constexpr std::uint16_t kLegacyThrustMax = 60000;  // above: clamped
 
-// The setpoint that asks the vehicle for `command`; `thrust_coefficients` is the per-motor
-// thrust map (the collective thrust is shared equally by the four motors).
-LegacySetpoint to_legacy(const AttitudeCommand& command,
-                         const Eigen::Vector3d& thrust_coefficients);
+// The setpoint that asks the vehicle for `command` on the power path's thrust map (the
+// collective thrust is shared equally by the four motors).
+LegacySetpoint to_legacy(const AttitudeCommand& command, const model::ThrustMap& map);
 
 // What the firmware makes of a setpoint, in this model's convention (for the simulated
 // vehicle): the inverse of to_legacy up to the thrust map.

@@ -8,6 +8,10 @@
 
 namespace hoop::control {
 
+namespace {
+constexpr double kTiltFloor = 10.0 * M_PI / 180.0;  // rad
+}  // namespace
+
 Reference hover_reference(const Eigen::Vector3d& position, double yaw, double hover_thrust) {
   Reference r;
   r.position = position;
@@ -38,7 +42,7 @@ Reference reference_at(const slq::Plan& plan, double t) {
 
 PositionController::PositionController(const TrackingGains& g, double thrust_limit)
     : gains_(g), thrust_max_(thrust_limit), max_tilt_(g.max_tilt_deg * M_PI / 180.0) {
-  HOOP_CHECK(std::isfinite(thrust_limit) && thrust_limit > 0, "thrust_limit = " << thrust_limit);
+  set_thrust_limit(thrust_limit);
   HOOP_CHECK(
       g.altitude.kp >= 0 && g.altitude.ki >= 0 && g.altitude.kd >= 0 && g.altitude.i_limit >= 0,
       "altitude gains kp " << g.altitude.kp << ", ki " << g.altitude.ki << ", kd " << g.altitude.kd
@@ -46,6 +50,11 @@ PositionController::PositionController(const TrackingGains& g, double thrust_lim
   HOOP_CHECK(g.lateral.kp >= 0 && g.lateral.kd >= 0 && g.yaw_kp >= 0,
              "lateral kp " << g.lateral.kp << ", kd " << g.lateral.kd << ", yaw_kp " << g.yaw_kp);
   HOOP_CHECK(g.max_tilt_deg > 0 && g.max_tilt_deg < 90, "max_tilt_deg = " << g.max_tilt_deg);
+}
+
+void PositionController::set_thrust_limit(double thrust_limit) {
+  HOOP_CHECK(std::isfinite(thrust_limit) && thrust_limit > 0, "thrust_limit = " << thrust_limit);
+  thrust_max_ = thrust_limit;
 }
 
 AttitudeCommand PositionController::update(const Measurement& m, const Reference& r, double dt) {
@@ -75,7 +84,19 @@ AttitudeCommand PositionController::update(const Measurement& m, const Reference
   // The vertical force the plan wanted, plus the PID's, delivered along the attitude the
   // vehicle actually has: a lagging attitude must not turn the plan's thrust into a climb.
   const double planned_vertical = r.thrust * std::cos(r.roll) * std::cos(r.pitch);
-  out.thrust = std::clamp((planned_vertical + vertical) / tilt, 0.0, thrust_max_);
+  const double wanted_vertical = planned_vertical + vertical;
+  // The tilt at which the limit still gives the vertical force wanted: beyond it the thrust
+  // saturates and the height is what is lost (a climbing dash crossed the hoop low).
+  const double commanded_tilt = std::acos(std::cos(out.roll) * std::cos(out.pitch));
+  const double cos_allowed = std::clamp(wanted_vertical / thrust_max_, 0.0, 1.0);
+  // Never below 10°, where 1.5 % of the thrust is lost: a lateral error still gets an answer.
+  const double allowed_tilt = std::max(std::acos(cos_allowed), kTiltFloor);
+  if (commanded_tilt > allowed_tilt && commanded_tilt > 0.0) {
+    const double shrink = allowed_tilt / commanded_tilt;
+    out.roll *= shrink;
+    out.pitch *= shrink;
+  }
+  out.thrust = std::clamp(wanted_vertical / tilt, 0.0, thrust_max_);
   out.yaw_rate = gains_.yaw_kp * estimation::angle_difference(r.yaw, m.euler[2]);
   return out;
 }

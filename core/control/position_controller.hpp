@@ -47,6 +47,8 @@ class PositionController {
  public:
   // `thrust_limit` is what the vehicle can really give (N, collective): the rotors at the
   // legacy setpoint's cap, above the planner's own limit so that feedback has headroom.
+  // Height comes first: a tilt whose vertical share of the limit would not give the vertical
+  // force asked for is reduced until it does (the lateral error waits, the height does not).
   // Throws std::invalid_argument for negative gains or limits, or a tilt limit outside
   // (0, 90) degrees.
   PositionController(const TrackingGains& gains, double thrust_limit);
@@ -54,6 +56,10 @@ class PositionController {
   // One tick of dt seconds.
   AttitudeCommand update(const Measurement& measured, const Reference& reference, double dt);
   void reset() { integral_ = 0.0; }
+  // The vehicle's limit in the loop's own (nominal) newtons: with a learned thrust scale k
+  // the rotors' cap is reached at thrust_limit / k (core/estimation/thrust_scale.hpp).
+  void set_thrust_limit(double thrust_limit);
+  double thrust_limit() const { return thrust_max_; }
   double integral() const { return integral_; }
   const TrackingGains& gains() const { return gains_; }
 

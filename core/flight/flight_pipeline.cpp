@@ -13,12 +13,29 @@ namespace {
 using trial::Event;
 using trial::State;
 
-constexpr double kSettledDistance = 0.05;  // m from the hover point ...
-constexpr double kSettledSpeed = 0.1;      // ... below this speed (m/s) ...
-constexpr double kSettledFor = 0.3;        // ... for this long (s): hovering
-constexpr double kPassedAfter = 0.15;      // s after t_wp the crossing is behind us
-constexpr double kGoalSettleFor = 1.0;     // s at the goal after the plan ends
-constexpr double kLandingSpeed = 0.4;      // m/s down
+// Settled: the quad's fitted position (kMotionWindow) within this of the hover point, its
+// fitted speed below this, for this long. On the fit, not the observer: the observer's speed
+// under 1 mm of mocap noise reads about 0.15 m/s still, and no take-off ever settled; the
+// fit's noise at 3 mm is under 1 mm and 0.01 m/s per axis.
+constexpr double kSettledDistance = 0.05;  // m
+constexpr double kSettledSpeed = 0.1;      // m/s
+constexpr double kSettledFor = 0.3;        // s
+// The quad's fit spans 0.25 s (30 frames at 120 Hz, at least 8); the hoop's 0.1 s with gravity
+// taken out (12 frames, at least 5: 0.03 m/s of speed noise at 3 mm, and the rising throw is
+// seen within 40 ms).
+constexpr double kQuadWindow = 0.25;  // s
+constexpr int kQuadWindowMin = 8;
+constexpr double kHoopWindow = 0.1;  // s
+constexpr int kHoopWindowMin = 5;
+// The thrust scale (estimation/thrust_scale.hpp): a 0.4 s filter, slower than the loop's
+// response but settled within the second of hover before a throw; a ratio outside 0.7-1.4 is
+// not a battery or a payload but a fault the scale must not hide.
+constexpr double kScaleTimeConstant = 0.4;  // s
+constexpr double kScaleLowest = 0.7;
+constexpr double kScaleHighest = 1.4;
+constexpr double kPassedAfter = 0.15;   // s after t_wp the crossing is behind us
+constexpr double kGoalSettleFor = 1.0;  // s at the goal after the plan ends
+constexpr double kLandingSpeed = 0.4;   // m/s down
 // No new quad sample for this long (six frames at 120 Hz, whatever the mocap's latency): the
 // loop coasts. Feedback on a position that no longer moves chased the plan's reference to a
 // 60° tilt within the 0.25 s a stall is ridden out (the fault harness's mocap cut in Tracking
@@ -49,14 +66,16 @@ constexpr double kRespondRise = 0.05;   // m
 
 FlightPipeline::FlightPipeline(const PipelineSettings& s)
     : settings_(s),
-      thrust_limit_(4.0 *
-                    model::motor_thrust(s.thrust_coefficients, model::kLegacyThrustCommandMax)),
+      thrust_limit_(s.thrust_map.collective_max()),
       quad_position_(s.observer_cutoff_hz, s.observer_max_gap),
       quad_angles_(s.observer_cutoff_hz, s.observer_max_gap,
                    estimation::VelocityObserver::Kind::kAngles),
       hoop_position_(s.observer_cutoff_hz, s.observer_max_gap),
       quad_gate_(kGateBase, kGateGrowth, kGateGiveUpAfter),
       hoop_gate_(kGateBase, kGateGrowth, kGateGiveUpAfter),
+      quad_motion_(kQuadWindow, s.observer_max_gap, kQuadWindowMin),
+      hoop_motion_(kHoopWindow, s.observer_max_gap, kHoopWindowMin, {0, 0, -s.vehicle.gravity}),
+      thrust_scale_(kScaleTimeConstant, kScaleLowest, kScaleHighest),
       controller_(s.tracking, thrust_limit_),
       flying_(s.planner.knots),
       hover_point_(s.start) {}
@@ -192,8 +211,12 @@ void FlightPipeline::on_mocap(const MocapFrame& f) {
     const Eigen::Vector3d predicted = quad_position_.value() + quad_position_.velocity() * dt;
     const bool was_valid = quad_position_.valid();
     if (believe(quad_gate_, quad_position_, t, f.quad.position, predicted)) {
-      if (was_valid && !quad_position_.valid()) quad_angles_.reset();  // re-anchored
+      if (was_valid && !quad_position_.valid()) {  // re-anchored
+        quad_angles_.reset();
+        quad_motion_.reset();
+      }
       quad_position_.update(t, f.quad.position);
+      quad_motion_.update(t, f.quad.position);
       quad_angles_.update(t, math::euler_zyx(f.quad.attitude.toRotationMatrix()));
     }
   }
@@ -201,8 +224,11 @@ void FlightPipeline::on_mocap(const MocapFrame& f) {
     const double dt = t - hoop_position_.last_time();
     Eigen::Vector3d predicted = hoop_position_.value() + hoop_position_.velocity() * dt;
     predicted.z() -= 0.5 * settings_.vehicle.gravity * dt * dt;  // a thrown hoop falls
+    const bool was_valid = hoop_position_.valid();
     if (believe(hoop_gate_, hoop_position_, t, f.hoop.position, predicted)) {
+      if (was_valid && !hoop_position_.valid()) hoop_motion_.reset();  // re-anchored
       hoop_position_.update(t, f.hoop.position);
+      hoop_motion_.update(t, f.hoop.position);
       hoop_normal_ = f.hoop.attitude * Eigen::Vector3d::UnitX();
     }
   }
@@ -235,8 +261,8 @@ void FlightPipeline::request_replan(double t) {
   }
   // A reset or stale observer knows no velocity: better the last plan than one for a hoop
   // that seems to hang in the air.
-  const bool hoop_fresh =
-      hoop_position_.valid() && t - hoop_position_.last_time() <= settings_.observer_max_gap;
+  const bool hoop_fresh = hoop_position_.valid() && hoop_motion_.valid() &&
+                          t - hoop_position_.last_time() <= settings_.observer_max_gap;
   if (!hoop_fresh) {
     ++stats_.failed_replans;
     apply_commit_rule(t);
@@ -245,7 +271,7 @@ void FlightPipeline::request_replan(double t) {
   request_ = PlanRequest{
       t,
       quad_state(t),
-      {hoop_position_.last_time(), hoop_position_.value(), hoop_position_.velocity(), hoop_normal_},
+      {hoop_motion_.last_time(), hoop_motion_.position(), hoop_motion_.velocity(), hoop_normal_},
       stats_.replans == 0};
 }
 
@@ -388,8 +414,9 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
   if (state_ == State::kTakingOff && takeoff_started_ < 0.0) takeoff_started_ = t;
   if (state_ == State::kBlindDescent && stats_.blind_since < 0.0) stats_.blind_since = t;
 
-  const Eigen::Vector3d p = quad_position_.value();
-  const double speed = quad_position_.velocity().norm();
+  // Still or not by the fit; an empty fit (just after a gap) is not still.
+  const Eigen::Vector3d p = quad_motion_.valid() ? quad_motion_.position() : quad_position_.value();
+  const double speed = quad_motion_.valid() ? quad_motion_.velocity().norm() : 1e9;
   switch (state_) {
     case State::kTakingOff:
       if ((p - hover_point_).norm() < kSettledDistance && speed < kSettledSpeed) {
@@ -412,8 +439,8 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
       break;
     case State::kWaitingForThrow:
       if (waiting_since_ < 0.0) waiting_since_ = t;
-      if (hoop_position_.valid() && hoop_position_.value()[2] > settings_.start_threshold &&
-          hoop_position_.velocity()[2] > 0.0) {
+      if (hoop_motion_.valid() && hoop_motion_.position()[2] > settings_.start_threshold &&
+          hoop_motion_.velocity()[2] > 0.0) {
         (void)event(Event::kThrowDetected);
         track(t);  // the first request now, not a tick later
       } else if (t - waiting_since_ > settings_.throw_timeout) {
@@ -454,7 +481,7 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
         (void)event(Event::kDescentEnded);
         break;
       }
-      return control::to_legacy(blind.command, settings_.thrust_coefficients);
+      return send(blind.command);
     }
     default:
       break;
@@ -482,7 +509,39 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
   }
   coast_.velocity = m.velocity;
   const control::AttitudeCommand c = controller_.update(m, r, tick_dt_);
-  return control::to_legacy(c, settings_.thrust_coefficients);
+  if (learning_thrust(t)) {
+    const double sent =
+        thrust_scale_.scale() * c.thrust * std::cos(m.euler[0]) * std::cos(m.euler[1]);
+    thrust_scale_.update(tick_dt_, sent, settings_.vehicle.hover_thrust());
+    stats_.thrust_scale = thrust_scale_.scale();
+    controller_.set_thrust_limit(thrust_limit_ / thrust_scale_.scale());
+  }
+  return send(c);
+}
+
+// Hovering, waiting for the throw, settling at the end of a take-off or at the goal after the
+// plan: thrust holds height there, so what it takes is the vehicle's. Never in a trial (the
+// scale is frozen from the throw to the goal) nor on a coasting loop.
+bool FlightPipeline::learning_thrust(double t) const {
+  if (!settings_.learn_thrust_scale || coasting(t)) return false;
+  switch (state_) {
+    case State::kHovering:
+    case State::kWaitingForThrow:
+      return true;
+    case State::kTakingOff:
+      return settled_since_ >= 0.0;
+    case State::kGoalHover:
+      return !stats_.dry && goal_reached_at_ >= 0.0 && t - goal_reached_at_ > kSettledFor;
+    default:
+      return false;
+  }
+}
+
+// Every thrust goes out through the learned scale: the nominal newtons of the plan and the
+// loop become what the true vehicle needs for them.
+control::LegacySetpoint FlightPipeline::send(control::AttitudeCommand c) {
+  c.thrust *= thrust_scale_.scale();
+  return control::to_legacy(c, settings_.thrust_map);
 }
 
 }  // namespace hoop::flight

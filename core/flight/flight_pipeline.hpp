@@ -17,7 +17,9 @@
 #include "core/control/legacy_setpoint.hpp"
 #include "core/control/position_controller.hpp"
 #include "core/estimation/hoop_predictor.hpp"
+#include "core/estimation/motion_window.hpp"
 #include "core/estimation/outlier_gate.hpp"
+#include "core/estimation/thrust_scale.hpp"
 #include "core/estimation/velocity_observer.hpp"
 #include "core/flight/mocap_frame.hpp"
 #include "core/flight/pipeline_settings.hpp"
@@ -39,8 +41,9 @@ struct PipelineStats {
   std::uint64_t coasted_ticks = 0;  // ticks flown on the plan alone, no new sample for 50 ms
   double blind_since = -1.0;        // s the current blind descent began; -1 when not in one
   bool dry = false;                 // the trial under way is a dry run
-  int planner_busy = 0;  // replan slots skipped because the last request had no answer yet
-  long outliers = 0;     // mocap samples of either body not believed (OutlierGate)
+  int planner_busy = 0;       // replan slots skipped because the last request had no answer yet
+  long outliers = 0;          // mocap samples of either body not believed (OutlierGate)
+  double thrust_scale = 1.0;  // learned in hover, frozen in a trial (estimation/thrust_scale)
 };
 
 class FlightPipeline {
@@ -98,6 +101,9 @@ class FlightPipeline {
   void apply_commit_rule(double t);
   void track(double t);
   control::Reference reference(double t);
+  // Whether the vehicle is holding a hover the thrust scale may be learned from.
+  bool learning_thrust(double t) const;
+  control::LegacySetpoint send(control::AttitudeCommand c);
 
   PipelineSettings settings_;
   double thrust_limit_;
@@ -105,6 +111,10 @@ class FlightPipeline {
 
   estimation::VelocityObserver quad_position_, quad_angles_, hoop_position_;
   estimation::OutlierGate quad_gate_, hoop_gate_;
+  // What the state changes ask (settled, landed, rising): fits over a window, not the
+  // observers' noisy finite differences; the hoop's also feeds the predictor.
+  estimation::MotionWindow quad_motion_, hoop_motion_;
+  estimation::ThrustScale thrust_scale_;
   Eigen::Vector3d hoop_normal_ = Eigen::Vector3d::UnitX();
   std::optional<slq::ProjectileWaypoint> waypoint_;
   control::PositionController controller_;

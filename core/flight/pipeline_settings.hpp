@@ -8,6 +8,7 @@
 #include "core/control/tracking_gains.hpp"
 #include "core/flight/blind_descent.hpp"
 #include "core/model/quad_params.hpp"
+#include "core/model/thrust_map.hpp"
 #include "core/slq/slq_settings.hpp"
 #include "core/trial/state_machine.hpp"
 
@@ -15,7 +16,9 @@ namespace hoop::flight {
 
 struct PipelineSettings {
   model::QuadParams vehicle;
-  Eigen::Vector3d thrust_coefficients{2.130295e-11, 1.032633e-6, 5.484560e-4};
+  // What a thrust command gives on the vehicle's power path (nominal; a scale is learned).
+  model::ThrustMap thrust_map{firmware::PowerPath::kLinear120,
+                              {2.130295e-11, 1.032633e-6, 5.484560e-4}};
   slq::SlqSettings planner;
   double replan_period = 0.05;  // s
   int commit_after_replans = 20;
@@ -39,6 +42,9 @@ struct PipelineSettings {
   BlindDescentProfile blind_descent;
   trial::FailsafeAction failsafe = trial::FailsafeAction::kLand;
   double control_period = 0.01;  // s
+  // Learn the thrust scale in hover (core/estimation/thrust_scale.hpp). Off only in the tests
+  // that measure what it buys; the config has no key for it.
+  bool learn_thrust_scale = true;
 };
 
 }  // namespace hoop::flight

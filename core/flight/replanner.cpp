@@ -11,7 +11,9 @@ estimation::HoopPredictorSettings predictor_settings(const PipelineSettings& s) 
   p.passage_height = s.passage_height;
   p.pass_speed = s.pass_speed;
   p.velocity_match = s.hoop_velocity_match;
-  p.velocity_lag = 1.0 / (2.0 * M_PI * s.observer_cutoff_hz);
+  // The pipeline observes the hoop by a ballistic least-squares fit (MotionWindow), whose
+  // velocity is that of the newest sample: no low-pass lag to take out.
+  p.velocity_lag = 0.0;
   p.travel_direction = s.goal - s.start;
   if (p.travel_direction.head<2>().norm() < 1e-6) p.travel_direction = {1, 0, 0};
   return p;

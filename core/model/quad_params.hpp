@@ -16,9 +16,11 @@ struct QuadParams {
   // docs/protocols/crazyflie.md times the summed rotor speed at hover for 32 g (about 8200 rad/s).
   Eigen::Vector3d drag{7.5e-3, 7.5e-3, 8.5e-3};
   double gravity = 9.81;  // m/s^2
-  // Collective thrust limit the planner may use (N). Below the 0.557 N that the legacy
-  // setpoint's 60000 cap allows, to leave the tracking loop headroom.
-  double thrust_max = 0.50;
+  // Collective thrust limit the planner may use (N). On the default power path (linear_0.120)
+  // the legacy setpoint's 60000 cap gives 4 x 0.1099 = 0.4395 N: 0.40 leaves the tracking loop
+  // 0.04 N (13 % of the 0.314 N hover) and the plan a thrust-to-weight of 1.27
+  // (docs/configuration.md, "Thrust and tilt limits").
+  double thrust_max = 0.40;
   // Torque limits |τφ|, |τθ|, |τψ| (N m) for the planner's input box.
   Eigen::Vector3d torque_max{0.01, 0.01, 0.002};
 

@@ -9,7 +9,9 @@
 namespace hoop::control {
 namespace {
 
-const Eigen::Vector3d kMap(2.130295e-11, 1.032633e-6, 5.484560e-4);
+const Eigen::Vector3d kDuty(2.130295e-11, 1.032633e-6, 5.484560e-4);
+const model::ThrustMap kMap(firmware::PowerPath::kRawDuty, kDuty);
+const model::ThrustMap kLinear(firmware::PowerPath::kLinear120, kDuty);
 
 TEST(LegacySetpoint, SignsFollowTheFirmware) {
   AttitudeCommand forward;  // +θ in the model: thrust tilts to +x
@@ -31,12 +33,15 @@ TEST(LegacySetpoint, ThrustGoesThroughTheInverseMapAndTheFirmwareLimits) {
   AttitudeCommand hover;
   hover.thrust = 0.032 * 9.81;
   const LegacySetpoint s = to_legacy(hover, kMap);
-  EXPECT_NEAR(4 * model::motor_thrust(kMap, s.thrust), hover.thrust, 1e-4);
+  EXPECT_NEAR(4 * kMap.thrust(s.thrust), hover.thrust, 1e-4);
   AttitudeCommand idle;
   EXPECT_EQ(to_legacy(idle, kMap).thrust, 0);
   AttitudeCommand huge;
   huge.thrust = 5.0;
   EXPECT_EQ(to_legacy(huge, kMap).thrust, kLegacyThrustMax);
+  // On a linear power path 0.314 N is 0.0785 N a motor of the 0.120 N full scale.
+  EXPECT_EQ(to_legacy(hover, kLinear).thrust, std::lround(hover.thrust / 4 / 0.120 * 65535));
+  EXPECT_EQ(to_legacy(huge, kLinear).thrust, kLegacyThrustMax);
 
   LegacySetpoint low;
   low.thrust = 999;
@@ -57,7 +62,7 @@ TEST(LegacySetpoint, FromLegacyUndoesToLegacy) {
   EXPECT_NEAR(t.roll, c.roll, 1e-6);
   EXPECT_NEAR(t.pitch, c.pitch, 1e-6);
   EXPECT_NEAR(t.yaw_rate, c.yaw_rate, 1e-6);
-  EXPECT_NEAR(4 * model::motor_thrust(kMap, t.motor_command), c.thrust, 1e-4);
+  EXPECT_NEAR(4 * kMap.thrust(t.motor_command), c.thrust, 1e-4);
 }
 
 }  // namespace

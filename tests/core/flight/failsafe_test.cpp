@@ -65,7 +65,7 @@ struct Hovering {
 std::uint16_t hover_command(const PipelineSettings& s) {
   control::AttitudeCommand c;
   c.thrust = s.vehicle.hover_thrust();
-  return control::to_legacy(c, s.thrust_coefficients).thrust;
+  return control::to_legacy(c, s.thrust_map).thrust;
 }
 
 BlindStart at_rest(double height) {

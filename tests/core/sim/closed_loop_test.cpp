@@ -30,7 +30,8 @@ struct Loop {
       m.velocity = plant.velocity();
       m.euler = plant.euler();
       const control::AttitudeCommand c = controller.update(m, r, 0.01);
-      plant.receive(control::to_legacy(c, rotors.thrust_coefficients));
+      plant.receive(control::to_legacy(
+          c, model::ThrustMap(firmware::PowerPath::kRawDuty, rotors.thrust_coefficients)));
       plant.advance_to(plant.time() + 0.01);
     }
   }

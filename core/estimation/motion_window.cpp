@@ -1,0 +1,62 @@
+#include "core/estimation/motion_window.hpp"
+
+#include <cmath>
+
+#include "core/util/check.hpp"
+
+namespace hoop::estimation {
+
+MotionWindow::MotionWindow(double window, double max_gap, int min_samples,
+                           const Eigen::Vector3d& acceleration)
+    : window_(window), max_gap_(max_gap), min_samples_(min_samples), acceleration_(acceleration) {
+  HOOP_CHECK(std::isfinite(window) && window > 0.0, "window = " << window);
+  HOOP_CHECK(std::isfinite(max_gap) && max_gap > 0.0, "max_gap = " << max_gap);
+  HOOP_CHECK(min_samples >= 3 && min_samples <= kCapacity, "min_samples = " << min_samples);
+  HOOP_CHECK(acceleration.allFinite(), "acceleration = " << acceleration.transpose());
+}
+
+double MotionWindow::last_time() const {
+  return count_ > 0 ? ring_[head_].t : 0.0;
+}
+
+void MotionWindow::update(double t, const Eigen::Vector3d& p) {
+  if (!std::isfinite(t) || !p.allFinite()) return;
+  if (count_ > 0) {
+    const double dt = t - ring_[head_].t;
+    if (dt <= 0.0) return;
+    if (dt > max_gap_) count_ = 0;
+  }
+  head_ = (head_ + 1) % kCapacity;
+  ring_[head_] = {t, p};
+  if (count_ < kCapacity) ++count_;
+  // Keep what is inside the window, but never fewer than the fit needs.
+  while (count_ > min_samples_) {
+    const int oldest = (head_ - count_ + 1 + kCapacity) % kCapacity;
+    if (t - ring_[oldest].t <= window_) break;
+    --count_;
+  }
+  if (valid()) fit();
+}
+
+void MotionWindow::fit() {
+  // Times relative to the newest sample keep the sums well conditioned.
+  const double t0 = ring_[head_].t;
+  double su = 0.0, suu = 0.0;
+  Eigen::Vector3d sy = Eigen::Vector3d::Zero(), suy = Eigen::Vector3d::Zero();
+  for (int k = 0; k < count_; ++k) {
+    const Sample& s = ring_[(head_ - k + kCapacity) % kCapacity];
+    const double u = s.t - t0;
+    const Eigen::Vector3d y = s.p - 0.5 * u * u * acceleration_;
+    su += u;
+    suu += u * u;
+    sy += y;
+    suy += u * y;
+  }
+  const double n = count_;
+  const double denominator = n * suu - su * su;
+  if (!(denominator > 0.0)) return;  // all at one time: cannot happen, times are increasing
+  velocity_ = (n * suy - su * sy) / denominator;
+  position_ = (sy - velocity_ * su) / n;
+}
+
+}  // namespace hoop::estimation

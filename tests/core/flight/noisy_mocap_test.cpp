@@ -1,0 +1,126 @@
+// The pipeline flying the simulated Crazyflie in virtual time on mocap as a real system gives
+// it: noise per axis, attitude noise, jittered frame spacing and a marker swap (one frame tens
+// of centimetres off). The take-off must settle, the hover hold, a throw be seen and a trial
+// start with a hoop velocity the predictor can aim by.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "core/flight/flight_pipeline.hpp"
+#include "core/sim/crazyflie_plant.hpp"
+#include "tests/core/slq/slq_fixtures.hpp"
+
+namespace hoop::flight {
+namespace {
+
+using trial::Event;
+using trial::State;
+
+struct Flown {
+  double tracking_at = -1.0;      // s the trial started (-1: never)
+  double height_error = 1e9;      // true height minus the hover point then (m)
+  double hoop_speed_error = 1e9;  // the first request's hoop velocity against the truth (m/s)
+  long outliers = 0;
+  double thrust_scale = 1.0;
+};
+
+Flown fly(double sigma, double attitude_deg, double thrust_truth = 1.0, bool learn = true) {
+  sim::RotorParams rotors;
+  PipelineSettings s;
+  s.planner = slq::testing::sim_settings();
+  // The plant's own map, so that nominal is the truth unless the test scales the rotors.
+  s.thrust_map = model::ThrustMap(firmware::PowerPath::kRawDuty, rotors.thrust_coefficients);
+  s.learn_thrust_scale = learn;
+  rotors.thrust_coefficients *= thrust_truth;
+  sim::CrazyfliePlant plant(s.vehicle, rotors);
+  plant.reset({-1, 0, 0});
+  FlightPipeline pipeline(s);
+
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::uniform_real_distribution<double> jitter(-0.002, 0.002);
+  const auto noisy = [&](const Eigen::Vector3d& p) {
+    return Eigen::Vector3d(p + sigma * Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
+  };
+  const double a = attitude_deg * M_PI / 180.0;
+  const Eigen::Vector3d g(0, 0, -9.81), hand(0, 0, 1.1), throw_velocity(0, 0, 5.2);
+  double thrown_at = -1.0, next_frame = 0.0, next_tick = 0.0;
+  int frames = 0;
+  Flown out;
+  for (int step = 1; step <= 20000 && out.tracking_at < 0.0; ++step) {
+    const double t = step * 1e-3;
+    plant.advance_to(t);
+    if (t >= next_frame) {
+      MocapFrame f;
+      f.capture_time = next_frame;
+      f.quad.valid = true;
+      f.quad.position = noisy(plant.position());
+      if (++frames == 300) f.quad.position.x() += 0.3;  // a marker swap, in the climb
+      f.quad.attitude = plant.attitude() *
+                        Eigen::AngleAxisd(a * noise(rng), Eigen::Vector3d::UnitX()) *
+                        Eigen::AngleAxisd(a * noise(rng), Eigen::Vector3d::UnitY());
+      const double flying = thrown_at < 0.0 ? 0.0 : std::max(0.0, t - thrown_at);
+      f.hoop.valid = true;
+      f.hoop.position = noisy(hand + throw_velocity * flying + 0.5 * flying * flying * g);
+      pipeline.on_mocap(f);
+      next_frame += 1.0 / 120.0 + jitter(rng);
+    }
+    if (t + 1e-9 < next_tick) continue;
+    next_tick += 0.01;
+    if (t > 0.1 && pipeline.state() == State::kDisarmed) {
+      if (!pipeline.command(Event::kArm)) break;  // never tracking: the caller fails
+      (void)pipeline.command(Event::kTakeoff);
+    }
+    if (pipeline.state() == State::kHovering && thrown_at < 0.0) {
+      (void)pipeline.command(Event::kTrigger);
+      thrown_at = t + 1.0;
+    }
+    plant.receive(pipeline.tick(t));
+    if (pipeline.state() == State::kTracking) {
+      out.tracking_at = t;
+      out.height_error = plant.position().z() - s.start.z();
+      const auto request = pipeline.take_plan_request();
+      if (request) {
+        const double flying = request->hoop.t - thrown_at;
+        out.hoop_speed_error = (request->hoop.velocity - (throw_velocity + g * flying)).norm();
+      }
+    }
+  }
+  out.outliers = pipeline.stats().outliers;
+  out.thrust_scale = pipeline.stats().thrust_scale;
+  return out;
+}
+
+// Known failure before the fit: at 1 mm no take-off ever counted as settled (0 replans).
+TEST(NoisyMocap, TakesOffSettlesAndStartsATrialAt1And3mm) {
+  for (const double sigma : {0.001, 0.003}) {
+    const Flown f = fly(sigma, 1.0);
+    std::printf(
+        "sigma %.1f mm: tracking at %.2f s, height error %.1f mm, hoop velocity error %.3f m/s, "
+        "scale %.3f\n",
+        sigma * 1e3, f.tracking_at, f.height_error * 1e3, f.hoop_speed_error, f.thrust_scale);
+    ASSERT_GT(f.tracking_at, 0.0) << "sigma " << sigma << ": no trial started";
+    EXPECT_LT(f.tracking_at, 8.0) << "sigma " << sigma;
+    EXPECT_LT(std::abs(f.height_error), 0.05) << "sigma " << sigma;
+    EXPECT_LT(f.hoop_speed_error, 0.2) << "sigma " << sigma << ": the predictor aims by this";
+    EXPECT_GE(f.outliers, 1) << "sigma " << sigma << ": the marker swap was believed";
+  }
+}
+
+// The scale learned in the hover before the throw: a vehicle with 12 % less thrust than its
+// map says needs 1 / 0.88 = 1.136 of nominal.
+TEST(NoisyMocap, TheThrustScaleIsLearnedInTheHoverBeforeTheThrow) {
+  const Flown weak = fly(0.001, 0.5, 0.88);
+  ASSERT_GT(weak.tracking_at, 0.0);
+  EXPECT_NEAR(weak.thrust_scale, 1.0 / 0.88, 0.03);
+  const Flown nominal = fly(0.001, 0.5, 1.0);
+  EXPECT_NEAR(nominal.thrust_scale, 1.0, 0.03);
+  const Flown off = fly(0.001, 0.5, 0.88, false);
+  EXPECT_DOUBLE_EQ(off.thrust_scale, 1.0);
+}
+
+}  // namespace
+}  // namespace hoop::flight
