@@ -152,7 +152,7 @@ const BrokenConfig kCases[] = {
     {"ThrustAboveRotorsOnTheDutyPath",
      kBase + "vehicle:\n  thrust_max: 0.6\n  power_path: raw_duty\n",
      {"t.yaml:9:3: vehicle.thrust_max: thrust_max 0.6 N is more than the rotors give at the "
-      "legacy setpoint's cap of 60000 (0.5572 N on power path raw_duty)"}},
+      "legacy setpoint's cap of 60000 (0.5568 N on power path raw_duty)"}},
     {"TiltBeyondTheThrust",
      kBase + "tracking:\n  max_tilt_deg: 50\n",
      {"t.yaml:9:3: tracking.max_tilt_deg: max_tilt_deg 50 deg cannot hold the hover 0.3139 N "
