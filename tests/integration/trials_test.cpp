@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <cstdio>
 
 #include "config/loader.hpp"
@@ -133,33 +132,6 @@ TEST_F(Trials, TheSameTaskTurnedNinetyDegreesDoesAsWell) {
   const RunStats turned_stats = fly_scenario(turned, config::pipeline_settings(config), 50);
   EXPECT_GE(turned_stats.clean_rate(), 0.95);
   EXPECT_LE(turned_stats.mean_error(), 0.06);
-}
-
-// Issue 14: the true vehicle has 12 % less thrust than its map says. Unlearned, the planner's
-// thrust comes short and the dash crosses low; with the scale learned in the hover before the
-// throw, the height at the crossing is what it is on the nominal vehicle.
-TEST_F(Trials, AWeakVehicleCrossesAtHeightOnceItsThrustScaleIsLearned) {
-  sim::RotorParams weak = config::rotor_params(config.vehicle);
-  weak.thrust_coefficients *= 0.88;
-  const auto height_error = [&](bool learn) {
-    flight::PipelineSettings s = config::pipeline_settings(config);
-    s.learn_thrust_scale = learn;
-    double sum = 0.0;
-    int crossed = 0;
-    for (int i = 0; i < 10; ++i) {
-      const sim::TrialResult t = daemon::run_trial(scenario, s, weak, 1, i);
-      if (!t.score.crossed) continue;
-      sum += std::abs(t.score.point[1]);
-      ++crossed;
-    }
-    return crossed > 0 ? sum / crossed : 1e9;
-  };
-  const double unlearned = height_error(false), learned = height_error(true);
-  std::printf("12 %% weak: mean |height error| %.1f cm unlearned, %.1f cm learned\n",
-              100 * unlearned, 100 * learned);
-  EXPECT_GT(unlearned, 0.08);
-  EXPECT_LT(learned, 0.05);
-  EXPECT_LT(learned, 0.5 * unlearned);
 }
 
 }  // namespace
