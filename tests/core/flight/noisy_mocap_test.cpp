@@ -31,10 +31,11 @@ Flown fly(double sigma, double attitude_deg, double thrust_truth = 1.0, bool lea
   sim::RotorParams rotors;
   PipelineSettings s;
   s.planner = slq::testing::sim_settings();
-  // The plant's own map, so that nominal is the truth unless the test scales the rotors.
-  s.thrust_map = model::ThrustMap(firmware::PowerPath::kRawDuty, rotors.thrust_coefficients);
+  // The current firmware's power path, the plant's (2026.08): nominal is the truth unless the
+  // test scales the rotors.
+  s.thrust_map = model::ThrustMap(firmware::PowerPath::kLinear120, {});
   s.learn_thrust_scale = learn;
-  rotors.thrust_coefficients *= thrust_truth;
+  rotors.thrust_scale = thrust_truth;
   sim::CrazyfliePlant plant(s.vehicle, rotors);
   plant.reset({-1, 0, 0});
   FlightPipeline pipeline(s);
