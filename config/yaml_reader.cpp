@@ -293,15 +293,25 @@ void YamlReader::uri(const char* key, std::string& out, UriKind kind, Need need)
 }
 
 void YamlReader::distribution(const char* key, sim::Distribution& out, Range range,
-                              std::string_view unit) {
-  const YAML::Node* node = find(key, Need::kRequired);
+                              std::string_view unit, Need need) {
+  const YAML::Node* node = find(key, need);
   if (node == nullptr) return;
   parse_distribution(*node, path_of(key), place_of(key), range, unit, out);
 }
 
+void YamlReader::distribution(const char* key, std::optional<sim::Distribution>& out, Range range,
+                              std::string_view unit) {
+  const YAML::Node* node = find(key, Need::kOptional);
+  if (node == nullptr) return;
+  const std::size_t errors_before = errors_.size();
+  sim::Distribution d;
+  parse_distribution(*node, path_of(key), place_of(key), range, unit, d);
+  if (errors_.size() == errors_before) out = d;
+}
+
 void YamlReader::distribution3(const char* key, sim::Distribution3& out, Range range,
-                               std::string_view unit) {
-  const YAML::Node* node = find(key, Need::kRequired);
+                               std::string_view unit, Need need) {
+  const YAML::Node* node = find(key, need);
   if (node == nullptr) return;
   const std::string path = path_of(key);
   if (!node->IsSequence() || node->size() != 3) {

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -44,8 +45,13 @@ class YamlReader {
   void flag(const char* key, bool& out);
   void name(const char* key, std::string& out);
   void text(const char* key, std::string& out, Need need = Need::kOptional);
-  void distribution(const char* key, sim::Distribution& out, Range range, std::string_view unit);
-  void distribution3(const char* key, sim::Distribution3& out, Range range, std::string_view unit);
+  void distribution(const char* key, sim::Distribution& out, Range range, std::string_view unit,
+                    Need need = Need::kRequired);
+  // An optional distribution whose absence means something else (set only when present).
+  void distribution(const char* key, std::optional<sim::Distribution>& out, Range range,
+                    std::string_view unit);
+  void distribution3(const char* key, sim::Distribution3& out, Range range, std::string_view unit,
+                     Need need = Need::kRequired);
   void uri(const char* key, std::string& out, UriKind kind, Need need);
 
   template <class E, std::size_t N>

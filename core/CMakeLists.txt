@@ -20,6 +20,7 @@ add_library(hoop_core STATIC
   sim/distribution.cpp
   sim/hoop.cpp
   sim/sim_world.cpp
+  sim/vehicle_truth.cpp
   slq/lqr.cpp
   slq/quadratic_costs.cpp
   slq/slq_solver.cpp

@@ -1,9 +1,11 @@
 #pragma once
 // One thrown-hoop task for the simulated world, as a scenario file describes it
 // (scenarios/README.md): where the quad waits and ends, how the hoop is thrown (as
-// distributions drawn per trial), and how mocap and radio misbehave. SI units; Z-up world.
+// distributions drawn per trial), how the true vehicle differs from the config's nominal one,
+// and how mocap and radio misbehave. SI units; Z-up world.
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 
 #include "core/sim/distribution.hpp"
@@ -46,6 +48,19 @@ struct Scenario {
     Distribution latency_s;
     double loss_probability = 0.0;
   } radio;
+  // The vehicle as it truly is, drawn per trial (core/sim/vehicle_truth.hpp); the flight
+  // software flies the config's nominal vehicle. The defaults are no mismatch.
+  struct Vehicle {
+    Distribution mass_factor = Distribution::fixed(1.0);   // true mass over the nominal
+    Distribution thrust_scale = Distribution::fixed(1.0);  // true thrust over the nominal
+    std::optional<Distribution> motor_lag_s;  // first-order time constant, s; none: nominal
+    Distribution inertia_factor = Distribution::fixed(1.0);
+    // The mocap body's origin from the centre of mass, body frame, m.
+    Distribution3 marker_offset{Distribution::fixed(0.0), Distribution::fixed(0.0),
+                                Distribution::fixed(0.0)};
+    std::string firmware = "2026.08";  // a release firmware::parse_release accepts
+    Distribution battery_charge = Distribution::fixed(1.0);  // state of charge at the start, 0..1
+  } vehicle;
 };
 
 }  // namespace hoop::sim

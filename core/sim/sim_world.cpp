@@ -27,13 +27,15 @@ flight::BodyPose observe(bool visible, const Eigen::Vector3d& p, const Eigen::Qu
 }
 
 // The draw comes first and in this order: it is what makes a trial reproducible.
-TrialDraw draw_trial(const Scenario& sc, double gravity, Rng& rng) {
+TrialDraw draw_trial(const Scenario& sc, const model::QuadParams& vehicle,
+                     const RotorParams& rotors, Rng& rng) {
   TrialDraw d;
-  d.hoop = draw_throw(sc.hoop.release, gravity, rng);
+  d.hoop = draw_throw(sc.hoop.release, vehicle.gravity, rng);
   d.mocap_latency = non_negative(sc.mocap.latency_s.sample(rng));
   d.position_noise = non_negative(sc.mocap.position_noise.sample(rng));
   d.attitude_noise_deg = non_negative(sc.mocap.attitude_noise_deg.sample(rng));
   d.radio_latency = non_negative(sc.radio.latency_s.sample(rng));
+  d.vehicle = draw_vehicle_truth(sc.vehicle, vehicle, rotors, rng);
   return d;
 }
 
@@ -54,8 +56,8 @@ SimWorld::SimWorld(const Scenario& sc, const model::QuadParams& vehicle, const R
                    Rng rng)
     : sc_(sc),
       rng_(std::move(rng)),
-      draw_(draw_trial(sc, vehicle.gravity, rng_)),
-      plant_(vehicle, rotors),
+      draw_(draw_trial(sc, vehicle, rotors, rng_)),
+      plant_(draw_.vehicle.body, draw_.vehicle.rotors),
       scorer_(sc.hoop.radius, sc.hoop.tube_radius, sc.quad.radius),
       held_(in_hand(draw_, sc.hoop.radius)),
       gravity_(vehicle.gravity) {
@@ -91,8 +93,11 @@ void SimWorld::step(double t) {
     };
     flight::MocapFrame f;
     f.capture_time = tc;
-    f.quad = observe(!dropped(plant_.position()[2]), plant_.position(), plant_.attitude(),
-                     draw_.position_noise, attitude_noise, rng_);
+    // The cameras see the marker body, whose origin is off the centre of mass.
+    const Eigen::Vector3d markers =
+        plant_.position() + plant_.attitude() * draw_.vehicle.marker_offset;
+    f.quad = observe(!dropped(markers[2]), markers, plant_.attitude(), draw_.position_noise,
+                     attitude_noise, rng_);
     const Eigen::Vector3d hc = h.centre(th);
     f.hoop =
         observe(!dropped(hc[2]), hc, h.attitude(th), draw_.position_noise, attitude_noise, rng_);

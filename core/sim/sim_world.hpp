@@ -22,8 +22,9 @@ namespace hoop::sim {
 
 class SimWorld {
  public:
-  // Draws the trial (throw, latencies, noise) from `rng`, which the world keeps using. The
-  // scenario must outlive the world.
+  // Draws the trial (throw, latencies, noise, then the true vehicle around the nominal
+  // `vehicle` and `rotors`) from `rng`, which the world keeps using, and flies the drawn
+  // vehicle. The scenario must outlive the world.
   SimWorld(const Scenario& scenario, const model::QuadParams& vehicle, const RotorParams& rotors,
            Rng rng);
 

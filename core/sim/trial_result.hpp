@@ -10,6 +10,7 @@
 #include "core/sim/crossing_scorer.hpp"
 #include "core/sim/hoop.hpp"
 #include "core/sim/scenario.hpp"
+#include "core/sim/vehicle_truth.hpp"
 
 namespace hoop::sim {
 
@@ -19,6 +20,7 @@ struct TrialDraw {
   double position_noise = 0.0;
   double attitude_noise_deg = 0.0;
   double radio_latency = 0.0;
+  VehicleTruth vehicle;  // drawn last: the draws above are those of a scenario without it
 };
 
 struct TrialResult {

@@ -124,10 +124,116 @@ const BrokenScenario kBroken[] = {
      with("start_threshold: 1.5", "start_threshold: 2.5", kValid),
      {"s.yaml:13:8: task.start_threshold: start_threshold 2.5 m must be below passage_height 2 "
       "m"}},
+    {"FirmwareNotARelease",
+     kValid + "vehicle: {firmware: tip-of-master}\n",
+     {"s.yaml:23:11: vehicle.firmware: expected a firmware release YYYY.MM (such as 2026.08), "
+      "found 'tip-of-master'"}},
+    {"FirmwareMonthThirteen",
+     kValid + "vehicle: {firmware: \"2026.13\"}\n",
+     {"s.yaml:23:11: vehicle.firmware: expected a firmware release YYYY.MM (such as 2026.08), "
+      "found '2026.13'"}},
+    {"MassFactorZero",
+     kValid + "vehicle: {mass_factor: 0}\n",
+     {"s.yaml:23:24: vehicle.mass_factor: expected a number in (0, 10], found 0"}},
+    {"BatteryChargeAboveFull",
+     kValid + "vehicle: {battery_charge: {min: 0.5, max: 1.2}}\n",
+     {"s.yaml:23:43: vehicle.battery_charge.max: expected a number in [0, 1], found 1.2"}},
+    {"NegativeMotorLag",
+     kValid + "vehicle: {motor_lag_s: -0.06}\n",
+     {"s.yaml:23:24: vehicle.motor_lag_s: expected a number in [0, 1] s, found -0.06"}},
+    {"MarkerOffsetOfTwo",
+     kValid + "vehicle: {marker_offset: [0, 0.01]}\n",
+     {"s.yaml:23:26: vehicle.marker_offset: expected a list of 3 distributions [x, y, z], found "
+      "a list of 2 items"}},
+    {"UnknownVehicleKey",
+     kValid + "vehicle: {thrust_scael: 0.9}\n",
+     {"s.yaml:23:11: vehicle.thrust_scael: unknown key; did you mean 'thrust_scale'?"}},
 };
 
 INSTANTIATE_TEST_SUITE_P(Table, BrokenScenarioTest, ::testing::ValuesIn(kBroken),
                          [](const auto& case_info) { return std::string(case_info.param.name); });
+
+TEST(ScenarioLoader, WithoutAVehicleSectionTheVehicleIsTheNominal) {
+  const ScenarioResult r = load_scenario_text(kValid, "s.yaml");
+  ASSERT_TRUE(r) << r.error().front().to_string();
+  EXPECT_EQ(r->vehicle.mass_factor, Distribution::fixed(1));
+  EXPECT_EQ(r->vehicle.thrust_scale, Distribution::fixed(1));
+  EXPECT_FALSE(r->vehicle.motor_lag_s.has_value());
+  EXPECT_EQ(r->vehicle.inertia_factor, Distribution::fixed(1));
+  EXPECT_EQ(r->vehicle.marker_offset[2], Distribution::fixed(0));
+  EXPECT_EQ(r->vehicle.firmware, "2026.08");
+  EXPECT_EQ(r->vehicle.battery_charge, Distribution::fixed(1));
+}
+
+TEST(ScenarioLoader, TheVehicleSectionReadsEveryKey) {
+  const ScenarioResult r =
+      load_scenario_text(kValid +
+                             "vehicle:\n"
+                             "  mass_factor: {mean: 1.0, std: 0.05, min: 0.9, max: 1.1}\n"
+                             "  thrust_scale: {min: 0.85, max: 1.15}\n"
+                             "  motor_lag_s: {min: 0.04, max: 0.09}\n"
+                             "  inertia_factor: 1.1\n"
+                             "  marker_offset: [0.005, 0, {mean: 0.01, std: 0.002}]\n"
+                             "  firmware: \"2025.02\"\n"
+                             "  battery_charge: {min: 0.6, max: 1.0}\n",
+                         "s.yaml");
+  ASSERT_TRUE(r) << r.error().front().to_string();
+  EXPECT_EQ(r->vehicle.mass_factor, Distribution::truncated_normal(1.0, 0.05, 0.9, 1.1));
+  EXPECT_EQ(r->vehicle.thrust_scale, Distribution::uniform(0.85, 1.15));
+  EXPECT_EQ(r->vehicle.motor_lag_s, Distribution::uniform(0.04, 0.09));
+  EXPECT_EQ(r->vehicle.inertia_factor, Distribution::fixed(1.1));
+  EXPECT_EQ(r->vehicle.marker_offset[0], Distribution::fixed(0.005));
+  EXPECT_EQ(r->vehicle.marker_offset[2], Distribution::normal(0.01, 0.002));
+  EXPECT_EQ(r->vehicle.firmware, "2025.02");
+  EXPECT_EQ(r->vehicle.battery_charge, Distribution::uniform(0.6, 1.0));
+}
+
+// The sweep's way of setting one value: a distribution becomes that constant, an absent
+// optional section is added, and the format's own checks judge the result.
+TEST(ScenarioLoader, WithAValueReplacesADistributionByTheConstant) {
+  const ScenarioResult r = load_scenario_text_with(kValid, "s.yaml", "mocap.position_noise", 0.002);
+  ASSERT_TRUE(r) << r.error().front().to_string();
+  EXPECT_EQ(r->mocap.position_noise, Distribution::fixed(0.002));
+  EXPECT_EQ(r->mocap.latency_s, Distribution::fixed(0.005)) << "the rest as written";
+
+  const ScenarioResult item =
+      load_scenario_text_with(kValid, "s.yaml", "hoop.release.position[2]", 1.3);
+  ASSERT_TRUE(item) << item.error().front().to_string();
+  EXPECT_EQ(item->hoop.release.position[2], Distribution::fixed(1.3));
+  EXPECT_EQ(item->hoop.release.position[1], Distribution::normal(0, 0.1));
+
+  const ScenarioResult added =
+      load_scenario_text_with(kValid, "s.yaml", "vehicle.thrust_scale", 0.85);
+  ASSERT_TRUE(added) << added.error().front().to_string();
+  EXPECT_EQ(added->vehicle.thrust_scale, Distribution::fixed(0.85));
+
+  const ScenarioResult number =
+      load_scenario_text_with(kValid, "s.yaml", "task.passage_height", 2.3);
+  ASSERT_TRUE(number) << number.error().front().to_string();
+  EXPECT_DOUBLE_EQ(number->task.passage_height, 2.3);
+  EXPECT_EQ(number->hoop.release.apex_height, Distribution::truncated_normal(2.5, 0.1, 2.2, 2.8));
+}
+
+TEST(ScenarioLoader, WithAValueIsJudgedByTheFormat) {
+  auto first_error = [](const ScenarioResult& r) {
+    return r ? std::string("loaded") : r.error().front().to_string();
+  };
+  EXPECT_EQ(first_error(load_scenario_text_with(kValid, "s.yaml", "radio.loss_probability", 1.5)),
+            "s.yaml with radio.loss_probability=1.5:22:64: radio.loss_probability: expected a "
+            "number in [0, 1], found 1.5");
+  EXPECT_EQ(first_error(load_scenario_text_with(kValid, "s.yaml", "task.passage_height", 1.4)),
+            "s.yaml with task.passage_height=1.4:13:8: task.start_threshold: start_threshold 1.5 "
+            "m must be below passage_height 1.4 m");
+  EXPECT_EQ(first_error(load_scenario_text_with(kValid, "s.yaml", "mocap.jitter", 0.001)),
+            "s.yaml with mocap.jitter=0.001:22:3: mocap.jitter: unknown key");
+  EXPECT_EQ(first_error(load_scenario_text_with(kValid, "s.yaml", "hoop.release.position[3]", 1)),
+            "s.yaml: hoop.release.position[3]: 'position' has no item [3]");
+  EXPECT_EQ(first_error(load_scenario_text_with(kValid, "s.yaml", "mocap..rate_hz", 100)),
+            "s.yaml: mocap..rate_hz: 'mocap..rate_hz' is not a key path (keys joined by '.', a "
+            "list item as key[N])");
+  EXPECT_EQ(first_error(load_scenario_text_with(kValid, "s.yaml", "mocap.rate_hz.mean", 100)),
+            "s.yaml: mocap.rate_hz.mean: cannot set 'mean' inside a value that is not a section");
+}
 
 TEST(ScenarioLoader, MissingFileSaysSo) {
   const ScenarioResult r = load_scenario_file("/nonexistent/scenario.yaml");
@@ -140,14 +246,15 @@ TEST(ScenarioLoader, MissingFileSaysSo) {
 TEST(ScenarioLoader, EveryPublicScenarioLoads) {
   int files = 0;
   for (const auto& entry :
-       std::filesystem::directory_iterator(std::string(HOOP_SOURCE_DIR) + "/scenarios")) {
+       std::filesystem::recursive_directory_iterator(std::string(HOOP_SOURCE_DIR) + "/scenarios")) {
     if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
     ++files;
     const ScenarioResult r = load_scenario_file(entry.path().string());
     ASSERT_TRUE(r) << r.error().front().to_string();
     EXPECT_EQ(r->name, entry.path().stem().string());
   }
-  EXPECT_GE(files, 3) << "paper, wide_throws, turned_90";
+  EXPECT_GE(files, 3 + 10) << "paper, wide_throws, turned_90 and the suite (scenarios/suite/)";
 }
 
 // hoopd's built-in simulated world is scenarios/paper.yaml itself, compiled in.
