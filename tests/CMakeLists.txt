@@ -33,6 +33,7 @@ if(HOOP_BUILD_TESTS)
     core/sim/closed_loop_test.cpp
     core/sim/distribution_test.cpp
     core/sim/hoop_and_scoring_test.cpp
+    core/sim/vehicle_truth_test.cpp
     core/slq/lqr_test.cpp
     core/slq/quadratic_costs_test.cpp
     core/slq/slq_solver_test.cpp
@@ -95,6 +96,7 @@ if(HOOP_BUILD_TESTS)
     tools/plot/png_files_test.cpp
     tools/plot/png_reader.cpp
     tools/plot/png_test.cpp
+    tools/sweep_test.cpp
     tools/trial_report_test.cpp
     LABELS scenario
   )
@@ -161,6 +163,13 @@ if(HOOP_BUILD_TESTS)
                      $<TARGET_FILE:hoopsim> ${PROJECT_SOURCE_DIR}/scenarios/paper.yaml
                      ${CMAKE_CURRENT_BINARY_DIR}/hoopsim_plots/${case})
     set_tests_properties(hoopsim.plots_${case} PROPERTIES LABELS scenario)
+  endforeach()
+  foreach(case runs bad-spec bad-value)
+    add_test(NAME hoopsim.sweep_${case}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/hoopsim_sweep_test.sh ${case}
+                     $<TARGET_FILE:hoopsim> ${PROJECT_SOURCE_DIR}/scenarios/paper.yaml
+                     ${CMAKE_CURRENT_BINARY_DIR}/hoopsim_sweep/${case})
+    set_tests_properties(hoopsim.sweep_${case} PROPERTIES LABELS scenario)
   endforeach()
   add_test(NAME hoopsim.help_plots COMMAND hoopsim trials --help)
   set_tests_properties(hoopsim.help_plots PROPERTIES

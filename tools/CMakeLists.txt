@@ -4,7 +4,7 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
-add_library(hoop_tools_report STATIC hoopsim/trial_report.cpp)
+add_library(hoop_tools_report STATIC hoopsim/sweep.cpp hoopsim/trial_report.cpp)
 target_link_libraries(hoop_tools_report PUBLIC hoop_core PRIVATE hoop_wire fmt::fmt)
 
 add_executable(hoopsim hoopsim/main.cpp)
@@ -39,6 +39,7 @@ add_library(hoop_tools_plot STATIC
   hoopsim/plot/png_files.cpp
   hoopsim/plot/replans_figure.cpp
   hoopsim/plot/side_view.cpp
+  hoopsim/plot/sweep_figure.cpp
   hoopsim/plot/titles.cpp
 )
 target_link_libraries(hoop_tools_plot PUBLIC hoop_core hoop_tools_report PRIVATE fmt::fmt)

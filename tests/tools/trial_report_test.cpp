@@ -50,11 +50,13 @@ TEST(TrialReport, JsonHasTheDocumentedKeys) {
   RunInfo info;
   info.scenario = "p\"aper";
   const std::string json = to_json(trials, statistics(trials, info), info);
-  for (const char* key : {"\"scenario\": \"p\\\"aper\"", "\"count\": 2", "\"seed\": 1",
-                          "\"outcomes\": {\"clean\": 1, \"clipped_through\": 0, "
-                          "\"clipped_miss\": 0, \"miss\": 1}",
-                          "\"clean_rate\": 0.5", "\"error_cm\": {\"mean\": ", "\"p95\": ",
-                          "\"realtime_factor\": ", "\"trials\": [", "\"error_cm\": null"}) {
+  for (const char* key :
+       {"\"scenario\": \"p\\\"aper\"", "\"count\": 2", "\"seed\": 1",
+        "\"outcomes\": {\"clean\": 1, \"clipped_through\": 0, "
+        "\"clipped_miss\": 0, \"miss\": 1}",
+        "\"clean_rate\": 0.5", "\"error_cm\": {\"mean\": ", "\"p95\": ", "\"realtime_factor\": ",
+        "\"trials\": [", "\"error_cm\": null", "\"vehicle\": {\"mass_kg\": 0.032, ",
+        "\"firmware\": \"2026.08\"", "\"battery_charge\": 1}"}) {
     EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
   }
 }

@@ -20,6 +20,7 @@
 #include "tools/hoopsim/plot/figures.hpp"
 #include "tools/hoopsim/plot/png_files.hpp"
 #include "tools/hoopsim/serve/serve.hpp"
+#include "tools/hoopsim/sweep.hpp"
 #include "tools/hoopsim/trial_report.hpp"
 
 namespace {
@@ -43,7 +44,7 @@ void progress(int done, int total) {
 }
 
 struct Options {
-  std::string scenario, config, json, plots;
+  std::string scenario, config, json, plots, sweep;
   int count = 100, jobs = 1, plot_trial = 0;
   std::uint64_t seed = 1;
   bool measured_delay = false;
@@ -82,32 +83,26 @@ int write_plots(const Options& o, const hoop::sim::Scenario& scenario,
   }
 }
 
-int run_trials(const Options& o) {
-  const int count = o.count, jobs = o.jobs;
-  const auto config = o.config.empty() ? hoop::config::load_embedded_sim_config()
-                                       : hoop::config::load_config_file(o.config);
-  if (!config) {
-    print_errors(config.error());
-    return 2;
-  }
-  const auto scenario = hoop::config::load_scenario_file(o.scenario);
-  if (!scenario) {
-    print_errors(scenario.error());
-    return 2;
-  }
-  const auto settings = hoop::config::pipeline_settings(*config);
-  const auto rotors = hoop::config::rotor_params(config->vehicle);
-  const hoop::daemon::ComputeDelay delay{config->planner.compute_delay, o.measured_delay};
+struct Batch {
+  std::vector<hoop::sim::TrialResult> results;
+  hoop::tools::RunInfo info;
+};
 
-  std::vector<hoop::sim::TrialResult> results(static_cast<std::size_t>(count));
+// Trials 0..count-1 of (scenario, seed) on `jobs` threads, with a progress bar on a terminal.
+Batch run_batch(const Options& o, const hoop::sim::Scenario& scenario,
+                const hoop::flight::PipelineSettings& settings,
+                const hoop::sim::RotorParams& rotors, const hoop::daemon::ComputeDelay& delay) {
+  const int count = o.count, jobs = o.jobs;
+  Batch batch;
+  batch.results.resize(static_cast<std::size_t>(count));
   std::vector<double> cpu(static_cast<std::size_t>(count), 0.0);
   std::atomic<int> next{0}, done{0};
   const auto start = std::chrono::steady_clock::now();
   auto worker = [&] {
     for (int i = next++; i < count; i = next++) {
       const auto t0 = std::chrono::steady_clock::now();
-      results[static_cast<std::size_t>(i)] = hoop::daemon::run_trial(
-          *scenario, settings, rotors, o.seed, i, {&steady_ns, delay, nullptr, o.dry});
+      batch.results[static_cast<std::size_t>(i)] = hoop::daemon::run_trial(
+          scenario, settings, rotors, o.seed, i, {&steady_ns, delay, nullptr, o.dry});
       cpu[static_cast<std::size_t>(i)] =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       ++done;
@@ -125,18 +120,80 @@ int run_trials(const Options& o) {
     progress(count, count);
     std::fprintf(stderr, "\n");
   }
-
-  hoop::tools::RunInfo info;
-  info.scenario = scenario->name;
-  info.seed = o.seed;
-  info.jobs = jobs;
-  info.wall_seconds =
+  batch.info.scenario = scenario.name;
+  batch.info.seed = o.seed;
+  batch.info.jobs = jobs;
+  batch.info.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  for (const double c : cpu) info.cpu_seconds += c;
+  for (const double c : cpu) batch.info.cpu_seconds += c;
+  return batch;
+}
+
+// The sweep: every value's scenario is loaded (and so checked) before any trial runs.
+int run_sweep(const Options& o, const hoop::flight::PipelineSettings& settings,
+              const hoop::sim::RotorParams& rotors, const hoop::daemon::ComputeDelay& delay) {
+  const auto spec = hoop::tools::parse_sweep(o.sweep);
+  if (!spec) {
+    std::cerr << "hoopsim: " << spec.error().message << "\n";
+    return 2;
+  }
+  std::vector<hoop::sim::Scenario> scenarios;
+  for (int i = 0; i < spec->steps; ++i) {
+    auto scenario = hoop::config::load_scenario_file_with(o.scenario, spec->key, spec->value(i));
+    if (!scenario) {
+      print_errors(scenario.error());
+      return 2;
+    }
+    scenarios.push_back(std::move(scenario).value());
+  }
+  std::vector<hoop::tools::SweepRow> rows;
+  for (int i = 0; i < spec->steps; ++i) {
+    const Batch batch =
+        run_batch(o, scenarios[static_cast<std::size_t>(i)], settings, rotors, delay);
+    rows.push_back({spec->value(i), hoop::tools::statistics(batch.results, batch.info)});
+  }
+  const std::string name = scenarios.front().name;
+  std::cout << hoop::tools::sweep_table(*spec, rows, name);
+  if (o.plots.empty()) return 0;
+  try {
+    const auto written = hoop::plot::write_pngs(
+        o.plots, {{hoop::plot::kSweepFile, hoop::plot::sweep_figure(name, *spec, rows)}});
+    if (!written) {
+      std::cerr << "hoopsim: --plots: " << written.error().message << "\n";
+      return 1;
+    }
+    for (const auto& path : *written) std::cout << "wrote " << path.string() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "hoopsim: --plots " << o.plots << ": cannot draw the sweep: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+int run_trials(const Options& o) {
+  const auto config = o.config.empty() ? hoop::config::load_embedded_sim_config()
+                                       : hoop::config::load_config_file(o.config);
+  if (!config) {
+    print_errors(config.error());
+    return 2;
+  }
+  const auto settings = hoop::config::pipeline_settings(*config);
+  const auto rotors = hoop::config::rotor_params(config->vehicle);
+  const hoop::daemon::ComputeDelay delay{config->planner.compute_delay, o.measured_delay};
+  if (!o.sweep.empty()) return run_sweep(o, settings, rotors, delay);
+  const auto scenario = hoop::config::load_scenario_file(o.scenario);
+  if (!scenario) {
+    print_errors(scenario.error());
+    return 2;
+  }
+
+  const Batch batch = run_batch(o, *scenario, settings, rotors, delay);
+  const auto& results = batch.results;
+  const auto& info = batch.info;
   const auto stats = hoop::tools::statistics(results, info);
   std::cout << hoop::tools::summary_table(stats, info);
   if (o.dry) {
-    std::cout << hoop::tools::forecast_table(hoop::tools::forecast_statistics(results), count);
+    std::cout << hoop::tools::forecast_table(hoop::tools::forecast_statistics(results), o.count);
   }
   // A failure to write one output does not stop the others: each says what went wrong.
   int status = 0;
@@ -248,7 +305,8 @@ int main(int argc, char** argv) {
               "Write the paper's figures as PNG files into this directory (created if missing): "
               "fig9_crossings.png, every crossed trial's crossing point in the hoop's plane by "
               "outcome, and fig10_replans.png, the plans one trial flew (see --plot-trial) from "
-              "the side")
+              "the side; with --sweep instead sweep.png, the clean rate and the mean error "
+              "against the swept value")
           ->type_name("DIR");
   trials
       ->add_option("--plot-trial", o.plot_trial,
@@ -263,8 +321,21 @@ int main(int argc, char** argv) {
                    "Dry runs: the quad holds its hover while each throw is tracked, predicted "
                    "and replanned, and every replan's forecast of the hoop's passage is scored "
                    "against the true one (a table by replan; the JSON has every forecast)");
+  auto* sweep =
+      trials
+          ->add_option(
+              "--sweep", o.sweep,
+              "Fly --count trials (the same seed and indices) at each of STEPS evenly spaced "
+              "values from FROM to TO (both included, 2 to 100 values) of the scenario key KEY, "
+              "as the loader's messages name it (mocap.position_noise, vehicle.thrust_scale, "
+              "task.passage_height, radio.loss_probability, hoop.release.position[2]); a "
+              "distribution is replaced by the constant value. Prints value, clean rate, mean "
+              "crossing error, crossed and trials per value")
+          ->type_name("KEY=FROM:TO:STEPS");
   hoop::tools::ServeOptions serve_options;
   auto* serve = add_serve(app, serve_options);
+  sweep->excludes(trials->get_option("--json"))->excludes(trials->get_option("--dry"));
+  sweep->excludes(trials->get_option("--plot-trial"));
   CLI11_PARSE(app, argc, argv);
   if (serve->parsed()) return hoop::tools::run_serve(serve_options);
   if (plots->count() > 0 && o.plots.empty()) {

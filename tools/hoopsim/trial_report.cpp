@@ -28,6 +28,16 @@ std::string json_vec(const Eigen::Vector3d& v) {
   return fmt::format("[{}, {}, {}]", json_number(v[0]), json_number(v[1]), json_number(v[2]));
 }
 
+// The vehicle the trial truly flew (the scenario's vehicle section drawn).
+std::string json_vehicle(const sim::VehicleTruth& v) {
+  return fmt::format(
+      "{{\"mass_kg\": {}, \"inertia\": {}, \"thrust_scale\": {}, \"motor_lag_s\": {}, "
+      "\"marker_offset_m\": {}, \"firmware\": \"{}.{:02}\", \"battery_charge\": {}}}",
+      json_number(v.body.mass), json_vec(v.body.inertia), json_number(v.rotors.thrust_scale),
+      json_number(v.rotors.time_constant), json_vec(v.marker_offset), v.release.year,
+      v.release.month, json_number(v.battery_charge));
+}
+
 }  // namespace
 
 double quantile(std::vector<double> v, double p) {
@@ -149,15 +159,17 @@ std::string to_json(const std::vector<sim::TrialResult>& trials, const RunStatis
     out += fmt::format(
         "{}\n    {{\"index\": {}, \"throw\": {{\"position\": {}, \"velocity\": {}, "
         "\"yaw_deg\": {}, \"spin_deg_s\": {}, \"apex_height\": {}}}, \"mocap_latency_s\": {}, "
-        "\"radio_latency_s\": {}, \"outcome\": \"{}\", \"reason\": {}, \"crossed\": {}, "
+        "\"radio_latency_s\": {}, \"vehicle\": {}, \"outcome\": \"{}\", \"reason\": {}, "
+        "\"crossed\": {}, "
         "\"crossing_point_m\": [{}, {}], \"error_cm\": {}, \"crossing_time_s\": {}, "
         "\"replans\": {}, \"solve_ms\": [{}], \"crashed\": {}}}",
         i ? "," : "", t.index, json_vec(h.position), json_vec(h.velocity),
         json_number(h.yaw * 180 / M_PI), json_vec(h.spin * 180 / M_PI), json_number(h.apex_height),
         json_number(t.draw.mocap_latency), json_number(t.draw.radio_latency),
-        sim::to_string(t.score.outcome), json_string(sim::to_string(t.score.reason)),
-        t.score.crossed ? "true" : "false", json_number(t.score.point[0]),
-        json_number(t.score.point[1]), t.score.crossed ? json_number(100 * t.score.error) : "null",
+        json_vehicle(t.draw.vehicle), sim::to_string(t.score.outcome),
+        json_string(sim::to_string(t.score.reason)), t.score.crossed ? "true" : "false",
+        json_number(t.score.point[0]), json_number(t.score.point[1]),
+        t.score.crossed ? json_number(100 * t.score.error) : "null",
         t.score.crossed ? json_number(t.score.time - t.release_time) : "null", t.replans, solves,
         t.crashed ? "true" : "false");
     if (t.dry) {

@@ -2,8 +2,10 @@
 // The paper's two figures, drawn from a `hoopsim trials` run:
 //   Fig. 9, where every crossed trial crossed the hoop's plane, coloured by outcome;
 //   Fig. 10, one trial from the side: every flown plan, the hoop prediction each was made for,
-//   and the true paths of the quad and the hoop.
+//   and the true paths of the quad and the hoop;
+// and a sweep's clean rate and mean error against the swept value.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -12,12 +14,14 @@
 #include "core/sim/trial_result.hpp"
 #include "tools/hoopsim/plot/axes.hpp"
 #include "tools/hoopsim/plot/image.hpp"
+#include "tools/hoopsim/sweep.hpp"
 #include "tools/hoopsim/trial_report.hpp"
 
 namespace hoop::plot {
 
 inline constexpr const char* kCrossingsFile = "fig9_crossings.png";
 inline constexpr const char* kReplansFile = "fig10_replans.png";
+inline constexpr const char* kSweepFile = "sweep.png";
 
 // Fig. 9: crossing points in the hoop's plane (across, up) in cm, with the ring and the circle
 // inside which the quad's centre passes without touching it.
@@ -28,12 +32,22 @@ Image crossings_figure(const sim::Scenario& scenario, const std::vector<sim::Tri
 Image replans_figure(const sim::Scenario& scenario, const sim::TrialResult& trial,
                      const sim::TrialRecording& recording);
 
+// A sweep (hoopsim trials --sweep): the clean rate (%) above, the mean crossing error (cm) of
+// the trials that crossed below, both against the swept value; a value with no crossing has no
+// error point.
+Image sweep_figure(const std::string& scenario, const tools::SweepSpec& spec,
+                   const std::vector<tools::SweepRow>& rows);
+
 // Where each figure puts its (main) axes and which ranges they show: the figures' layout, for
 // the tests to find what should be drawn where. Fig. 9's are in cm; Fig. 10's whole side view
 // in metres, along start -> goal and up.
 Axes crossings_axes(const sim::Scenario& scenario, const std::vector<sim::TrialResult>& trials);
 Axes replans_axes(const sim::Scenario& scenario, const sim::TrialResult& trial,
                   const sim::TrialRecording& recording);
+
+// The sweep's axes: the clean rate's (0..100 %) and the error's (0 to the largest, padded).
+std::array<Axes, 2> sweep_axes(const tools::SweepSpec& spec,
+                               const std::vector<tools::SweepRow>& rows);
 
 // The figures' colour for each outcome, and its label ("clipped through").
 Rgb outcome_colour(sim::Outcome outcome);
