@@ -75,8 +75,8 @@ Image sweep_figure(const std::string& scenario, const tools::SweepSpec& spec,
   const int trials = rows.empty() ? 0 : rows.front().stats.count;
   title(canvas, kLeft, "Sweep of ", scenario, fmt::format(": {}", spec.key));
   subtitle(canvas, kLeft,
-           fmt::format("{} values from {:g} to {:g}, {} trials each (the same draws at each)",
-                       spec.steps, spec.from, spec.to, trials));
+           fmt::format("{} values from {:g} to {:g}, the same {} trials at each", spec.steps,
+                       spec.from, spec.to, trials));
   return canvas.image();
 }
 
