@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "core/firmware/release.hpp"
 #include "io/wire/crtp_commander.hpp"
 #include "io/wire/crtp_link_bits.hpp"
 #include "io/wire/crtp_param.hpp"
@@ -15,8 +16,22 @@ namespace hoop::io {
 using wire::CrtpPacket;
 using wire::CrtpPort;
 
+namespace {
+bool knows_log_start_v2(std::string_view version) {
+  const auto release = firmware::parse_release(version);
+  return !release || firmware::has_log_start_v2(*release);
+}
+}  // namespace
+
 CrazyflieEmulator::CrazyflieEmulator(const CrazyflieEmulatorOptions& options)
-    : options_(options), battery_v_(options.battery_v), armed_(!options.requires_arming) {}
+    : options_(options),
+      firmware_version_(
+          wire::CrtpText::from(options.firmware_version.substr(0, wire::kCrtpMaxPayload - 1))),
+      log_(knows_log_start_v2(options.firmware_version)),
+      battery_v_(options.battery_v),
+      armed_(!options.requires_arming) {
+  options_.firmware_version = {};  // not kept: the caller's text may go
+}
 
 void CrazyflieEmulator::advance(double t) {
   if (t <= now_) return;
@@ -338,7 +353,7 @@ void CrazyflieEmulator::handle_platform(const CrtpPacket& in, Replies& out) {
       }
       return;
     case wire::kVersionGetFirmware:
-      out.push(wire::encode_firmware_version_reply("2025.02+emulated"));
+      out.push(wire::encode_firmware_version_reply(firmware_version_.view()));
       return;
     default:
       ++counters_.ignored;

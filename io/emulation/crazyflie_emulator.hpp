@@ -32,6 +32,7 @@
 #include "core/control/legacy_setpoint.hpp"
 #include "io/emulation/emulated_log.hpp"
 #include "io/emulation/emulated_params.hpp"
+#include "io/wire/crtp_codec.hpp"
 #include "io/wire/crtp_localization.hpp"
 #include "io/wire/crtp_packet.hpp"
 
@@ -71,6 +72,12 @@ struct CrazyflieEmulatorOptions {
   // arm themselves.
   bool requires_arming = false;
   double boot_time = 0.0;  // daemon seconds at which it started: log timestamps count from it
+  // The firmware version the platform service reports (at most 29 characters). Its release
+  // (firmware::parse_release) decides the log start v2: refused with ENOEXEC before 2024.10,
+  // as log.c of those releases does; a version that names no release (a development build)
+  // behaves as the newest.
+  std::string_view firmware_version = kDefaultFirmwareVersion;
+  static constexpr std::string_view kDefaultFirmwareVersion = "2026.08";
 };
 
 enum class CommanderWatchdog : std::uint8_t {
@@ -117,6 +124,7 @@ class CrazyflieEmulator {
   std::optional<wire::ExternalPosition> last_position() const { return last_position_; }
   std::uint16_t supervisor_bits(double t) const;
   int protocol_version() const { return options_.protocol_version; }
+  std::string_view firmware_version() const { return firmware_version_.view(); }
   const EmulatedLog& log() const { return log_; }
 
   struct Counters {
@@ -144,6 +152,7 @@ class CrazyflieEmulator {
   void emergency_stop() { emergency_stopped_ = true; }
 
   CrazyflieEmulatorOptions options_;
+  wire::CrtpText firmware_version_;  // a copy: the options' view need not outlive us
   EmulatedParams params_;
   EmulatedLog log_;
   Counters counters_;

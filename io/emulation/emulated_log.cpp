@@ -116,6 +116,12 @@ bool EmulatedLog::handle_control(const wire::LogControlRequest& request, double 
       error = block == nullptr ? crtp_errno::kNoEntry : append(*block, request);
       break;
     case wire::kLogControlStartBlockV2:
+      if (!start_v2_) {
+        error = crtp_errno::kNoExec;  // before 2024.10: an unknown command
+        break;
+      }
+      [[fallthrough]];
+    case wire::kLogControlStartBlock:  // the period arrives in ms either way (decoded)
       if (block == nullptr) {
         error = crtp_errno::kNoEntry;
         break;

@@ -1,8 +1,10 @@
 #pragma once
 // The emulated Crazyflie's log subsystem (port 5) as log.c in bitcraze/crazyflie-firmware runs
 // it: a TOC of a handful of variables (pm.vbat is not id 0, so a client has to walk it), up
-// to 16 blocks of at most 26 value bytes, started with a period in ms (0 = send once), and
-// data packets [block][u24 ms][values]. Fixed capacity: no allocation after construction.
+// to 16 blocks of at most 26 value bytes, started with a period (0 = send once) by the
+// original start command (10 ms units) or, on releases from 2024.10, the v2 one (ms; older
+// releases answer it ENOEXEC), and data packets [block][u24 ms][values]. Fixed capacity: no
+// allocation after construction.
 
 #include <array>
 #include <cstdint>
@@ -40,6 +42,9 @@ class EmulatedLog {
   static constexpr std::size_t kMaxBlocks = 16;  // LOG_MAX_BLOCKS
   static constexpr std::size_t kMaxOps = 128;    // LOG_MAX_OPS, over all blocks
 
+  // `start_v2`: the firmware knows the v2 start command (firmware::has_log_start_v2).
+  explicit EmulatedLog(bool start_v2 = true) : start_v2_(start_v2) {}
+
   // Channel 0 (TOC) and channel 1 (control) requests; the reply, when there is one, goes to
   // `reply` and the function returns true.
   bool handle_toc(const wire::LogTocRequest& request, wire::CrtpPacket& reply) const;
@@ -71,6 +76,7 @@ class EmulatedLog {
   std::uint8_t append(Block& block, const wire::LogControlRequest& request);
   std::size_t ops_in_use() const;
 
+  bool start_v2_;
   std::array<Block, kMaxBlocks> blocks_{};
 };
 

@@ -50,6 +50,10 @@ std::uint32_t EmulatedParams::set_count(std::string_view group, std::string_view
   return i == kCapacity ? 0 : entries_[i].sets;
 }
 
+int EmulatedParams::estimator() const {
+  return static_cast<int>(value("stabilizer", "estimator").value_or(0));
+}
+
 std::uint8_t EmulatedParams::set_by_name(const wire::ParamSetByNameRequest& request) {
   const std::size_t i = index_of(request.group, request.name);
   if (i == kCapacity) return wire::crtp_errno::kNoEntry;

@@ -32,6 +32,11 @@ class EmulatedParams {
   // How many times a set-by-name request changed `group.name` (0 when unknown).
   std::uint32_t set_count(std::string_view group, std::string_view name) const;
 
+  // stabilizer.estimator as it stands (0 = the firmware's default choice, 1 complementary,
+  // 2 Kalman: estimator.h): the ground station selects the Kalman filter at connect, and
+  // the emulated firmware's estimator follows this value.
+  int estimator() const;
+
   // The reply's errno for one request (and the new value when 0).
   std::uint8_t set_by_name(const wire::ParamSetByNameRequest& request);
 

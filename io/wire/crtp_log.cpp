@@ -2,6 +2,7 @@
 
 #include "io/wire/crtp_log.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -126,6 +127,13 @@ Result<CrtpPacket> encode_log_create_block(std::uint8_t block,
 CrtpPacket encode_log_start_block(std::uint8_t block, std::uint16_t period_ms) {
   CrtpPacket p = log_packet(kLogChannelControl);
   PayloadWriter(p).u8(kLogControlStartBlockV2).u8(block).u16(period_ms);
+  return p;
+}
+
+CrtpPacket encode_log_start_block_v1(std::uint8_t block, std::uint16_t period_ms) {
+  const int units = std::clamp((period_ms + 5) / 10, 1, 255);
+  CrtpPacket p = log_packet(kLogChannelControl);
+  PayloadWriter(p).u8(kLogControlStartBlock).u8(block).u8(static_cast<std::uint8_t>(units));
   return p;
 }
 
@@ -255,6 +263,10 @@ CrtpResult<LogControlRequest> decode_log_control_request(const CrtpPacket& packe
   if (!r.u8(req.block)) return crtp_error(packet, "log control without a block id");
   if (req.command == kLogControlStartBlockV2) {
     if (!r.u16(req.period_ms)) return crtp_error(packet, "log start v2 shorter than 4 bytes");
+  } else if (req.command == kLogControlStartBlock) {
+    std::uint8_t units = 0;
+    if (!r.u8(units)) return crtp_error(packet, "log start shorter than 3 bytes");
+    req.period_ms = static_cast<std::uint16_t>(units * 10);
   } else if (req.command == kLogControlCreateBlockV2) {
     // As the firmware: (size - 2) / 3 variables; a partial one at the end is ignored.
     std::uint8_t type = 0;

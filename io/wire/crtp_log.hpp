@@ -8,7 +8,9 @@
 //                        [0x02][id u16]         -> [0x02][id u16][type][group\0][name\0]
 //                                                  or [0x02] alone when id >= count
 //   channel 1 (control): [0x06][block][{type u8, id u16}...]  create block v2
-//                        [0x08][block][period_ms u16]         start block v2 (0 = once)
+//                        [0x08][block][period_ms u16]         start block v2 (0 = once),
+//                                                             2024.10 and later
+//                        [0x03][block][period u8, 10 ms]      start block (every release)
 //                        [0x04][block] stop, [0x02][block] delete, [0x05] reset
 //                        -> every one answered [cmd][block][errno]
 //   channel 2 (data):    [block][timestamp ms u24][values packed as the block lists them]
@@ -29,6 +31,7 @@ inline constexpr std::uint8_t kLogChannelData = 2;
 inline constexpr std::uint8_t kLogTocGetItemV2 = 0x02;
 inline constexpr std::uint8_t kLogTocGetInfoV2 = 0x03;
 inline constexpr std::uint8_t kLogControlDeleteBlock = 0x02;
+inline constexpr std::uint8_t kLogControlStartBlock = 0x03;
 inline constexpr std::uint8_t kLogControlStopBlock = 0x04;
 inline constexpr std::uint8_t kLogControlReset = 0x05;
 inline constexpr std::uint8_t kLogControlCreateBlockV2 = 0x06;
@@ -62,6 +65,10 @@ CrtpPacket encode_log_toc_item_request(std::uint16_t id);
 Result<CrtpPacket> encode_log_create_block(std::uint8_t block,
                                            std::span<const LogVariable> variables);
 CrtpPacket encode_log_start_block(std::uint8_t block, std::uint16_t period_ms);
+// The original start, which every release knows: the period in 10 ms units, 1..255 (firmware
+// before 2024.10 answers the v2 start with ENOEXEC). `period_ms` is rounded to the nearest
+// unit and clamped to 10..2550 ms.
+CrtpPacket encode_log_start_block_v1(std::uint8_t block, std::uint16_t period_ms);
 CrtpPacket encode_log_stop_block(std::uint8_t block);
 CrtpPacket encode_log_delete_block(std::uint8_t block);
 CrtpPacket encode_log_reset();
@@ -117,7 +124,7 @@ CrtpResult<LogTocRequest> decode_log_toc_request(const CrtpPacket& packet);
 struct LogControlRequest {
   std::uint8_t command = 0;
   std::uint8_t block = 0;
-  std::uint16_t period_ms = 0;                                 // start v2
+  std::uint16_t period_ms = 0;                                 // start v2, start (x 10 ms)
   std::array<LogVariable, kLogMaxBlockVariables> variables{};  // create v2
   std::uint8_t variable_count = 0;
   // create v2: a variable's type byte that is no LogType (the firmware answers EINVAL-like).
