@@ -3,12 +3,43 @@
 // (sim://), or CRTP over a Crazyradio, UDP or SocketCAN (io/link/crtp_link.hpp). A link is
 // used by one thread, the daemon's radio thread.
 
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <optional>
+#include <string_view>
 
 #include "core/control/legacy_setpoint.hpp"
+#include "core/firmware/external_pose.hpp"
+#include "core/firmware/release.hpp"
 
 namespace hoop::io {
+
+// What the link learnt of the vehicle's firmware release at connect (the platform service's
+// firmware version; docs/protocols/crtp.md "Firmware version").
+enum class FirmwareQuery : std::uint8_t {
+  kNotAsked,  // this link has no firmware to ask (sim://, test fakes): nothing to check
+  kPending,   // asked (or about to be), no answer yet
+  kNoAnswer,  // no answer after every attempt
+  kAnswered,  // `version` holds the answer; `release` is set when it names one
+};
+std::string_view firmware_query_name(FirmwareQuery query);
+
+struct FirmwareInfo {
+  static constexpr std::size_t kMaxText = 30;
+  FirmwareQuery query = FirmwareQuery::kNotAsked;
+  std::array<char, kMaxText> text{};  // the version as answered ("2025.02", "dirty", ...)
+  std::uint8_t size = 0;
+  bool has_release = false;  // the text starts with a release (firmware::parse_release)
+  firmware::Release release;
+  std::string_view version() const { return {text.data(), size}; }
+  std::optional<firmware::Release> known_release() const {
+    return has_release ? std::optional(release) : std::nullopt;
+  }
+  bool operator==(const FirmwareInfo&) const = default;
+};
+// The answer as the link keeps it: truncated to kMaxText, parsed once.
+FirmwareInfo firmware_answered(std::string_view version);
 
 struct LinkStatus {
   bool alive = false;          // the vehicle answered within the link-loss time
@@ -21,6 +52,8 @@ struct LinkStatus {
   double up_per_s = 0.0;       // packets sent per second, lately
   double down_per_s = 0.0;     // packets received per second, lately
   double rssi_dbm = NAN;       // signal strength, when the carrier reports it
+  FirmwareInfo firmware;
+  std::uint64_t poses = 0;  // external poses sent
   bool operator==(const LinkStatus&) const = default;
 };
 
@@ -29,6 +62,11 @@ class RadioLink {
   virtual ~RadioLink() = default;
   // One attitude setpoint at time `t` (daemon seconds).
   virtual void send(double t, const control::LegacySetpoint& setpoint) = 0;
+  // One external pose (the quad as mocap measured it) for the vehicle's onboard estimator;
+  // only the newest not yet sent is kept. Which poses and how often: daemon/pose_stream.hpp.
+  // Pure, like resume_airborne(): a wrapper that forgot to pass it on would starve the
+  // estimator silently.
+  virtual void send_pose(double t, const firmware::ExternalPose& pose) = 0;
   // Motors off at once: the stop setpoint (and, on hardware, the supervisor's emergency stop).
   virtual void send_stop(double t) = 0;
   // Called by the radio thread about every millisecond: acks, polling, link supervision.

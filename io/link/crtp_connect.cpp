@@ -12,6 +12,8 @@ std::string_view phase_name(CrtpConnectPhase phase) {
   switch (phase) {
     case CrtpConnectPhase::kProtocolVersion:
       return "protocol version";
+    case CrtpConnectPhase::kFirmwareVersion:
+      return "firmware version";
     case CrtpConnectPhase::kParams:
       return "params";
     case CrtpConnectPhase::kLogReset:
@@ -43,6 +45,9 @@ void CrtpConnectSequence::restart() {
   reset_again_ = false;
   battery_logged_ = false;
   degraded_ = false;
+  firmware_ = FirmwareInfo{};
+  firmware_.query = FirmwareQuery::kPending;
+  log_start_v1_ = false;
   enter(CrtpConnectPhase::kProtocolVersion);
 }
 
@@ -53,6 +58,9 @@ void CrtpConnectSequence::enter(CrtpConnectPhase phase) {
     switch (phase) {
       case CrtpConnectPhase::kProtocolVersion:
         diagnostic_ = "connecting: protocol version";
+        break;
+      case CrtpConnectPhase::kFirmwareVersion:
+        diagnostic_ = "connecting: firmware version";
         break;
       case CrtpConnectPhase::kParams:
         diagnostic_ = "connecting: setting params";
@@ -75,6 +83,9 @@ void CrtpConnectSequence::enter(CrtpConnectPhase phase) {
     case CrtpConnectPhase::kProtocolVersion:
       request_.start(wire::encode_protocol_version_request());
       break;
+    case CrtpConnectPhase::kFirmwareVersion:
+      request_.start(wire::encode_firmware_version_request());
+      break;
     case CrtpConnectPhase::kParams:
       if (param_index_ >= options_.param_count) {
         enter(CrtpConnectPhase::kLogReset);
@@ -96,14 +107,24 @@ void CrtpConnectSequence::enter(CrtpConnectPhase phase) {
       if (p) request_.start(*p);  // one variable always fits
       break;
     }
-    case CrtpConnectPhase::kLogStartBlock:
-      request_.start(
-          wire::encode_log_start_block(options_.battery_log_block, options_.battery_log_period_ms));
+    case CrtpConnectPhase::kLogStartBlock: {
+      // Known to be older than the v2 start: the original at once (no refusal to wait for).
+      const auto release = firmware_.known_release();
+      log_start_v1_ = release && !firmware::has_log_start_v2(*release);
+      start_battery_block();
       break;
+    }
     case CrtpConnectPhase::kReady:
       request_.finish();
       break;
   }
+}
+
+void CrtpConnectSequence::start_battery_block() {
+  const std::uint8_t block = options_.battery_log_block;
+  const std::uint16_t period = options_.battery_log_period_ms;
+  request_.start(log_start_v1_ ? wire::encode_log_start_block_v1(block, period)
+                               : wire::encode_log_start_block(block, period));
 }
 
 const wire::CrtpPacket* CrtpConnectSequence::due(double t) {
@@ -123,6 +144,12 @@ void CrtpConnectSequence::give_up() {
       diagnostic_ =
           "no answer to the protocol version query: version unknown, both emergency stop "
           "forms in use";
+      enter(CrtpConnectPhase::kFirmwareVersion);
+      break;
+    case CrtpConnectPhase::kFirmwareVersion:
+      firmware_.query = FirmwareQuery::kNoAnswer;
+      degraded_ = true;
+      diagnostic_ = "no answer to the firmware version query: release unknown";
       enter(CrtpConnectPhase::kParams);
       break;
     case CrtpConnectPhase::kParams:
@@ -168,7 +195,10 @@ void CrtpConnectSequence::battery_unknown(std::string_view why) {
 std::optional<double> CrtpConnectSequence::on_downlink(const wire::Downlink& packet) {
   if (const auto* v = std::get_if<wire::PlatformProtocolVersion>(&packet)) {
     protocol_version_ = v->version;  // a late answer still tells
-    if (phase_ == CrtpConnectPhase::kProtocolVersion) enter(CrtpConnectPhase::kParams);
+    if (phase_ == CrtpConnectPhase::kProtocolVersion) enter(CrtpConnectPhase::kFirmwareVersion);
+  } else if (const auto* f = std::get_if<wire::PlatformFirmwareVersion>(&packet)) {
+    firmware_ = firmware_answered(f->tag.view());  // a late answer still tells
+    if (phase_ == CrtpConnectPhase::kFirmwareVersion) enter(CrtpConnectPhase::kParams);
   } else if (const auto* r = std::get_if<wire::ParamSetReply>(&packet)) {
     if (phase_ == CrtpConnectPhase::kParams && options_.params[param_index_].answers(*r)) {
       if (r->error == crtp_errno::kOk) {
@@ -227,9 +257,12 @@ void CrtpConnectSequence::on_log_control(const wire::LogControlReply& reply) {
     }
     return;
   }
-  if (phase_ == CrtpConnectPhase::kLogStartBlock &&
-      reply.command == wire::kLogControlStartBlockV2) {
-    if (reply.error == crtp_errno::kOk) {
+  const auto expected = log_start_v1_ ? wire::kLogControlStartBlock : wire::kLogControlStartBlockV2;
+  if (phase_ == CrtpConnectPhase::kLogStartBlock && reply.command == expected) {
+    if (!log_start_v1_ && reply.error == crtp_errno::kNoExec) {
+      log_start_v1_ = true;  // firmware before 2024.10: it knows only the original start
+      start_battery_block();
+    } else if (reply.error == crtp_errno::kOk) {
       battery_logged_ = true;
       enter(CrtpConnectPhase::kReady);
     } else {

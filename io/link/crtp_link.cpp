@@ -45,6 +45,10 @@ void CrtpLink::send(double /*t*/, const control::LegacySetpoint& setpoint) {
   pending_setpoint_ = setpoint;  // replaces an older one not yet sent
 }
 
+void CrtpLink::send_pose(double /*t*/, const firmware::ExternalPose& pose) {
+  pending_pose_ = pose;  // replaces an older one not yet sent
+}
+
 void CrtpLink::send_stop(double /*t*/) {
   pending_stop_ = true;
   stop_tries_left_ = kStopTries;
@@ -201,6 +205,22 @@ void CrtpLink::service(double t) {
     if (r.reply) receive(*r.reply, t);
     return;
   }
+  if (pending_pose_) {
+    const firmware::ExternalPose& e = *pending_pose_;
+    const auto f = [](double v) { return static_cast<float>(v); };
+    const wire::CrtpPacket packet =
+        e.has_attitude
+            ? wire::encode_external_pose({f(e.position.x()), f(e.position.y()), f(e.position.z()),
+                                          f(e.attitude.x()), f(e.attitude.y()), f(e.attitude.z()),
+                                          f(e.attitude.w())})
+            : wire::encode_external_position(
+                  {f(e.position.x()), f(e.position.y()), f(e.position.z())});
+    pending_pose_.reset();
+    PipeSend r = transmit(packet, t);
+    ++counts_.poses;
+    if (r.reply) receive(*r.reply, t);
+    return;
+  }
   if (trigger_.given_up(t)) {
     trigger_.finish();
     trigger_result_ = CrtpParamResult{ParamOutcome::kNoAnswer, 0};
@@ -246,6 +266,8 @@ LinkStatus CrtpLink::status(double t) const {
   s.up_per_s = up_per_s_;
   s.down_per_s = down_per_s_;
   s.rssi_dbm = rssi_dbm_;
+  s.firmware = connect_.firmware();
+  s.poses = counts_.poses;
   return s;
 }
 
@@ -257,6 +279,8 @@ CrtpLinkStats CrtpLink::stats() const {
   s.protocol_version = connect_.protocol_version();
   s.phase = connect_.phase();
   s.battery_logged = connect_.battery_logged();
+  s.log_start_v1 = connect_.log_start_v1();
+  s.firmware = connect_.firmware();
   s.diagnostic = connect_.diagnostic();
   return s;
 }

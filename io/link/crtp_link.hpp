@@ -16,9 +16,14 @@
 //      out once; when the daemon stops sending, the link sends nothing in its place: it does
 //      not invent or repeat setpoints (the firmware's watchdog - level at 500 ms, cut at 2 s -
 //      is the safety net for a daemon that went quiet).
-//   3. the trigger's parameter (notify_trigger), then the connect sequence's request
-//      (io/link/crtp_connect.hpp: protocol version, params, pm.vbat log block).
-//   4. acknowledging pipes: a null packet (0xFF) when nothing went out for the idle poll
+//   3. the newest external pose given to send_pose() (CRTP localization, external pose:
+//      position and quaternion; a position-only one as the external position), once each.
+//      Which poses and how often is the caller's rule (daemon/pose_stream.hpp); the link
+//      neither repeats nor invents poses, so a mocap loss stops the stream.
+//   4. the trigger's parameter (notify_trigger), then the connect sequence's request
+//      (io/link/crtp_connect.hpp: protocol version, firmware version, params, pm.vbat log
+//      block).
+//   5. acknowledging pipes: a null packet (0xFF) when nothing went out for the idle poll
 //      interval, so that acks and the downlink they carry keep flowing; other pipes: a link
 //      echo every keepalive interval (it measures the round trip and keeps packets coming).
 //
@@ -60,6 +65,7 @@ struct CrtpLinkStats {
   std::uint64_t send_failures = 0;  // sends the carrier refused
   std::uint64_t decode_errors = 0;  // downlink packets wire::decode_downlink refused
   std::uint64_t setpoints = 0;      // legacy setpoints sent (the thrust-0 ones too)
+  std::uint64_t poses = 0;          // external poses (or positions) sent
   std::uint64_t stops = 0;          // stop sequences sent
   std::uint64_t polls = 0;          // idle polls or keepalive echoes sent
   double up_per_s = 0;              // rates over the last rate window
@@ -68,6 +74,8 @@ struct CrtpLinkStats {
   int protocol_version = -1;  // -1: unknown
   CrtpConnectPhase phase = CrtpConnectPhase::kProtocolVersion;
   bool battery_logged = false;
+  bool log_start_v1 = false;  // the battery block was started with the original command
+  FirmwareInfo firmware;
   std::string_view diagnostic;     // the connect sequence's (static text)
   std::string_view carrier_error;  // the pipe's last error (static text), empty if none
 };
@@ -79,6 +87,7 @@ class CrtpLink final : public RadioLink {
 
   void send(double t, const control::LegacySetpoint& setpoint) override;
   void send_stop(double t) override;
+  void send_pose(double t, const firmware::ExternalPose& pose) override;
   void service(double t) override;
   LinkStatus status(double t) const override;
   void resume_airborne() override { thrust_zero_first_ = false; }
@@ -87,6 +96,7 @@ class CrtpLink final : public RadioLink {
   CrtpLinkStats stats() const;
   CrtpConnectPhase phase() const { return connect_.phase(); }
   int protocol_version() const { return connect_.protocol_version(); }
+  const FirmwareInfo& firmware() const { return connect_.firmware(); }
   std::string_view diagnostic() const { return connect_.diagnostic(); }
   std::span<const CrtpParamResult> param_results() const { return connect_.param_results(); }
   // The trigger parameter's fate since the last notify_trigger() (kPending before any).
@@ -119,6 +129,7 @@ class CrtpLink final : public RadioLink {
   EchoWindow echo_window_;
 
   std::optional<control::LegacySetpoint> pending_setpoint_;
+  std::optional<firmware::ExternalPose> pending_pose_;
   bool pending_stop_ = false;
   int stop_tries_left_ = 0;
   bool thrust_zero_first_ = true;

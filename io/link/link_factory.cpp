@@ -13,6 +13,8 @@ namespace hoop::io {
 
 namespace {
 
+constexpr double kKalmanEstimator = 2;  // stabilizer.estimator: 1 complementary, 2 Kalman
+
 // The CRTP link over the pipe it owns (CrtpLink only borrows one).
 class OwningCrtpLink final : public RadioLink {
  public:
@@ -20,6 +22,9 @@ class OwningCrtpLink final : public RadioLink {
       : pipe_(std::move(pipe)), link_(*pipe_, options) {}
   void send(double t, const control::LegacySetpoint& setpoint) override { link_.send(t, setpoint); }
   void send_stop(double t) override { link_.send_stop(t); }
+  void send_pose(double t, const firmware::ExternalPose& pose) override {
+    link_.send_pose(t, pose);
+  }
   void service(double t) override { link_.service(t); }
   LinkStatus status(double t) const override { return link_.status(t); }
   void notify_trigger(double t) override { link_.notify_trigger(t); }
@@ -40,18 +45,30 @@ Result<std::unique_ptr<PacketPipe>> open_pipe(const uri::LinkEndpoint& endpoint)
 
 }  // namespace
 
-Result<std::unique_ptr<RadioLink>> open_link(const uri::LinkEndpoint& endpoint,
-                                             const LinkOptions& options) {
+Result<CrtpLinkOptions> crtp_link_options(const LinkOptions& options) {
   CrtpLinkOptions o;
   o.link_loss_s = options.link_loss;
+  // The onboard Kalman filter (2) fuses the streamed external pose; the default complementary
+  // filter (1) would ignore it (docs/protocols/crtp.md "External pose").
+  auto kalman =
+      CrtpParamSetting::make("stabilizer.estimator", wire::ParamType::kUint8, kKalmanEstimator);
+  if (!kalman) return Error{"stabilizer.estimator: " + kalman.error().message};
+  o.add_param(*kalman);
   if (!options.trigger_param.empty()) {
     auto trigger = CrtpParamSetting::make(options.trigger_param, wire::ParamType::kUint8, 1.0);
     if (!trigger) return Error{"trigger_param: " + trigger.error().message};
     o.trigger_param = *trigger;
   }
+  return o;
+}
+
+Result<std::unique_ptr<RadioLink>> open_link(const uri::LinkEndpoint& endpoint,
+                                             const LinkOptions& options) {
+  auto o = crtp_link_options(options);
+  if (!o) return o.error();
   auto pipe = open_pipe(endpoint);
   if (!pipe) return pipe.error();
-  return std::unique_ptr<RadioLink>(std::make_unique<OwningCrtpLink>(std::move(pipe).value(), o));
+  return std::unique_ptr<RadioLink>(std::make_unique<OwningCrtpLink>(std::move(pipe).value(), *o));
 }
 
 }  // namespace hoop::io

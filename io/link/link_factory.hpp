@@ -8,6 +8,7 @@
 
 #include "core/uri/endpoint.hpp"
 #include "core/util/result.hpp"
+#include "io/link/crtp_link_options.hpp"
 #include "io/radio_link.hpp"
 
 namespace hoop::io {
@@ -16,6 +17,10 @@ struct LinkOptions {
   double link_loss = 0.25;    // s without a sign of the vehicle: the link is lost
   std::string trigger_param;  // "group.name" set to 1 by notify_trigger(); "" = none
 };
+
+// The CRTP link's options for these: the parameters set at connect (stabilizer.estimator = 2,
+// the Kalman filter that fuses the streamed external pose) and the trigger's.
+Result<CrtpLinkOptions> crtp_link_options(const LinkOptions& options);
 
 Result<std::unique_ptr<RadioLink>> open_link(const uri::LinkEndpoint& endpoint,
                                              const LinkOptions& options);

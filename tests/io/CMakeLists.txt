@@ -1,7 +1,7 @@
 # io/: the codecs (golden bytes, every malformed input refused) and the transports (over
 # socketpairs, loopback and fakes of the hardware). One test executable per io area, each
 # defined in its own tests/io/AREA.cmake (hoop_AREA_tests), so that the areas build alone.
-hoop_test(hoop_io_tests json_test.cpp)
+hoop_test(hoop_io_tests json_test.cpp link/link_options_test.cpp)
 target_link_libraries(hoop_io_tests PRIVATE hoop_io)
 
 foreach(area crtp can_udp radio natnet)

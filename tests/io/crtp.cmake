@@ -2,6 +2,8 @@
 # CRTP link against the emulator through in-memory pipes. Included from tests/io/CMakeLists.txt.
 hoop_test(hoop_crtp_tests
   emulation/crazyflie_emulator_test.cpp
+  emulation/emulated_release_test.cpp
+  link/crtp_link_release_test.cpp
   link/crtp_link_test.cpp
   wire/crtp_commander_test.cpp
   wire/crtp_downlink_test.cpp
