@@ -157,6 +157,9 @@ void check_trial(const TrialConfig& t, Reporter& report) {
 
 }  // namespace
 
+// As daemon::PoseStream::kMinRateHz (config may not include daemon): both tests pin 50 Hz.
+constexpr double kMinPoseRateHz = 50.0;
+
 void check_consistency(const Config& c, const std::string& file,
                        const std::map<std::string, Place>& places,
                        const std::vector<std::string>& rejected, ConfigErrors& errors) {
@@ -178,6 +181,12 @@ void check_consistency(const Config& c, const std::string& file,
              "trigger_param must be \"group.name\" (one dot, at most 26 characters), found '" + p +
                  "'");
     }
+  }
+  // The estimator is tuned for mocap at 50 Hz and more; slower, it drifts between poses.
+  if (const double r = c.transports.pose_rate_hz; r > 0.0 && r < kMinPoseRateHz) {
+    report({"transports.pose_rate_hz"},
+           "pose_rate_hz " + format_number(r) + " Hz is below " + format_number(kMinPoseRateHz) +
+               " Hz: the external pose is streamed at 50 Hz or more, or 0 for every mocap frame");
   }
   if (c.failsafes.battery.land >= c.failsafes.battery.arm_min) {
     report({"failsafes.battery.land", "failsafes.battery.arm_min"},

@@ -108,6 +108,8 @@ transports:
   hoop_body: "hoop"               # mocap rigid-body name (or numeric id) of the hoop
   trigger_param: "hoopsim.throw"  # u8 vehicle param set to 1 on an accepted trigger: hoopsim
                                   # serve throws the hoop its --throw-delay later
+  pose_rate_hz: 0                 # Hz the quad's mocap pose goes to the vehicle's Kalman filter
+                                  # (external pose); 0 = every mocap frame, else at least 50
 
 failsafes:
   mocap_stale: 0.25               # s: older quad positions are not flown on (docs/failsafes.md)

@@ -129,6 +129,9 @@ struct TransportConfig {
   // "group.name" of a u8 parameter on the vehicle that is set to 1 when a trigger is accepted
   // (hoopsim serve's thrower is hoopsim.throw); "" = none (a person throws).
   std::string trigger_param;
+  // The quad's mocap pose streamed to the vehicle's Kalman filter as external pose: 0 = every
+  // mocap frame, else at most this rate, which must be at least 50 Hz (daemon/pose_stream.hpp).
+  double pose_rate_hz = 0.0;
   bool operator==(const TransportConfig&) const = default;
 };
 

@@ -180,6 +180,8 @@ void visit(V& v, TransportConfig& c) {
   v.name("quad_body", c.quad_body);
   v.name("hoop_body", c.hoop_body);
   v.text("trigger_param", c.trigger_param);
+  // 0 or 50..1000: the gap below 50 is check_consistency's (a range has one interval).
+  v.number("pose_rate_hz", c.pose_rate_hz, between(0.0, 1000.0), "Hz", kOptional);
 }
 
 template <class V>

@@ -173,6 +173,19 @@ const BrokenConfig kCases[] = {
      "  geofence: {min: [-3, -3, 0], max: [3, 3, 3.5]}\n",
      {"t.yaml:4:3: transports.trigger_param: trigger_param must be \"group.name\" (one dot, "
       "at most 26 characters), found 'hoopsim.throw_the_hoop_nowx'"}},
+    {"PoseRateBelowFifty",
+     "transports:\n  mocap: sim://\n  link: sim://\n  pose_rate_hz: 20\ntrial:\n"
+     "  start: [-1, 0, 2]\n  goal: [1, 0, 2]\n  geofence: {min: [-3, -3, 0], max: [3, 3, 3.5]}\n",
+     {"t.yaml:4:3: transports.pose_rate_hz: pose_rate_hz 20 Hz is below 50 Hz: the external "
+      "pose is streamed at 50 Hz or more, or 0 for every mocap frame"}},
+    {"PoseRateOutOfRange",
+     "transports:\n  mocap: sim://\n  link: sim://\n  pose_rate_hz: 5000\ntrial:\n"
+     "  start: [-1, 0, 2]\n  goal: [1, 0, 2]\n  geofence: {min: [-3, -3, 0], max: [3, 3, 3.5]}\n",
+     {"t.yaml:4:17: transports.pose_rate_hz: expected a number in [0, 1000] Hz, found 5000"}},
+    {"PoseRateNotANumber",
+     "transports:\n  mocap: sim://\n  link: sim://\n  pose_rate_hz: fast\ntrial:\n"
+     "  start: [-1, 0, 2]\n  goal: [1, 0, 2]\n  geofence: {min: [-3, -3, 0], max: [3, 3, 3.5]}\n",
+     {"t.yaml:4:17: transports.pose_rate_hz: expected a number, found 'fast'"}},
     {"TelemetryDomainOutOfRange",
      kBase + "telemetry:\n  domain: 233\n",
      {"t.yaml:9:11: telemetry.domain: expected an integer in [0, 232], found 233"}},

@@ -113,5 +113,25 @@ TEST(Loading, AMinimalConfigTakesDefaultsForEverythingElse) {
   EXPECT_EQ(r->tracking, TrackingConfig{});
 }
 
+TEST(Loading, PoseRateIsEveryFrameByDefaultOrAtLeastFiftyHertz) {
+  for (const double rate : {0.0, 50.0, 120.0, 1000.0}) {
+    const LoadResult r = load_config_text(
+        "transports: {mocap: 'sim://', link: 'sim://', pose_rate_hz: " + std::to_string(rate) +
+            "}\n"
+            "trial: {start: [0, 0, 1], goal: [1, 0, 1], geofence: {min: [-2, -2, 0], max: [2, 2, "
+            "3]}}\n",
+        "rate");
+    ASSERT_TRUE(r) << rate << ": " << r.error().front().to_string();
+    EXPECT_EQ(r->transports.pose_rate_hz, rate);
+  }
+  EXPECT_EQ(TransportConfig{}.pose_rate_hz, 0.0);
+  const LoadResult slow = load_config_text(
+      "transports: {mocap: 'sim://', link: 'sim://', pose_rate_hz: 49.9}\n"
+      "trial: {start: [0, 0, 1], goal: [1, 0, 1], geofence: {min: [-2, -2, 0], max: [2, 2, 3]}}\n",
+      "slow");
+  ASSERT_FALSE(slow);
+  EXPECT_NE(slow.error().front().to_string().find("transports.pose_rate_hz"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace hoop::config
