@@ -16,6 +16,7 @@ add_library(hoop_daemon STATIC
   dds_telemetry.cpp
   log_writer.cpp
   logging.cpp
+  pose_stream.cpp
   service_loop.cpp
   session.cpp
   sim_world_task.cpp

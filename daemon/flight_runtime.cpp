@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace hoop::daemon {
 
@@ -20,6 +21,25 @@ constexpr std::int64_t kAnswerPollNs = 200'000;
 
 }  // namespace
 
+AckReason arm_refusal_for_firmware(const io::FirmwareInfo& fw, firmware::PowerPath configured) {
+  if (fw.query == io::FirmwareQuery::kPending) {
+    return "the vehicle's firmware release is not known yet (the link is connecting)";
+  }
+  const auto release = fw.known_release();
+  if (!release) return {};
+  const firmware::PowerPath runs = firmware::power_path_of(*release);
+  if (runs == configured) return {};
+  // Made here, on the control thread: snprintf into a fixed buffer does not allocate.
+  std::array<char, AckReason::kMax + 1> text{};
+  const std::string_view found = firmware::power_path_name(runs);
+  const std::string_view says = firmware::power_path_name(configured);
+  const int n = std::snprintf(
+      text.data(), text.size(), "firmware %.*s runs %.*s; vehicle.power_path says %.*s",
+      static_cast<int>(fw.version().size()), fw.version().data(), static_cast<int>(found.size()),
+      found.data(), static_cast<int>(says.size()), says.data());
+  return std::string_view(text.data(), static_cast<std::size_t>(std::clamp(n, 0, 127)));
+}
+
 FlightRuntime::FlightRuntime(const flight::PipelineSettings& settings, const RuntimeLimits& limits,
                              io::RadioLink& link, TrialHooks* hooks, const rt::TimeSource& time)
     : time_(time),
@@ -33,7 +53,7 @@ FlightRuntime::FlightRuntime(const flight::PipelineSettings& settings, const Run
       control_(pipeline_, channel_, *this, this, limits.tick_on_mocap ? &control_wake_ : nullptr),
       // Real time has already passed when the answer is posted: no modelled delay.
       planner_(replanner_, channel_, ComputeDelay{0.0, false}, kPlannerPoll),
-      radio_(*this),
+      radio_(*this, limits.pose_stream),
       scorer_(limits.hoop_radius, limits.tube_radius, limits.quad_radius, settings.vehicle.gravity),
       forecasts_(settings.passage_height) {}
 
@@ -46,7 +66,10 @@ void FlightRuntime::ingest(io::MocapSource& source, const std::atomic<bool>& sto
   while (!stop.load(std::memory_order_acquire)) {
     const auto frame = source.receive(0.05);
     if (!frame) continue;
-    frames_.push(to_record(*frame, time_.now_ns()));
+    const FrameRecord record = to_record(*frame, time_.now_ns());
+    frames_.push(record);
+    quad_pose_.store({record.capture_time, record.quad});
+    rt::wake(radio_wake_);  // the pose goes out at once, not at the radio's next period
     if (limits_.tick_on_mocap) rt::wake(control_wake_);
   }
 }
@@ -131,6 +154,9 @@ CommandAck FlightRuntime::apply(const CommandMsg& m, double now) {
     if (!link.alive) return refuse("the link to the vehicle is down");
     if (!std::isnan(link.battery_v) && link.battery_v < limits_.battery_arm_min) {
       return refuse("the battery is below failsafes.battery.arm_min");
+    }
+    if (AckReason why = arm_refusal_for_firmware(link.firmware, limits_.power_path); !why.empty()) {
+      return CommandAck{seq, false, state, why};
     }
   }
   if (event == Event::kTrigger && hooks_ && state == State::kHovering) {
@@ -317,6 +343,13 @@ void FlightRuntime::RadioTask::run(double now) {
     }
   }
   if (r_.trigger_pending_.exchange(false, std::memory_order_acq_rel)) link.notify_trigger(now);
+  std::uint64_t version = 0;
+  const QuadPoseRecord q = r_.quad_pose_.load(version);
+  if (version != pose_version_) {
+    pose_version_ = version;
+    poses_.on_frame(q.capture_time, from_record(q.quad));
+  }
+  if (const auto pose = poses_.due(now)) link.send_pose(now, *pose);
   link.service(now);
   if (++runs_ % 10 == 0) r_.link_status_.store(link.status(now));
 }

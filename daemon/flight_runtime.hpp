@@ -15,9 +15,11 @@
 #include "core/flight/replanner.hpp"
 #include "core/scoring/forecast_scorer.hpp"
 #include "core/scoring/mocap_trial_scorer.hpp"
+#include "daemon/ack_reason.hpp"
 #include "daemon/flight_tasks.hpp"
 #include "daemon/frame_record.hpp"
 #include "daemon/lockfree_plan_channel.hpp"
+#include "daemon/pose_stream.hpp"
 #include "daemon/rt/clock.hpp"
 #include "daemon/rt/histogram.hpp"
 #include "daemon/rt/latest_value.hpp"
@@ -88,7 +90,7 @@ struct CommandAck {
   std::uint64_t seq = 0;
   bool ok = false;
   trial::State state = trial::State::kDisarmed;
-  std::string_view reason;  // static text
+  AckReason reason;
 };
 
 // A change of the trial state, as the control task saw it (for the log).
@@ -126,6 +128,26 @@ struct RuntimeLimits {
   // thrust-0 setpoint to a vehicle in the air drops it. Well inside the firmware's 500 ms
   // level-out, so that a vehicle whose daemon died is caught before it levels out.
   double startup_hold = 0.3;
+  // What a thrust command must mean on the vehicle (vehicle.power_path): arming is refused
+  // when the link found a release that runs another power path (arm_refusal_for_firmware).
+  firmware::PowerPath power_path = firmware::PowerPath::kLinear120;
+  // The quad's mocap pose streamed to the vehicle's estimator (transports.pose_rate_hz).
+  PoseStreamSettings pose_stream;
+};
+
+// Why arming must be refused for the firmware the link found, or "" when it may arm. A release
+// that runs another power path than `configured` is refused (a thrust command would mean
+// another thrust: the controller's thrust map would be wrong), and so is arming while the
+// link is still asking. Unknown releases arm: a version that names no release (a development
+// build) and a query without an answer leave the operator's vehicle.power_path in charge
+// (docs/operating.md "Firmware release").
+AckReason arm_refusal_for_firmware(const io::FirmwareInfo& firmware,
+                                   firmware::PowerPath configured);
+
+// The newest frame's quad pose as plain words (ingest → radio thread).
+struct QuadPoseRecord {
+  double capture_time = 0.0;
+  PoseRecord quad;
 };
 
 // What a trigger does beyond the state machine: in simulation, the simulated thrower throws.
@@ -199,7 +221,7 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
   };
   class RadioTask final : public Task {
    public:
-    explicit RadioTask(FlightRuntime& r) : r_(r) {}
+    RadioTask(FlightRuntime& r, const PoseStreamSettings& poses) : r_(r), poses_(poses) {}
     const char* name() const override { return "radio"; }
     double period() const override { return kRadioPeriod; }
     void run(double now) override;
@@ -211,6 +233,8 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
     double stopped_at_ = 0.0, last_stop_ = 0.0;
     int runs_ = 0;
     rt::Histogram frame_to_link_;
+    PoseStream poses_;
+    std::uint64_t pose_version_ = 0;  // of quad_pose_, last taken
   };
 
   void before_tick(double now) override;
@@ -245,6 +269,8 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
   rt::LatestValue<PlanPath> plan_path_;
   PlanPath path_;  // the control thread's, published by copy
   rt::LatestValue<io::LinkStatus> link_status_;
+  // ingest → radio: the newest frame's quad pose, for the external-pose stream.
+  rt::LatestValue<QuadPoseRecord> quad_pose_;
   rt::LatestValue<rt::DurationSummary> frame_to_link_;
   std::atomic<std::uint32_t> control_wake_{0}, radio_wake_{0};
   std::atomic<bool> kill_pending_{false}, stop_now_{false};

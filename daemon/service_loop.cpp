@@ -140,7 +140,7 @@ int run_service(const ServiceOptions& options) {
       notifier.stopping();
       const CommandAck ack = rt.command(trial::Event::kLand, 0.25);
       if (!ack.ok && ack.state != trial::State::kLanding) {
-        spdlog::error("land refused ({}): stopping the motors", ack.reason);
+        spdlog::error("land refused ({}): stopping the motors", ack.reason.view());
         stop_motors(rt);
         break;
       }

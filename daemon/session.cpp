@@ -155,6 +155,8 @@ Result<bool> Session::open(const std::string& socket) {
   limits.hoop_radius = config_.trial.hoop_radius;
   limits.quad_radius = config_.vehicle.radius;
   limits.tick_on_mocap = sc.tick_on_mocap;
+  limits.power_path = config_.vehicle.power_path;
+  limits.pose_stream.rate_hz = config_.transports.pose_rate_hz;
   const double log_rate = config_.logging.telemetry_rate_hz;
   limits.telemetry_every =
       config_.logging.directory.empty() || log_rate <= 0.0

@@ -15,6 +15,14 @@ SimWorldTask::SimWorldTask(const sim::Scenario& scenario, const model::QuadParam
 void SimWorldTask::run(double now) {
   Sent s;
   while (setpoints_.pop(s)) world_.send(s.t, s.setpoint);
+  SentPose p;
+  while (poses_.pop(p)) {
+    firmware::ExternalPose pose;
+    pose.position = {p.position[0], p.position[1], p.position[2]};
+    pose.attitude = Eigen::Quaterniond(p.attitude[0], p.attitude[1], p.attitude[2], p.attitude[3]);
+    pose.has_attitude = p.has_attitude;
+    world_.send_pose(p.t, pose);
+  }
   world_.step(now);
   while (const auto frame = world_.arrived_frame(now)) frames_.push(to_record(*frame, 0));
   const double at = throw_at_.load(std::memory_order_acquire);
@@ -32,6 +40,12 @@ void SimWorldTask::run(double now) {
   t.error = score.error;
   t.crossing_time = score.time;
   truth_.store(t);
+}
+
+void SimWorldTask::radio_pose(double t, const firmware::ExternalPose& pose) {
+  const Eigen::Vector3d& x = pose.position;
+  const Eigen::Quaterniond& q = pose.attitude;
+  poses_.push({t, {x.x(), x.y(), x.z()}, {q.w(), q.x(), q.y(), q.z()}, pose.has_attitude});
 }
 
 void SimWorldTask::throw_at(double t) {
@@ -59,6 +73,11 @@ void SimRadioLink::send(double t, const control::LegacySetpoint& setpoint) {
   ++sent_;
 }
 
+void SimRadioLink::send_pose(double t, const firmware::ExternalPose& pose) {
+  world_.radio_pose(t, pose);
+  ++poses_;
+}
+
 void SimRadioLink::send_stop(double t) {
   world_.radio(t, control::LegacySetpoint{});  // thrust 0: the motors stop
   ++sent_;
@@ -69,6 +88,7 @@ io::LinkStatus SimRadioLink::status(double) const {
   s.alive = true;
   s.quality = NAN;  // the world loses packets, but the link cannot see which
   s.sent = sent_;
+  s.poses = poses_;
   return s;
 }
 

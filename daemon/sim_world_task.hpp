@@ -4,7 +4,8 @@
 // leave through one ring (world → ingest thread), setpoints arrive through another (radio
 // thread → world), and the simulated thrower throws when the daemon asks it to. The world is
 // not the flight software: it stands in for the room, so it may allocate (its queues) while
-// the flight threads may not.
+// the flight threads may not. External poses the radio thread streams (daemon/pose_stream.hpp)
+// go to the world's vehicle through a third ring, as SimWorld::send_pose.
 
 #include <atomic>
 #include <cstdint>
@@ -51,6 +52,8 @@ class SimWorldTask final : public Task {
   // The sim:// transports' ends of the rings.
   bool take_frame(FrameRecord& frame) { return frames_.pop(frame); }
   void radio(double t, const control::LegacySetpoint& setpoint) { setpoints_.push({t, setpoint}); }
+  void radio_pose(double t, const firmware::ExternalPose& pose);
+  std::uint64_t poses_dropped() const { return poses_.dropped(); }
   std::uint64_t frames_dropped() const { return frames_.dropped(); }
 
  private:
@@ -58,9 +61,17 @@ class SimWorldTask final : public Task {
     double t;
     control::LegacySetpoint setpoint;
   };
+  // The ring's plain words for a firmware::ExternalPose (Eigen's types are not, formally).
+  struct SentPose {
+    double t;
+    double position[3];
+    double attitude[4];  // w x y z
+    bool has_attitude;
+  };
   sim::SimWorld world_;
   rt::SpscRing<FrameRecord, 256> frames_;
   rt::SpscRing<Sent, 256> setpoints_;
+  rt::SpscRing<SentPose, 256> poses_;
   std::atomic<double> throw_at_{-1.0};
   std::atomic<bool> throw_requested_{false};
   rt::LatestValue<SimTruth> truth_;
@@ -85,6 +96,7 @@ class SimRadioLink final : public io::RadioLink {
   explicit SimRadioLink(SimWorldTask& world) : world_(world) {}
   void send(double t, const control::LegacySetpoint& setpoint) override;
   void send_stop(double t) override;
+  void send_pose(double t, const firmware::ExternalPose& pose) override;
   // The simulated world's vehicle has no thrust lock to keep released: nothing to do.
   void resume_airborne() override {}
   void service(double) override {}
@@ -92,7 +104,7 @@ class SimRadioLink final : public io::RadioLink {
 
  private:
   SimWorldTask& world_;
-  std::uint64_t sent_ = 0;
+  std::uint64_t sent_ = 0, poses_ = 0;
 };
 
 }  // namespace hoop::daemon

@@ -150,6 +150,18 @@ io::Json status_json(const DaemonFacts& facts, double uptime, const ControlSnaps
   l.set("up_per_s", link.up_per_s);
   l.set("down_per_s", link.down_per_s);
   l.set("rssi_dbm", link.rssi_dbm);
+  l.set("poses", link.poses);
+  // The release the connect found (the arming check compares its power path with the
+  // config's): null when this link has none to ask.
+  io::Json fw = io::Json::object();
+  fw.set("query", std::string(io::firmware_query_name(link.firmware.query)));
+  fw.set("version", std::string(link.firmware.version()));
+  if (const auto r = link.firmware.known_release()) {
+    fw.set("power_path", std::string(firmware::power_path_name(firmware::power_path_of(*r))));
+  } else {
+    fw.set("power_path", io::Json());
+  }
+  l.set("firmware", std::move(fw));
   j.set("link", std::move(l));
 
   io::Json m = io::Json::object();

@@ -81,6 +81,7 @@ sim::TrialResult run_trial(const sim::Scenario& sc, const flight::PipelineSettin
   WorldRadio radio(world, pipeline, options.recording, result.forecasts);
   ControlTask control(pipeline, exchange, radio);
   PlannerTask planner(replanner, exchange, options.compute_delay, s.control_period);
+  PoseStream poses(options.pose_stream);  // what the daemon's radio thread does, per 1 ms step
   VirtualScheduler scheduler;
   scheduler.add(control);  // the order of a tick: control first, then the planner
   scheduler.add(planner);
@@ -92,7 +93,11 @@ sim::TrialResult run_trial(const sim::Scenario& sc, const flight::PipelineSettin
   for (long step = 1;; ++step) {
     const double t = static_cast<double>(step) * sim::CrazyfliePlant::kPhysicsDt;
     world.step(t);
-    while (const auto frame = world.arrived_frame(t)) pipeline.on_mocap(*frame);
+    while (const auto frame = world.arrived_frame(t)) {
+      pipeline.on_mocap(*frame);
+      poses.on_frame(*frame);
+    }
+    if (const auto pose = poses.due(t)) world.send_pose(t, *pose);
 
     // The operator: arm and take off once (a trial that lands on a failsafe stays down),
     // trigger once hovering, and throw the hoop a little later.

@@ -13,6 +13,7 @@
 #include "core/sim/trial_result.hpp"
 #include "core/slq/slq_solver.hpp"
 #include "daemon/flight_tasks.hpp"
+#include "daemon/pose_stream.hpp"
 
 namespace hoop::daemon {
 
@@ -23,6 +24,9 @@ struct TrialOptions {
   // Dry runs: the vehicle holds its hover while the throw is tracked, predicted and
   // replanned; TrialResult::forecasts scores each replan's forecast against the true hoop.
   bool dry = false;
+  // The quad's mocap poses streamed to the vehicle's estimator, by the daemon's rule
+  // (daemon/pose_stream.hpp; transports.pose_rate_hz).
+  PoseStreamSettings pose_stream;
 };
 
 sim::TrialResult run_trial(const sim::Scenario& scenario, const flight::PipelineSettings& settings,

@@ -118,6 +118,8 @@ if(HOOP_BUILD_TESTS)
     daemon/flight_runtime_test.cpp
     daemon/log_writer_test.cpp
     daemon/flight_tasks_test.cpp
+    daemon/pose_stream_test.cpp
+    daemon/firmware_check_test.cpp
     daemon/virtual_scheduler_test.cpp
   )
   target_link_libraries(hoop_daemon_tests PRIVATE hoop_daemon)

@@ -41,10 +41,14 @@ class FakeLink final : public io::RadioLink {
   void service(double) override {}
   void notify_trigger(double) override { ++triggers; }
   void resume_airborne() override { ++resumed; }
+  void send_pose(double t, const firmware::ExternalPose& p) override {
+    poses.push_back({t, p.position.x()});
+  }
   io::LinkStatus status(double) const override {
     io::LinkStatus st;
     st.alive = alive;
     st.battery_v = battery;
+    st.firmware = firmware;
     return st;
   }
   static constexpr int kStop = -1;
@@ -53,6 +57,11 @@ class FakeLink final : public io::RadioLink {
   int resumed = 0;        // resume_airborne() calls
   bool alive = true;
   double battery = NAN;
+  io::FirmwareInfo firmware;  // kNotAsked: no check, unless a test sets it
+  struct Pose {
+    double t, x;
+  };
+  std::vector<Pose> poses;  // send_pose() calls: when, and the pose's x
 };
 
 class FakeSource final : public io::MocapSource {

@@ -128,6 +128,18 @@ std::string link_line(const Json& link) {
   if (const auto r = number(link, "rssi_dbm")) parts.push_back(fmt::format("RSSI {:.0f} dBm", *r));
   if (const auto v = number(link, "battery_v"))
     parts.push_back(fmt::format("battery {:.2f} V", *v));
+  // The release the connect found, and its power path (the arming check's); nothing for a
+  // link without firmware to ask (sim://).
+  if (const Json* fw = link.find("firmware"); fw && fw->is_object()) {
+    const auto query = text(*fw, "query");
+    const auto version = text(*fw, "version");
+    const auto path = text(*fw, "power_path");
+    if (query == "answered" && version) {
+      parts.push_back("firmware " + *version + (path ? " (" + *path + ")" : " (no release)"));
+    } else if (query == "pending" || query == "no answer") {
+      parts.push_back("firmware " + *query);
+    }
+  }
   return labelled("link", parts);
 }
 

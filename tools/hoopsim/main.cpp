@@ -56,13 +56,14 @@ struct Options {
 int write_plots(const Options& o, const hoop::sim::Scenario& scenario,
                 const hoop::flight::PipelineSettings& settings,
                 const hoop::sim::RotorParams& rotors, const hoop::daemon::ComputeDelay& delay,
+                const hoop::daemon::PoseStreamSettings& poses,
                 const std::vector<hoop::sim::TrialResult>& results,
                 const hoop::tools::RunStatistics& stats) {
   try {
     hoop::sim::TrialRecording recording;
-    const hoop::sim::TrialResult trial =
-        hoop::daemon::run_trial(scenario, settings, rotors, o.seed, o.plot_trial,
-                                {delay.measured ? &steady_ns : nullptr, delay, &recording});
+    const hoop::sim::TrialResult trial = hoop::daemon::run_trial(
+        scenario, settings, rotors, o.seed, o.plot_trial,
+        {delay.measured ? &steady_ns : nullptr, delay, &recording, false, poses});
     std::vector<hoop::plot::NamedImage> images;
     images.push_back(
         {hoop::plot::kCrossingsFile, hoop::plot::crossings_figure(scenario, results, stats)});
@@ -98,6 +99,7 @@ int run_trials(const Options& o) {
   const auto settings = hoop::config::pipeline_settings(*config);
   const auto rotors = hoop::config::rotor_params(config->vehicle);
   const hoop::daemon::ComputeDelay delay{config->planner.compute_delay, o.measured_delay};
+  const hoop::daemon::PoseStreamSettings pose_stream{config->transports.pose_rate_hz};
 
   std::vector<hoop::sim::TrialResult> results(static_cast<std::size_t>(count));
   std::vector<double> cpu(static_cast<std::size_t>(count), 0.0);
@@ -107,7 +109,7 @@ int run_trials(const Options& o) {
     for (int i = next++; i < count; i = next++) {
       const auto t0 = std::chrono::steady_clock::now();
       results[static_cast<std::size_t>(i)] = hoop::daemon::run_trial(
-          *scenario, settings, rotors, o.seed, i, {&steady_ns, delay, nullptr, o.dry});
+          *scenario, settings, rotors, o.seed, i, {&steady_ns, delay, nullptr, o.dry, pose_stream});
       cpu[static_cast<std::size_t>(i)] =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       ++done;
@@ -148,7 +150,8 @@ int run_trials(const Options& o) {
       status = 1;
     }
   }
-  if (!o.plots.empty() && write_plots(o, *scenario, settings, rotors, delay, results, stats) != 0) {
+  if (!o.plots.empty() &&
+      write_plots(o, *scenario, settings, rotors, delay, pose_stream, results, stats) != 0) {
     status = 1;
   }
   return status;

@@ -26,6 +26,7 @@ class NullLink final : public hoop::io::RadioLink {
  public:
   void send(double, const hoop::control::LegacySetpoint& s) override { last = s.thrust; }
   void send_stop(double) override {}
+  void send_pose(double, const hoop::firmware::ExternalPose&) override {}
   void service(double) override {}
   hoop::io::LinkStatus status(double) const override {
     hoop::io::LinkStatus s;
