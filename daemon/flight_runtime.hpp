@@ -132,7 +132,7 @@ struct RuntimeLimits {
   // when the link found a release that runs another power path (arm_refusal_for_firmware).
   firmware::PowerPath power_path = firmware::PowerPath::kLinear120;
   // The quad's mocap pose streamed to the vehicle's estimator (transports.pose_rate_hz).
-  PoseStreamSettings pose_stream;
+  PoseStreamSettings pose_stream{};
 };
 
 // Why arming must be refused for the firmware the link found, or "" when it may arm. A release

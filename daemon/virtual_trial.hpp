@@ -26,7 +26,7 @@ struct TrialOptions {
   bool dry = false;
   // The quad's mocap poses streamed to the vehicle's estimator, by the daemon's rule
   // (daemon/pose_stream.hpp; transports.pose_rate_hz).
-  PoseStreamSettings pose_stream;
+  PoseStreamSettings pose_stream{};
 };
 
 sim::TrialResult run_trial(const sim::Scenario& scenario, const flight::PipelineSettings& settings,
