@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "core/firmware/release.hpp"
 #include "io/wire/crtp_commander.hpp"
 #include "io/wire/crtp_link_bits.hpp"
 #include "io/wire/crtp_param.hpp"
@@ -16,6 +17,10 @@ using wire::CrtpPacket;
 using wire::CrtpPort;
 
 namespace {
+bool knows_log_start_v2(std::string_view version) {
+  const auto release = firmware::parse_release(version);
+  return !release || firmware::has_log_start_v2(*release);
+}
 
 firmware::FirmwareSettings own_firmware(const CrazyflieEmulatorOptions& options) {
   firmware::FirmwareSettings s;
@@ -28,9 +33,14 @@ firmware::FirmwareSettings own_firmware(const CrazyflieEmulatorOptions& options)
 CrazyflieEmulator::CrazyflieEmulator(const CrazyflieEmulatorOptions& options,
                                      firmware::CrazyflieFirmware* vehicle)
     : options_(options),
+      firmware_version_(
+          wire::CrtpText::from(options.firmware_version.substr(0, wire::kCrtpMaxPayload - 1))),
+      log_(knows_log_start_v2(options.firmware_version)),
       battery_v_(options.battery_v),
       own_(own_firmware(options)),
-      vehicle_(vehicle != nullptr ? vehicle : &own_) {}
+      vehicle_(vehicle != nullptr ? vehicle : &own_) {
+  options_.firmware_version = {};  // not kept: the caller's text may go
+}
 
 float CrazyflieEmulator::battery() const {
   return vehicle_ == &own_ ? battery_v_ : static_cast<float>(vehicle_->battery_voltage());
@@ -308,7 +318,7 @@ void CrazyflieEmulator::handle_platform(const CrtpPacket& in, Replies& out) {
       }
       return;
     case wire::kVersionGetFirmware:
-      out.push(wire::encode_firmware_version_reply("2025.02+emulated"));
+      out.push(wire::encode_firmware_version_reply(firmware_version_.view()));
       return;
     default:
       ++counters_.ignored;

@@ -57,13 +57,14 @@ struct Options {
 int write_plots(const Options& o, const hoop::sim::Scenario& scenario,
                 const hoop::flight::PipelineSettings& settings,
                 const hoop::sim::RotorParams& rotors, const hoop::daemon::ComputeDelay& delay,
+                const hoop::daemon::PoseStreamSettings& poses,
                 const std::vector<hoop::sim::TrialResult>& results,
                 const hoop::tools::RunStatistics& stats) {
   try {
     hoop::sim::TrialRecording recording;
-    const hoop::sim::TrialResult trial =
-        hoop::daemon::run_trial(scenario, settings, rotors, o.seed, o.plot_trial,
-                                {delay.measured ? &steady_ns : nullptr, delay, &recording});
+    const hoop::sim::TrialResult trial = hoop::daemon::run_trial(
+        scenario, settings, rotors, o.seed, o.plot_trial,
+        {delay.measured ? &steady_ns : nullptr, delay, &recording, false, poses});
     std::vector<hoop::plot::NamedImage> images;
     images.push_back(
         {hoop::plot::kCrossingsFile, hoop::plot::crossings_figure(scenario, results, stats)});
@@ -91,7 +92,8 @@ struct Batch {
 // Trials 0..count-1 of (scenario, seed) on `jobs` threads, with a progress bar on a terminal.
 Batch run_batch(const Options& o, const hoop::sim::Scenario& scenario,
                 const hoop::flight::PipelineSettings& settings,
-                const hoop::sim::RotorParams& rotors, const hoop::daemon::ComputeDelay& delay) {
+                const hoop::sim::RotorParams& rotors, const hoop::daemon::ComputeDelay& delay,
+                const hoop::daemon::PoseStreamSettings& pose_stream) {
   const int count = o.count, jobs = o.jobs;
   Batch batch;
   batch.results.resize(static_cast<std::size_t>(count));
@@ -102,7 +104,7 @@ Batch run_batch(const Options& o, const hoop::sim::Scenario& scenario,
     for (int i = next++; i < count; i = next++) {
       const auto t0 = std::chrono::steady_clock::now();
       batch.results[static_cast<std::size_t>(i)] = hoop::daemon::run_trial(
-          scenario, settings, rotors, o.seed, i, {&steady_ns, delay, nullptr, o.dry});
+          scenario, settings, rotors, o.seed, i, {&steady_ns, delay, nullptr, o.dry, pose_stream});
       cpu[static_cast<std::size_t>(i)] =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       ++done;
@@ -131,7 +133,8 @@ Batch run_batch(const Options& o, const hoop::sim::Scenario& scenario,
 
 // The sweep: every value's scenario is loaded (and so checked) before any trial runs.
 int run_sweep(const Options& o, const hoop::flight::PipelineSettings& settings,
-              const hoop::sim::RotorParams& rotors, const hoop::daemon::ComputeDelay& delay) {
+              const hoop::sim::RotorParams& rotors, const hoop::daemon::ComputeDelay& delay,
+              const hoop::daemon::PoseStreamSettings& pose_stream) {
   const auto spec = hoop::tools::parse_sweep(o.sweep);
   if (!spec) {
     std::cerr << "hoopsim: " << spec.error().message << "\n";
@@ -149,7 +152,7 @@ int run_sweep(const Options& o, const hoop::flight::PipelineSettings& settings,
   std::vector<hoop::tools::SweepRow> rows;
   for (int i = 0; i < spec->steps; ++i) {
     const Batch batch =
-        run_batch(o, scenarios[static_cast<std::size_t>(i)], settings, rotors, delay);
+        run_batch(o, scenarios[static_cast<std::size_t>(i)], settings, rotors, delay, pose_stream);
     rows.push_back({spec->value(i), hoop::tools::statistics(batch.results, batch.info)});
   }
   const std::string name = scenarios.front().name;
@@ -180,14 +183,15 @@ int run_trials(const Options& o) {
   const auto settings = hoop::config::pipeline_settings(*config);
   const auto rotors = hoop::config::rotor_params(config->vehicle);
   const hoop::daemon::ComputeDelay delay{config->planner.compute_delay, o.measured_delay};
-  if (!o.sweep.empty()) return run_sweep(o, settings, rotors, delay);
+  const hoop::daemon::PoseStreamSettings pose_stream{config->transports.pose_rate_hz};
+  if (!o.sweep.empty()) return run_sweep(o, settings, rotors, delay, pose_stream);
   const auto scenario = hoop::config::load_scenario_file(o.scenario);
   if (!scenario) {
     print_errors(scenario.error());
     return 2;
   }
 
-  const Batch batch = run_batch(o, *scenario, settings, rotors, delay);
+  const Batch batch = run_batch(o, *scenario, settings, rotors, delay, pose_stream);
   const auto& results = batch.results;
   const auto& info = batch.info;
   const auto stats = hoop::tools::statistics(results, info);
@@ -205,7 +209,8 @@ int run_trials(const Options& o) {
       status = 1;
     }
   }
-  if (!o.plots.empty() && write_plots(o, *scenario, settings, rotors, delay, results, stats) != 0) {
+  if (!o.plots.empty() &&
+      write_plots(o, *scenario, settings, rotors, delay, pose_stream, results, stats) != 0) {
     status = 1;
   }
   return status;
