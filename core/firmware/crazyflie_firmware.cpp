@@ -21,6 +21,8 @@ void CrazyflieFirmware::reboot() {
 }
 
 bool CrazyflieFirmware::select_estimator(int type) {
+  // 0 is the firmware's automatic choice: the complementary filter with no positioning deck.
+  if (type == 0) type = static_cast<int>(Estimator::kComplementary);
   if (type != static_cast<int>(Estimator::kComplementary) &&
       type != static_cast<int>(Estimator::kKalman)) {
     return false;

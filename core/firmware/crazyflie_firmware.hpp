@@ -40,8 +40,9 @@ class CrazyflieFirmware {
   const Release& release() const { return settings_.release; }
   PowerPath power_path() const { return power_.path(); }
 
-  // The parameter stabilizer.estimator: 1 complementary, 2 Kalman; other values are refused
-  // (false), as the firmware keeps its estimator for an unknown type.
+  // The parameter stabilizer.estimator: 0 automatic (complementary, with no positioning deck),
+  // 1 complementary, 2 Kalman; other values are refused (false), as the firmware keeps its
+  // estimator for an unknown type.
   bool select_estimator(int type);
   Estimator estimator() const { return estimator_.selected(); }
   void receive_pose(const ExternalPose& pose, double t);

@@ -43,6 +43,12 @@ std::optional<Release> parse_release(std::string_view version) {
   return Release{year, month};
 }
 
+std::string to_string(const Release& r) {
+  std::string s = std::to_string(r.year) + ".";
+  if (r.month < 10) s += "0";
+  return s + std::to_string(r.month);
+}
+
 PowerPath power_path_of(const Release& r) {
   if (r >= Release{2026, 4}) return PowerPath::kLinear120;
   if (r >= Release{2025, 9}) return PowerPath::kLinear1125;

@@ -9,6 +9,7 @@
 // Releases are named year.month, as Bitcraze tag them (2025.02, 2026.08.1, 2024.10-rc1).
 
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace hoop::firmware {
@@ -24,6 +25,8 @@ struct Release {
 // version, e.g. "2026.08", "2024.10.2 +12", "2025.02+emulated"). nullopt when it does not start
 // so (a development build, "dirty", an empty string).
 std::optional<Release> parse_release(std::string_view version);
+// "YYYY.MM", as the release is tagged.
+std::string to_string(const Release& release);
 
 // The power paths, oldest first (bitcraze/crazyflie-firmware motors.c, stabilizer.c,
 // platform_defaults_cf2.h of the releases named).

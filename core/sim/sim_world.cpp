@@ -45,6 +45,12 @@ FlyingHoop in_hand(const TrialDraw& d, double radius) {
                     radius, 0.0);
 }
 
+firmware::FirmwareSettings firmware_of(const VehicleTruth& truth) {
+  firmware::FirmwareSettings s;
+  s.release = truth.release;
+  return s;
+}
+
 }  // namespace
 
 Rng trial_rng(std::uint64_t seed, int index) {
@@ -57,12 +63,12 @@ SimWorld::SimWorld(const Scenario& sc, const model::QuadParams& vehicle, const R
     : sc_(sc),
       rng_(std::move(rng)),
       draw_(draw_trial(sc, vehicle, rotors, rng_)),
-      plant_(draw_.vehicle.body, draw_.vehicle.rotors),
+      plant_(draw_.vehicle.body, draw_.vehicle.rotors, firmware_of(draw_.vehicle)),
       scorer_(sc.hoop.radius, sc.hoop.tube_radius, sc.quad.radius),
       held_(in_hand(draw_, sc.hoop.radius)),
       gravity_(vehicle.gravity) {
   // On the floor below the hover point: the vehicle takes off, as in a lab.
-  plant_.reset({sc.quad.start.x(), sc.quad.start.y(), 0.0});
+  plant_.reset({sc.quad.start.x(), sc.quad.start.y(), 0.0}, 0.0, draw_.vehicle.battery_charge);
 }
 
 void SimWorld::step(double t) {

@@ -276,6 +276,9 @@ void CrazyflieEmulator::handle_param(const CrtpPacket& in, Replies& out) {
     return;
   }
   const std::uint8_t error = params_.set_by_name(*req);
+  if (error == 0 && req->group == "stabilizer" && req->name == "estimator") {
+    vehicle_->select_estimator(params_.estimator());  // the firmware switches at its next tick
+  }
   auto reply = wire::encode_param_set_reply(req->group, req->name, error);
   if (reply) out.push(*reply);
 }

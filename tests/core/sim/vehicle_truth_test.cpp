@@ -62,7 +62,8 @@ TEST(VehicleTruth, EachFactorActsOnItsNominal) {
   EXPECT_EQ(t.release, (firmware::Release{2025, 2}));
   EXPECT_DOUBLE_EQ(t.battery_charge, 0.6);
   EXPECT_EQ(t.body.drag, nominal.drag) << "what the section does not name stays nominal";
-  EXPECT_EQ(t.rotors.thrust_coefficients, rotors.thrust_coefficients);
+  EXPECT_EQ(t.rotors.drag, rotors.drag);
+  EXPECT_EQ(t.rotors.yaw_torque_per_thrust, rotors.yaw_torque_per_thrust);
 }
 
 TEST(VehicleTruth, WideDrawsStayPhysical) {

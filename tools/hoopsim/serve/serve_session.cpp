@@ -23,8 +23,11 @@ std::string seconds(double t) {
   return text;
 }
 
-io::CrazyflieEmulatorOptions emulator_options() {
+// The emulator reports the release the world's vehicle runs (the scenario's vehicle section);
+// `version` need only outlive the emulator's construction, which copies it.
+io::CrazyflieEmulatorOptions emulator_options(std::string_view version) {
   io::CrazyflieEmulatorOptions o;
+  o.firmware_version = version;
   o.boot_time = 0.0;  // the vehicle boots with the world
   return o;
 }
@@ -51,7 +54,8 @@ ServeSession::ServeSession(const sim::Scenario& scenario, const ServeWorldSettin
       dds_poses_(dds_poses),
       truth_(truth),
       world_(scenario, settings.vehicle, settings.rotors, sim::trial_rng(settings.seed, 0)),
-      emulator_(emulator_options(), &world_.vehicle_firmware()),
+      emulator_(emulator_options(firmware::to_string(world_.draw().vehicle.release)),
+                &world_.vehicle_firmware()),
       throws_(scenario.quad.start, settings.throw_delay_s, settings.throw_after_s),
       datagram_(io::wire::kNatnetMaxDatagram) {
   // Not among the emulator's defaults: only this simulated Crazyflie throws hoops.
