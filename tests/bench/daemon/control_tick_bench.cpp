@@ -28,6 +28,7 @@ class NullLink final : public hoop::io::RadioLink {
   void send_stop(double) override {}
   void send_pose(double, const hoop::firmware::ExternalPose&) override {}
   void service(double) override {}
+  void resume_airborne() override {}
   hoop::io::LinkStatus status(double) const override {
     hoop::io::LinkStatus s;
     s.alive = true;

@@ -7,7 +7,9 @@
 #include <optional>
 
 #include "io/emulation/crazyflie_emulator.hpp"
+#include "io/wire/crtp_commander.hpp"
 #include "io/wire/crtp_downlink.hpp"
+#include "io/wire/crtp_localization.hpp"
 #include "io/wire/crtp_log.hpp"
 #include "io/wire/crtp_param.hpp"
 #include "io/wire/crtp_platform.hpp"
@@ -92,6 +94,42 @@ TEST(EmulatedRelease, TheEstimatorParameterIsRecorded) {
   ASSERT_TRUE(r && std::holds_alternative<wire::ParamSetReply>(*r));
   EXPECT_EQ(std::get<wire::ParamSetReply>(*r).error, 0);
   EXPECT_EQ(cf.params().estimator(), 2);
+}
+
+}  // namespace
+}  // namespace hoop::io
+
+namespace hoop::io {
+namespace {
+
+// Attached to a vehicle's firmware (hoopsim serve), the emulator is that firmware's CRTP face:
+// the estimator parameter switches the vehicle's estimator, a streamed pose reaches its Kalman
+// filter, a setpoint its commander, and the battery it logs is the vehicle's.
+TEST(EmulatorOnAVehicle, PacketsReachTheVehiclesOwnFirmware) {
+  firmware::CrazyflieFirmware vehicle;
+  CrazyflieEmulator cf({}, &vehicle);
+  CrazyflieEmulator::Replies out;
+  ASSERT_EQ(vehicle.estimator(), firmware::Estimator::kComplementary);
+  const auto set =
+      wire::encode_param_set_by_name("stabilizer", "estimator", wire::ParamType::kUint8, 2);
+  ASSERT_TRUE(set.ok());
+  cf.handle(*set, 0.0, out);
+  EXPECT_EQ(vehicle.estimator(), firmware::Estimator::kKalman);
+
+  const Eigen::Quaterniond rolled(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()));
+  for (int i = 0; i < 30; ++i) {
+    const double t = 0.01 * i;
+    vehicle.tick(t, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 4.0);
+    cf.handle(wire::encode_external_pose(
+                  {0, 0, 1, static_cast<float>(rolled.x()), 0, 0, static_cast<float>(rolled.w())}),
+              t, out);
+  }
+  EXPECT_LT(vehicle.attitude_estimate().angularDistance(rolled), 0.01);
+
+  cf.handle(wire::encode_legacy_setpoint({0, 0, 0, 0}), 0.3, out);
+  cf.handle(wire::encode_legacy_setpoint({0, 0, 0, 30000}), 0.31, out);
+  EXPECT_EQ(vehicle.commander().in_effect(0.31).thrust, 30000);
+  EXPECT_FLOAT_EQ(cf.battery(), 4.0f);
 }
 
 }  // namespace
