@@ -110,6 +110,8 @@ transports:
                                   # serve throws the hoop its --throw-delay later
   pose_rate_hz: 0                 # Hz the quad's mocap pose goes to the vehicle's Kalman filter
                                   # (external pose); 0 = every mocap frame, else at least 50
+  stream_pose: true               # false: no pose streamed and the estimator left as the vehicle
+                                  # has it (a positioning deck; the paper's complementary filter)
 
 failsafes:
   mocap_stale: 0.25               # s: older quad positions are not flown on (docs/failsafes.md)

@@ -182,6 +182,7 @@ void visit(V& v, TransportConfig& c) {
   v.text("trigger_param", c.trigger_param);
   // 0 or 50..1000: the gap below 50 is check_consistency's (a range has one interval).
   v.number("pose_rate_hz", c.pose_rate_hz, between(0.0, 1000.0), "Hz", kOptional);
+  v.flag("stream_pose", c.stream_pose);
 }
 
 template <class V>

@@ -9,7 +9,9 @@
 namespace hoop::daemon {
 
 PoseStream::PoseStream(const PoseStreamSettings& settings)
-    : period_(settings.rate_hz > 0.0 ? 1.0 / settings.rate_hz : 0.0), max_age_(settings.max_age) {
+    : enabled_(settings.enabled),
+      period_(settings.rate_hz > 0.0 ? 1.0 / settings.rate_hz : 0.0),
+      max_age_(settings.max_age) {
   HOOP_CHECK(settings.rate_hz == 0.0 || settings.rate_hz >= kMinRateHz,
              "pose rate_hz = " << settings.rate_hz);
   HOOP_CHECK(settings.max_age > 0.0, "pose max_age = " << settings.max_age);
@@ -32,7 +34,7 @@ void PoseStream::on_frame(double capture_time, const flight::BodyPose& quad) {
 }
 
 std::optional<firmware::ExternalPose> PoseStream::due(double now) {
-  if (!waiting_) return std::nullopt;
+  if (!enabled_ || !waiting_) return std::nullopt;
   if (now - capture_time_ > max_age_) {
     waiting_ = false;
     ++stale_;

@@ -24,6 +24,7 @@ struct PoseStreamSettings {
   double rate_hz =
       0.0;  // 0: every frame; else at least kMinRateHz (config: transports.pose_rate_hz)
   double max_age = 0.1;  // s from capture to send
+  bool enabled = true;   // false: nothing is ever due (transports.stream_pose)
 };
 
 class PoseStream {
@@ -43,6 +44,7 @@ class PoseStream {
   std::uint64_t dropped_stale() const { return stale_; }
 
  private:
+  bool enabled_;
   double period_;  // 0: every frame
   double max_age_;
   bool waiting_ = false;

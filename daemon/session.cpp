@@ -124,11 +124,14 @@ Result<bool> Session::open(const std::string& socket) {
                                             static_cast<std::uint64_t>(config_.sim.seed));
     mocap_ = std::make_unique<SimMocapSource>(*world_);
     link_ = std::make_unique<SimRadioLink>(*world_);
+    // What the CRTP link sets at connect: the Kalman filter, which fuses the streamed pose.
+    if (config_.transports.stream_pose) world_->select_kalman();
     hooks_ = std::make_unique<SimThrower>(*world_, config_.sim.throw_delay);
   } else {
     io::LinkOptions lo;
     lo.link_loss = config_.failsafes.link_loss;
     lo.trigger_param = config_.transports.trigger_param;
+    lo.select_kalman = config_.transports.stream_pose;
     auto link = io::open_link(*link_uri, lo);
     if (!link)
       return Error{"transports.link " + config_.transports.link + ": " + link.error().message};
@@ -157,6 +160,7 @@ Result<bool> Session::open(const std::string& socket) {
   limits.tick_on_mocap = sc.tick_on_mocap;
   limits.power_path = config_.vehicle.power_path;
   limits.pose_stream.rate_hz = config_.transports.pose_rate_hz;
+  limits.pose_stream.enabled = config_.transports.stream_pose;
   const double log_rate = config_.logging.telemetry_rate_hz;
   limits.telemetry_every =
       config_.logging.directory.empty() || log_rate <= 0.0

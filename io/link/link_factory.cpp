@@ -50,10 +50,12 @@ Result<CrtpLinkOptions> crtp_link_options(const LinkOptions& options) {
   o.link_loss_s = options.link_loss;
   // The onboard Kalman filter (2) fuses the streamed external pose; the default complementary
   // filter (1) would ignore it (docs/protocols/crtp.md "External pose").
-  auto kalman =
-      CrtpParamSetting::make("stabilizer.estimator", wire::ParamType::kUint8, kKalmanEstimator);
-  if (!kalman) return Error{"stabilizer.estimator: " + kalman.error().message};
-  o.add_param(*kalman);
+  if (options.select_kalman) {
+    auto kalman =
+        CrtpParamSetting::make("stabilizer.estimator", wire::ParamType::kUint8, kKalmanEstimator);
+    if (!kalman) return Error{"stabilizer.estimator: " + kalman.error().message};
+    o.add_param(*kalman);
+  }
   if (!options.trigger_param.empty()) {
     auto trigger = CrtpParamSetting::make(options.trigger_param, wire::ParamType::kUint8, 1.0);
     if (!trigger) return Error{"trigger_param: " + trigger.error().message};

@@ -16,10 +16,12 @@ namespace hoop::io {
 struct LinkOptions {
   double link_loss = 0.25;    // s without a sign of the vehicle: the link is lost
   std::string trigger_param;  // "group.name" set to 1 by notify_trigger(); "" = none
+  bool select_kalman = true;  // set stabilizer.estimator = 2 at connect (poses are streamed)
 };
 
 // The CRTP link's options for these: the parameters set at connect (stabilizer.estimator = 2,
-// the Kalman filter that fuses the streamed external pose) and the trigger's.
+// the Kalman filter that fuses the streamed external pose, unless !select_kalman) and the
+// trigger's.
 Result<CrtpLinkOptions> crtp_link_options(const LinkOptions& options);
 
 Result<std::unique_ptr<RadioLink>> open_link(const uri::LinkEndpoint& endpoint,

@@ -40,6 +40,13 @@ std::vector<double> run(PoseStream& s, double frame_dt, double latency, double f
   return sent;
 }
 
+TEST(PoseStream, SwitchedOffNothingIsEverDue) {
+  PoseStreamSettings off;
+  off.enabled = false;
+  PoseStream s(off);
+  EXPECT_TRUE(run(s, 1.0 / 120, 0.005, 0.0, 1.0).empty());
+}
+
 TEST(PoseStream, EveryFrameByDefault) {
   PoseStream s({});
   const auto sent = run(s, 1.0 / 120, 0.004, 0.0, 1.0);

@@ -183,7 +183,9 @@ int run_trials(const Options& o) {
   const auto settings = hoop::config::pipeline_settings(*config);
   const auto rotors = hoop::config::rotor_params(config->vehicle);
   const hoop::daemon::ComputeDelay delay{config->planner.compute_delay, o.measured_delay};
-  const hoop::daemon::PoseStreamSettings pose_stream{config->transports.pose_rate_hz};
+  hoop::daemon::PoseStreamSettings pose_stream;
+  pose_stream.rate_hz = config->transports.pose_rate_hz;
+  pose_stream.enabled = config->transports.stream_pose;
   if (!o.sweep.empty()) return run_sweep(o, settings, rotors, delay, pose_stream);
   const auto scenario = hoop::config::load_scenario_file(o.scenario);
   if (!scenario) {

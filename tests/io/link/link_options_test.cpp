@@ -24,9 +24,28 @@ TEST(LinkOptions, TheKalmanEstimatorIsSelectedAtConnect) {
   }
   EXPECT_EQ(cf.params().estimator(), 2);
   EXPECT_EQ(cf.params().set_count("stabilizer", "estimator"), 1u);
+  EXPECT_EQ(cf.vehicle().estimator(), firmware::Estimator::kKalman) << "the firmware switched";
   ASSERT_EQ(link.param_results().size(), 1u);
   EXPECT_EQ(link.param_results()[0].outcome, ParamOutcome::kApplied);
   EXPECT_EQ(link.phase(), CrtpConnectPhase::kReady) << link.diagnostic();
+}
+
+// transports.stream_pose false: no pose goes out, so the estimator is left as the vehicle has it.
+TEST(LinkOptions, WithoutAPoseStreamTheEstimatorIsLeftAlone) {
+  LinkOptions without;
+  without.select_kalman = false;
+  auto options = crtp_link_options(without);
+  ASSERT_TRUE(options) << options.error().message;
+  CrazyflieEmulator cf;
+  testing::EmulatedPipe pipe(cf, {});
+  CrtpLink link(pipe, *options);
+  for (int ms = 1; ms <= 1000; ++ms) {
+    pipe.now = ms * 1e-3;
+    link.service(pipe.now);
+  }
+  EXPECT_EQ(link.phase(), CrtpConnectPhase::kReady) << link.diagnostic();
+  EXPECT_EQ(cf.params().set_count("stabilizer", "estimator"), 0u);
+  EXPECT_EQ(cf.vehicle().estimator(), firmware::Estimator::kComplementary);
 }
 
 TEST(LinkOptions, ABadTriggerParamIsAnError) {
