@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <utility>
 
 #include "core/flight/flight_pipeline.hpp"
 #include "core/sim/crazyflie_plant.hpp"
@@ -27,7 +28,8 @@ struct Flown {
   double thrust_scale = 1.0;
 };
 
-Flown fly(double sigma, double attitude_deg, double thrust_truth = 1.0, bool learn = true) {
+Flown fly(double sigma, double attitude_deg, double thrust_truth = 1.0, bool learn = true,
+          double mass_factor = 1.0) {
   sim::RotorParams rotors;
   PipelineSettings s;
   s.planner = slq::testing::sim_settings();
@@ -36,7 +38,9 @@ Flown fly(double sigma, double attitude_deg, double thrust_truth = 1.0, bool lea
   s.thrust_map = model::ThrustMap(firmware::PowerPath::kLinear120, {});
   s.learn_thrust_scale = learn;
   rotors.thrust_scale = thrust_truth;
-  sim::CrazyfliePlant plant(s.vehicle, rotors);
+  model::QuadParams body = s.vehicle;
+  body.mass *= mass_factor;
+  sim::CrazyfliePlant plant(body, rotors);
   plant.reset({-1, 0, 0});
   FlightPipeline pipeline(s);
 
@@ -121,6 +125,17 @@ TEST(NoisyMocap, TheThrustScaleIsLearnedInTheHoverBeforeTheThrow) {
   EXPECT_NEAR(nominal.thrust_scale, 1.0, 0.03);
   const Flown off = fly(0.001, 0.5, 0.88, false);
   EXPECT_DOUBLE_EQ(off.thrust_scale, 1.0);
+}
+
+// The corners of scenarios/suite/vehicle_mismatch.yaml on the current firmware's power path:
+// what holds the hover is true mass over nominal mass times true thrust over nominal map, and
+// that is what the scale must learn (light and strong 0.78, heavy and weak 1.29).
+TEST(NoisyMocap, TheLearnedScaleIsTheMassAndThrustMismatchTogether) {
+  for (const auto& [mass, thrust] : {std::pair{1.1, 0.85}, std::pair{0.9, 1.15}}) {
+    const Flown f = fly(0.001, 0.5, thrust, true, mass);
+    ASSERT_GT(f.tracking_at, 0.0) << "mass " << mass << ", thrust " << thrust;
+    EXPECT_NEAR(f.thrust_scale, mass / thrust, 0.03) << "mass " << mass << ", thrust " << thrust;
+  }
 }
 
 }  // namespace
