@@ -272,7 +272,10 @@ void FlightPipeline::request_replan(double t) {
       t,
       quad_state(t),
       {hoop_motion_.last_time(), hoop_motion_.position(), hoop_motion_.velocity(), hoop_normal_},
-      stats_.replans == 0};
+      stats_.replans == 0,
+      // A weak vehicle (scale above 1) reaches the power path's cap at a lower nominal thrust:
+      // the plan must not count on thrust it does not have.
+      std::min(settings_.vehicle.thrust_max, thrust_limit_ / thrust_scale_.scale())};
 }
 
 std::optional<PlanRequest> FlightPipeline::take_plan_request() {

@@ -17,6 +17,9 @@ struct PlanRequest {
   model::State x0 = model::State::Zero();
   estimation::HoopObservation hoop;
   bool cold = false;  // no earlier plan of this trial to warm-start from
+  // The collective thrust the plan may use (N, nominal): the vehicle's thrust_max, or less
+  // when the thrust scale learned in hover says the vehicle cannot give it.
+  double thrust_max = 0.0;
 };
 
 enum class PlanStatus {

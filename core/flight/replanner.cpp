@@ -38,6 +38,7 @@ PlanOutcome Replanner::solve(const PlanRequest& request) {
   problem.t0 = request.t;
   problem.goal = goal_;
   problem.waypoint = &*waypoint_;
+  problem.thrust_max = request.thrust_max;
   const auto report = solver_.solve(problem, request.cold ? slq::Start::kCold : slq::Start::kWarm);
   out.status = report ? PlanStatus::kSolved : PlanStatus::kRefused;
   if (report) out.solve_ns = report->total_ns;

@@ -117,6 +117,7 @@ SlqSolver::SlqSolver(const model::QuadParams& params, const SlqSettings& setting
   u_hover_ = model_.hover_input();
   u_min_ << 0.0, -params.torque_max;
   u_max_ << params.thrust_max, params.torque_max;
+  thrust_max_ = params.thrust_max;
   input_cost_.set_reference(u_hover_);
   terms_[0] = &goal_cost_;
   terms_[1] = &input_cost_;
@@ -234,6 +235,9 @@ Result<double, SolveError> SlqSolver::begin(const SlqProblem& problem, Start sta
   }
   goal_cost_.set_goal(problem.goal);
   waypoint_cost_.set_trajectory(problem.waypoint);
+  u_max_[0] = problem.thrust_max > 0.0
+                  ? std::clamp(problem.thrust_max, 1.01 * u_hover_[0], thrust_max_)
+                  : thrust_max_;
   for (int i = 0; i < term_count_; ++i) terms_[at(i)]->prepare(problem.t0, dt_, n_);
   for (int k = 0; k <= n_; ++k) {
     if (waypoint_cost_.time_weight(k) == 0.0) continue;

@@ -33,6 +33,10 @@ struct SlqProblem {
   double t0 = 0.0;  // absolute time of x0 (s); a warm start shifts by the change in t0
   model::State goal;
   const WaypointTrajectory* waypoint = nullptr;  // none: fly to the goal
+  // The collective thrust this plan may use (N, the model's units): what the vehicle can give
+  // as the flight software has learned it. 0: the vehicle's thrust_max. It is kept within
+  // [1.01 × hover, thrust_max].
+  double thrust_max = 0.0;
 };
 
 enum class Start { kCold, kWarm };
@@ -130,6 +134,7 @@ class SlqSolver {
   int n_;
   double dt_;
   model::Input u_min_, u_max_, u_hover_;
+  double thrust_max_ = 0.0;  // the vehicle's: the most any problem may ask for
 
   GoalCost goal_cost_;
   InputCost input_cost_;

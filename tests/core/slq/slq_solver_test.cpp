@@ -147,6 +147,28 @@ TEST(SlqSolver, InputsStayWithinLimitsAndAnUnreachableGoalSaturatesGracefully) {
   EXPECT_GT(position(plan.states.back())[2], 3.0) << "it climbs as far as it can";
 }
 
+// A weak vehicle (the thrust scale learned in hover) gets a plan within what it can give; the
+// bound is kept between just above hover and the vehicle's thrust_max.
+TEST(SlqSolver, AProblemsThrustBoundCapsThePlan) {
+  model::QuadParams params;
+  SlqSettings settings = testing::sim_settings(10);
+  SlqSolver solver(params, settings);
+  SlqProblem problem;
+  problem.x0 = model::QuadModel::hover_state({0, 0, 1});
+  problem.goal = model::QuadModel::hover_state({6, -4, 12});
+  const auto peak = [&](double bound) {
+    problem.thrust_max = bound;
+    EXPECT_TRUE(solver.solve(problem, Start::kCold));
+    double p = 0.0;
+    for (const Input& u : solver.plan().inputs) p = std::max(p, u[0]);
+    return p;
+  };
+  EXPECT_DOUBLE_EQ(peak(0.34), 0.34);
+  EXPECT_DOUBLE_EQ(peak(0.0), params.thrust_max) << "0: the vehicle's own";
+  EXPECT_DOUBLE_EQ(peak(1.0), params.thrust_max) << "never above the vehicle's";
+  EXPECT_DOUBLE_EQ(peak(0.1), 1.01 * params.hover_thrust()) << "never below hover";
+}
+
 TEST(SlqSolver, WarmStartReachesTheConvergedCostInFewerIterations) {
   const FallingHoop hoop;
   SlqSettings settings = testing::sim_settings(30);
