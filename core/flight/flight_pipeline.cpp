@@ -274,8 +274,9 @@ void FlightPipeline::request_replan(double t) {
       {hoop_motion_.last_time(), hoop_motion_.position(), hoop_motion_.velocity(), hoop_normal_},
       stats_.replans == 0,
       // A weak vehicle (scale above 1) reaches the power path's cap at a lower nominal thrust:
-      // the plan must not count on thrust it does not have.
-      std::min(settings_.vehicle.thrust_max, thrust_limit_ / thrust_scale_.scale())};
+      // the plan must not count on thrust it does not have, and keeps the loop the same share
+      // of headroom below the cap as on the nominal vehicle.
+      settings_.vehicle.thrust_max / std::max(1.0, thrust_scale_.scale())};
 }
 
 std::optional<PlanRequest> FlightPipeline::take_plan_request() {
