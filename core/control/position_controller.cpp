@@ -42,7 +42,8 @@ Reference reference_at(const slq::Plan& plan, double t) {
 
 PositionController::PositionController(const TrackingGains& g, double thrust_limit)
     : gains_(g), thrust_max_(thrust_limit), max_tilt_(g.max_tilt_deg * M_PI / 180.0) {
-  set_thrust_limit(thrust_limit);
+  HOOP_CHECK(std::isfinite(thrust_limit) && thrust_limit > 0, "thrust_limit = " << thrust_limit);
+  thrust_max_ = thrust_limit;
   HOOP_CHECK(
       g.altitude.kp >= 0 && g.altitude.ki >= 0 && g.altitude.kd >= 0 && g.altitude.i_limit >= 0,
       "altitude gains kp " << g.altitude.kp << ", ki " << g.altitude.ki << ", kd " << g.altitude.kd
@@ -53,8 +54,9 @@ PositionController::PositionController(const TrackingGains& g, double thrust_lim
 }
 
 void PositionController::set_thrust_limit(double thrust_limit) {
-  HOOP_CHECK(std::isfinite(thrust_limit) && thrust_limit > 0, "thrust_limit = " << thrust_limit);
-  thrust_max_ = thrust_limit;
+  // Called on the 100 Hz path, where nothing may throw: a limit that is no limit is ignored and
+  // the last good one kept (the constructor checked the first).
+  if (std::isfinite(thrust_limit) && thrust_limit > 0) thrust_max_ = thrust_limit;
 }
 
 AttitudeCommand PositionController::update(const Measurement& m, const Reference& r, double dt) {

@@ -39,6 +39,7 @@ double PowerDistribution::compensate(double command, double battery_v) const {
     case PowerPath::kLinear120:
       break;
   }
+  // Below 2 V the linear releases turn the motors off (motors.c: a damaged battery).
   if (filtered_v_ < kCompensationFloor) return 0.0;
   const model::LinearScale scale = model::linear_scale(path_);
   const double thrust = command / model::kMotorCommandMax * scale.full;

@@ -12,8 +12,9 @@
 //                   (b = 0.01 per 1 kHz tick, from 4.2 V at boot; stabilizer.c).
 // Then the cap (after compensation from 2022.12, powerDistributionCap): the excess of the
 // highest motor over 65535 is taken off all four, and none goes below 0. Before 2022.12 each
-// motor was clamped to 0-65535 on its own, before the compensation. Below 2 V the compensation
-// is off.
+// motor was clamped to 0-65535 on its own, before the compensation. Below 2 V (a damaged
+// battery) battery_scaled passes the command uncompensated and the linear paths turn the
+// motors off, as motors.c of those releases does.
 
 #include <Eigen/Core>
 #include <array>

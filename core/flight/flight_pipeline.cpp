@@ -132,6 +132,10 @@ Result<State, trial::Refusal> FlightPipeline::event(Event e, trial::FailsafeActi
     case State::kTakingOff:
       hover_point_ = settings_.start;
       controller_.reset();
+      // Each flight learns its own scale: the last one's battery and payload are not this one's.
+      thrust_scale_.reset();
+      stats_.thrust_scale = thrust_scale_.scale();
+      controller_.set_thrust_limit(thrust_limit_);
       takeoff_started_ = -1.0;  // the next tick stamps it
       takeoff_from_ = quad_position_.value();
       break;

@@ -125,3 +125,17 @@ TEST(PowerPath, TheVoltageFitInvertsOverTheFlyingRange) {
 
 }  // namespace
 }  // namespace hoop::firmware
+
+namespace hoop::firmware {
+namespace {
+
+// motors.c below 2 V: 2025.02 passes the command uncompensated, 2025.09 and later give 0.
+TEST(PowerPath, BelowTwoVoltsTheReleasesDiffer) {
+  PowerDistribution scaled(PowerPath::kBatteryScaled);
+  EXPECT_EQ(scaled.duty(all(40000), 1.5)[0], 40000);
+  PowerDistribution linear(PowerPath::kLinear120);
+  EXPECT_EQ(settled(linear, 40000, 1.5)[0], 0.0);
+}
+
+}  // namespace
+}  // namespace hoop::firmware
