@@ -25,6 +25,8 @@ bool knows_log_start_v2(std::string_view version) {
 firmware::FirmwareSettings own_firmware(const CrazyflieEmulatorOptions& options) {
   firmware::FirmwareSettings s;
   s.requires_arming = options.requires_arming;
+  // The firmware of its own runs the release it reports (an unparsable one: the newest).
+  if (const auto r = firmware::parse_release(options.firmware_version)) s.release = *r;
   return s;
 }
 

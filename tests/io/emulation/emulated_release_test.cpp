@@ -105,6 +105,14 @@ namespace {
 // Attached to a vehicle's firmware (hoopsim serve), the emulator is that firmware's CRTP face:
 // the estimator parameter switches the vehicle's estimator, a streamed pose reaches its Kalman
 // filter, a setpoint its commander, and the battery it logs is the vehicle's.
+// With no vehicle, its own firmware runs the release it reports: power path and all.
+TEST(EmulatorOnAVehicle, ItsOwnFirmwareRunsTheReportedRelease) {
+  CrazyflieEmulatorOptions old;
+  old.firmware_version = "2025.02";
+  EXPECT_EQ(CrazyflieEmulator(old).vehicle().power_path(), firmware::PowerPath::kBatteryScaled);
+  EXPECT_EQ(CrazyflieEmulator().vehicle().power_path(), firmware::PowerPath::kLinear120);
+}
+
 TEST(EmulatorOnAVehicle, PacketsReachTheVehiclesOwnFirmware) {
   firmware::CrazyflieFirmware vehicle;
   CrazyflieEmulator cf({}, &vehicle);
