@@ -24,6 +24,7 @@ void MocapTrialScorer::quad(double t, const Eigen::Vector3d& position) {
   if (!has_hoop_) return;
   const double age = t - hoop_t_;
   if (age < 0.0) return;
+  last_age_ = age;
   Eigen::Vector3d centre = hoop_p_;
   if (has_velocity_) {
     centre += hoop_v_ * age;
@@ -41,10 +42,15 @@ void MocapTrialScorer::quad(double t, const Eigen::Vector3d& position) {
 TrialScore MocapTrialScorer::score() const {
   TrialScore s;
   s.score = scorer_.score();
-  s.hoop_age = crossing_age_;
-  // Without a crossing the quad never reached the plane the hoop was seen in: a miss, if the
-  // hoop was seen at all.
-  s.scored = crossed_ ? !stale_crossing_ : has_hoop_;
+  if (crossed_) {
+    s.hoop_age = crossing_age_;
+    s.scored = !stale_crossing_;
+  } else {
+    // The quad never reached the plane the hoop was seen in: a miss only if the hoop was seen
+    // at all, and recently enough at the end that the plane is measured, not extrapolated.
+    s.hoop_age = last_age_;
+    s.scored = has_hoop_ && last_age_ <= kHoopTrust;
+  }
   return s;
 }
 

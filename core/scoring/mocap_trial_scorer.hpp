@@ -5,7 +5,10 @@
 // is a projectile, so between its own frames it is carried on one from its last two valid
 // poses; a crossing measured against a hoop pose older than kHoopTrust is reported as
 // unscored, with the age, instead of being trusted (before, a hoop missing at the crossing
-// gave "miss, 0 cm" while the world said clean).
+// gave "miss, 0 cm" while the world said clean). The same holds for a quad that never met the
+// plane: that is a miss only if the hoop was still tracked at the trial's end; a hoop lost
+// before it falls on the projectile, and "did not cross" a plane extrapolated for seconds is
+// no more a measurement than a crossing is.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -16,8 +19,9 @@ namespace hoop::scoring {
 
 struct TrialScore {
   sim::Score score;
-  bool scored = true;     // false: the hoop was not tracked when the quad met its plane
-  double hoop_age = 0.0;  // s: the age of the hoop pose the crossing was measured against
+  bool scored = true;     // false: the hoop was not tracked when the quad met its plane, or
+                          // (no crossing) at the trial's last quad frame
+  double hoop_age = 0.0;  // s: the age of the hoop pose the verdict was measured against
 };
 
 class MocapTrialScorer {
@@ -44,6 +48,7 @@ class MocapTrialScorer {
   bool crossed_ = false;
   double crossing_age_ = 0.0;
   bool stale_crossing_ = false;
+  double last_age_ = 0.0;  // s: the hoop pose's age at the last quad frame
 };
 
 }  // namespace hoop::scoring

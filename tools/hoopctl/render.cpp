@@ -225,7 +225,9 @@ std::string render_trial(const Json& trial) {
   std::vector<std::string> parts;
   if (auto outcome = text(trial, "outcome")) parts.push_back(std::move(*outcome));
   if (auto estimate = text(trial, "estimated_outcome")) {
-    parts.push_back("the hoop untracked at the crossing (" +
+    const bool crossed = flag(trial, "crossed").value_or(false);
+    parts.push_back(std::string("the hoop untracked ") +
+                    (crossed ? "at the crossing (" : "at the trial's end (") +
                     format_number(trial.find("hoop_age_s")) + " s old); estimate " + *estimate);
   }
   if (trial.find("error_cm")) {

@@ -68,5 +68,26 @@ TEST(MocapTrialScorer, NoHoopAtAllIsUnscoredAndAQuadThatStopsShortIsAMiss) {
   EXPECT_FALSE(short_of_it.score().score.crossed);
 }
 
+// The fault campaign's case: the hoop untracked from mid-trial and the quad short of the
+// plane. After seconds on the projectile the plane is a guess, so "did not cross" is no more
+// measured than a crossing would be: unscored, with the age at the end. Scored as a miss
+// while the hoop is still seen.
+TEST(MocapTrialScorer, NoCrossingWithTheHoopLostAtTheEndIsUnscored) {
+  MocapTrialScorer lost(0.44, 0.01, 0.065, kG);
+  MocapTrialScorer seen(0.44, 0.01, 0.065, kG);
+  for (int i = 0; i < 240; ++i) {
+    const double t = i / 120.0;
+    if (t < 0.5) lost.hoop(t, {0, 0, 2}, Eigen::Vector3d::UnitX());
+    seen.hoop(t, {0, 0, 2}, Eigen::Vector3d::UnitX());
+    lost.quad(t, {-1.0, 0, 2});
+    seen.quad(t, {-1.0, 0, 2});
+  }
+  EXPECT_FALSE(lost.score().scored);
+  EXPECT_FALSE(lost.score().score.crossed);
+  EXPECT_GT(lost.score().hoop_age, 1.4);
+  EXPECT_TRUE(seen.score().scored);
+  EXPECT_EQ(seen.score().score.outcome, sim::Outcome::kMiss);
+}
+
 }  // namespace
 }  // namespace hoop::scoring
