@@ -25,6 +25,9 @@ vehicle:
   drag: [0.0075, 0.0075, 0.0085]  # translational drag A (world frame), N s/m
   gravity: 9.81                   # m/s^2
   thrust_max: 0.4                 # N, collective thrust the planner may use
+  thrust_min: 0.15                # N, least collective thrust planned and commanded in flight
+                                  # (under the firmware's cut the motors, and its attitude loop,
+                                  # stop); below the hover thrust
   torque_max: [0.01, 0.01, 0.002] # N m, planner's limits on |tau_phi|, |tau_theta|, |tau_psi|
   radius: 0.065                   # m, collision radius including propellers
   power_path: linear_0.120        # what a thrust command means on the firmware: raw_duty (up to 2015.1),

@@ -76,6 +76,7 @@ void visit(V& v, VehicleConfig& c) {
   v.vec3("drag", c.model.drag, between(0.0, 10.0), "N s/m", kOptional);
   v.number("gravity", c.model.gravity, between(1.0, 20.0), "m/s^2", kOptional);
   v.number("thrust_max", c.model.thrust_max, positive_up_to(100.0), "N", kOptional);
+  v.number("thrust_min", c.model.thrust_min, between(0.0, 100.0), "N", kOptional);
   v.vec3("torque_max", c.model.torque_max, positive_up_to(10.0), "N m", kOptional);
   v.number("radius", c.radius, positive_up_to(1.0), "m", kOptional);
   v.choice("power_path", c.power_path, kPowerPaths);

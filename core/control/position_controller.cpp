@@ -40,9 +40,15 @@ Reference reference_at(const slq::Plan& plan, double t) {
   return r;
 }
 
-PositionController::PositionController(const TrackingGains& g, double thrust_limit)
-    : gains_(g), thrust_max_(thrust_limit), max_tilt_(g.max_tilt_deg * M_PI / 180.0) {
+PositionController::PositionController(const TrackingGains& g, double thrust_limit,
+                                       double thrust_floor)
+    : gains_(g),
+      thrust_max_(thrust_limit),
+      thrust_min_(thrust_floor),
+      max_tilt_(g.max_tilt_deg * M_PI / 180.0) {
   HOOP_CHECK(std::isfinite(thrust_limit) && thrust_limit > 0, "thrust_limit = " << thrust_limit);
+  HOOP_CHECK(std::isfinite(thrust_floor) && thrust_floor >= 0 && thrust_floor < thrust_limit,
+             "thrust_floor = " << thrust_floor << " with thrust_limit " << thrust_limit);
   thrust_max_ = thrust_limit;
   HOOP_CHECK(
       g.altitude.kp >= 0 && g.altitude.ki >= 0 && g.altitude.kd >= 0 && g.altitude.i_limit >= 0,
@@ -98,7 +104,8 @@ AttitudeCommand PositionController::update(const Measurement& m, const Reference
     out.roll *= shrink;
     out.pitch *= shrink;
   }
-  out.thrust = std::clamp(wanted_vertical / tilt, 0.0, thrust_max_);
+  // The floor under a limit lowered by a learned scale is the limit itself.
+  out.thrust = std::clamp(wanted_vertical / tilt, std::min(thrust_min_, thrust_max_), thrust_max_);
   out.yaw_rate = gains_.yaw_kp * estimation::angle_difference(r.yaw, m.euler[2]);
   return out;
 }

@@ -49,9 +49,11 @@ class PositionController {
   // legacy setpoint's cap, above the planner's own limit so that feedback has headroom.
   // Height comes first: a tilt whose vertical share of the limit would not give the vertical
   // force asked for is reduced until it does (the lateral error waits, the height does not).
-  // Throws std::invalid_argument for negative gains or limits, or a tilt limit outside
-  // (0, 90) degrees.
-  PositionController(const TrackingGains& gains, double thrust_limit);
+  // `thrust_floor` (N) is the least thrust commanded (vehicle.thrust_min: with none, a quad
+  // above its reference is sent the firmware's motor cut, and its attitude loop stops).
+  // Throws std::invalid_argument for negative gains or limits, a floor at or above the limit,
+  // or a tilt limit outside (0, 90) degrees.
+  PositionController(const TrackingGains& gains, double thrust_limit, double thrust_floor = 0.0);
 
   // One tick of dt seconds.
   AttitudeCommand update(const Measurement& measured, const Reference& reference, double dt);
@@ -66,6 +68,7 @@ class PositionController {
  private:
   TrackingGains gains_;
   double thrust_max_;
+  double thrust_min_;
   double max_tilt_;
   double integral_ = 0.0;  // N, the altitude PID's integral term (already times ki)
 };

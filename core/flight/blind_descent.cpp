@@ -5,17 +5,20 @@
 
 namespace hoop::flight {
 
-double blind_fraction(const BlindDescentProfile& p, double since, double climb_brake, double push) {
+double blind_fraction(const BlindDescentProfile& p, double since, double climb_brake, double push,
+                      double descent_brake) {
   if (push < 0.0) push = p.push_time;
   if (since < climb_brake) return p.brake_fraction;
   since -= climb_brake;
+  if (since < descent_brake) return p.descent_brake_fraction;
+  since -= descent_brake;
   if (since < push) return p.push_fraction;
   return std::max(p.hold_floor, p.hold_fraction - p.hold_ramp * (since - push));
 }
 
 double blind_touchdown_time(const BlindDescentProfile& p, double height, double g,
                             double drag_per_mass, double estimate_high, double v_up,
-                            double climb_brake, double push) {
+                            double climb_brake, double push, double descent_brake) {
   // Integrated rather than solved: the ramp, the floor and the drag make a closed form longer
   // than the loop. 1 ms steps; at most a minute (a profile that never descends).
   constexpr double dt = 1e-3;
@@ -24,7 +27,8 @@ double blind_touchdown_time(const BlindDescentProfile& p, double height, double 
   double drop = 0.0, v = -v_up, t = 0.0;  // v: downwards
   const double h = std::max(0.0, height);
   while (drop < h && t < kMaxS) {
-    const double a = g * (1.0 - blind_fraction(p, t, climb_brake, push) * over) - drag_per_mass * v;
+    const double a = g * (1.0 - blind_fraction(p, t, climb_brake, push, descent_brake) * over) -
+                     drag_per_mass * v;
     v += a * dt;
     drop += v * dt;
     t += dt;
@@ -41,7 +45,12 @@ BlindPlan plan_blind_descent(const BlindDescentProfile& p, const BlindStart& s) 
   // The push only starts a descent: one already under way needs the rest of it, or none (a
   // loss in a trial's descending pass touched down at 1.9 m/s with the whole push on top).
   const double pushed_speed = s.g * (1.0 - p.push_fraction) * p.push_time;
-  plan.push = p.push_time * std::clamp(1.0 + v_up / pushed_speed, 0.0, 1.0);
+  double v_after = v_up;  // m/s up, once braked
+  if (-v_up > p.descent_brake_from && p.descent_brake_fraction > 1.0) {
+    plan.descent_brake = (-v_up - pushed_speed) / (s.g * (p.descent_brake_fraction - 1.0));
+    v_after = -pushed_speed;
+  }
+  plan.push = p.push_time * std::clamp(1.0 + v_after / pushed_speed, 0.0, 1.0);
   const Eigen::Vector2d vh = s.velocity.head<2>();
   const double speed = vh.norm();
   if (speed > p.brake_from) {
@@ -57,7 +66,7 @@ BlindPlan plan_blind_descent(const BlindDescentProfile& p, const BlindStart& s) 
     plan.tilt_time = speed / (s.g * tilt);
   }
   plan.stop_at = blind_touchdown_time(p, s.height, s.g, s.drag_per_mass, p.estimate_high, v_up,
-                                      plan.climb_brake, plan.push) +
+                                      plan.climb_brake, plan.push, plan.descent_brake) +
                  p.margin;
   return plan;
 }
@@ -68,7 +77,8 @@ BlindCommand blind_descent(const BlindDescentProfile& p, const BlindPlan& plan, 
     c.done = true;
     return c;  // zero thrust, level
   }
-  c.command.thrust = plan.hover * blind_fraction(p, since, plan.climb_brake, plan.push);
+  c.command.thrust =
+      plan.hover * blind_fraction(p, since, plan.climb_brake, plan.push, plan.descent_brake);
   if (since < plan.tilt_time) {
     c.command.roll = plan.roll;
     c.command.pitch = plan.pitch;

@@ -33,6 +33,12 @@ struct BlindDescentProfile {
   double brake_fraction = 0.60;
   double brake_tilt = 0.2618;  // rad
   double brake_from = 0.2;     // m/s
+  // A descent under way faster than 0.6 m/s (a loss in or just after a descending pass; a
+  // guided landing's 0.4 m/s is not braked) is braked at 125 % of hover, about 2.5 m/s² up,
+  // to the push's own final speed, and goes on to the hold: the hold alone let a 1 m/s
+  // descent from 1.8 m touch down at 2 m/s, a fall (the fault campaign, GoalHover).
+  double descent_brake_from = 0.6;  // m/s
+  double descent_brake_fraction = 1.25;
   // Push: a = g·(1 − 0.9) ≈ 1 m/s² down for 0.5 s: about 0.5 m/s down, 0.12 m lower.
   double push_fraction = 0.90;  // of the hover thrust
   double push_time = 0.5;       // s
@@ -52,10 +58,11 @@ struct BlindDescentProfile {
 // What the descent will fly, worked out once when it starts (it integrates up to a minute of
 // the profile to time the stop).
 struct BlindPlan {
-  double hover = 0.0;        // N, the hover thrust the fractions apply to
-  double climb_brake = 0.0;  // s under brake_fraction first (0: not climbing)
-  double push = 0.5;         // s of push_fraction next: less for a descent under way
-  double roll = 0.0;         // rad, the horizontal brake's tilt...
+  double hover = 0.0;          // N, the hover thrust the fractions apply to
+  double climb_brake = 0.0;    // s under brake_fraction first (0: not climbing)
+  double descent_brake = 0.0;  // s under descent_brake_fraction first (0: not descending)
+  double push = 0.5;           // s of push_fraction next: less for a descent under way
+  double roll = 0.0;           // rad, the horizontal brake's tilt...
   double pitch = 0.0;
   double tilt_time = 0.0;  // s ...held this long
   double stop_at = 0.0;    // s into the descent when the motors stop
@@ -79,9 +86,10 @@ struct BlindCommand {
 };
 
 // The fraction of the hover thrust commanded `since` seconds into the descent after a climb
-// brake of `climb_brake` seconds, with a push of `push` seconds (< 0: the profile's).
+// brake of `climb_brake` seconds (or a descent brake of `descent_brake` seconds), with a push
+// of `push` seconds (< 0: the profile's).
 double blind_fraction(const BlindDescentProfile& profile, double since, double climb_brake = 0.0,
-                      double push = -1.0);
+                      double push = -1.0, double descent_brake = 0.0);
 
 // The time from the start of the descent to the floor (z = 0) from `height` (m) rising at
 // `v_up` (m/s), by the profile's kinematics with vertical drag `drag_per_mass` (1/s) and
@@ -89,7 +97,8 @@ double blind_fraction(const BlindDescentProfile& profile, double since, double c
 // (1 + `estimate_high`).
 double blind_touchdown_time(const BlindDescentProfile& profile, double height, double g,
                             double drag_per_mass, double estimate_high = 0.0, double v_up = 0.0,
-                            double climb_brake = 0.0, double push = -1.0);
+                            double climb_brake = 0.0, double push = -1.0,
+                            double descent_brake = 0.0);
 
 // The command `since` seconds into the descent.
 BlindCommand blind_descent(const BlindDescentProfile& profile, const BlindPlan& plan, double since);

@@ -76,7 +76,7 @@ FlightPipeline::FlightPipeline(const PipelineSettings& s)
       quad_motion_(kQuadWindow, s.observer_max_gap, kQuadWindowMin),
       hoop_motion_(kHoopWindow, s.observer_max_gap, kHoopWindowMin, {0, 0, -s.vehicle.gravity}),
       thrust_scale_(kScaleTimeConstant, kScaleLowest, kScaleHighest),
-      controller_(s.tracking, thrust_limit_),
+      controller_(s.tracking, thrust_limit_, s.vehicle.thrust_min),
       flying_(s.planner.knots),
       hover_point_(s.start) {}
 

@@ -52,6 +52,14 @@ std::vector<ParamProblem> validate(const QuadParams& p) {
   require(problems, "drag", p.drag, "a non-negative finite number", non_negative);
   if (!problems.empty()) return problems;  // the checks below assume sane values
 
+  require(problems, "thrust_min", p.thrust_min, "a non-negative finite number", non_negative);
+  if (!problems.empty()) return problems;
+  if (p.thrust_min >= p.hover_thrust()) {
+    std::ostringstream out;
+    out << "thrust_min " << p.thrust_min
+        << " N must be below the hover thrust m g = " << p.hover_thrust() << " N";
+    problems.push_back({"thrust_min", out.str()});
+  }
   if (p.thrust_max <= p.hover_thrust()) {
     std::ostringstream out;
     out << "thrust_max " << p.thrust_max

@@ -115,7 +115,11 @@ SlqSolver::SlqSolver(const model::QuadParams& params, const SlqSettings& setting
   }
 
   u_hover_ = model_.hover_input();
-  u_min_ << 0.0, -params.torque_max;
+  HOOP_CHECK(std::isfinite(params.thrust_min) && params.thrust_min >= 0.0 &&
+                 params.thrust_min < model_.hover_input()[0],
+             "thrust_min = " << params.thrust_min << " N (hover takes " << model_.hover_input()[0]
+                             << " N)");
+  u_min_ << params.thrust_min, -params.torque_max;
   u_max_ << params.thrust_max, params.torque_max;
   thrust_max_ = params.thrust_max;
   input_cost_.set_reference(u_hover_);
@@ -251,11 +255,21 @@ Result<double, SolveError> SlqSolver::begin(const SlqProblem& problem, Start sta
   }
 
   x0_ = problem.x0;
-  seed_references(start, problem.t0);
   t0_ = problem.t0;
   // The seed is the rollout of the references under their feedback (α = 0, l = 0).
   cold_seed_ = start == Start::kCold || !plan_.valid;
-  const double cost = rollout(0.0);
+  seed_references(cold_seed_ ? Start::kCold : Start::kWarm, problem.t0);
+  double cost = rollout(0.0);
+  warm_fell_back_ = false;
+  if (!std::isfinite(cost) && !cold_seed_) {
+    // The last plan's feedback, applied from a state far off that plan (a quad that could not
+    // follow it), can tip the model past the Euler singularity: the replan would fail, and go
+    // on failing while the quad stays off the plan. The LQR seed from x0 is bounded.
+    warm_fell_back_ = true;
+    cold_seed_ = true;
+    seed_references(Start::kCold, problem.t0);
+    cost = rollout(0.0);
+  }
   cold_seed_ = false;
   if (!std::isfinite(cost)) {
     for (int k = 0; k <= n_; ++k) {
@@ -397,6 +411,7 @@ Result<SolveReport, SolveError> SlqSolver::solve(const SlqProblem& problem, Star
   if (!seed) return seed.error();
   std::int64_t t_mark = now();
   report.seed_ns = t_mark - t_start;
+  report.warm_fell_back = warm_fell_back_;
   report.cost[0] = *seed;
 
   double cost = *seed;

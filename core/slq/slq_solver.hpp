@@ -70,6 +70,7 @@ struct SolveReport {
   double last_alpha = 0.0;      // step of the last accepted line search
   double regularization = 0.0;  // shift in force at the end
   int rejected_line_searches = 0;
+  bool warm_fell_back = false;  // asked warm, but the warm seed diverged: seeded cold
   // Nanoseconds per phase, summed over the solve; zero without a clock.
   std::int64_t seed_ns = 0, linearize_ns = 0, backward_ns = 0, line_search_ns = 0, total_ns = 0;
 };
@@ -160,6 +161,7 @@ class SlqSolver {
   double regularization_ = 0.0;
   bool linearized_ = false;
   bool cold_seed_ = false;  // the rollout in progress is the cold seed (saturated LQR error)
+  bool warm_fell_back_ = false;  // the last begin() was asked warm and seeded cold
 
   Plan plan_;
   Clock clock_ = nullptr;

@@ -81,6 +81,19 @@ TEST(PositionController, AltitudeErrorRaisesThrustAndTheIntegralIsClamped) {
   EXPECT_DOUBLE_EQ(far_above.thrust, 0.0);
 }
 
+// A quad far above its reference is not sent the firmware's motor cut: the floor holds its
+// attitude loop alive (a descent's plan asked for it, and the vehicle tumbled to 66°).
+TEST(PositionController, AQuadAboveItsReferenceKeepsTheThrustFloor) {
+  PositionController c(TrackingGains{}, kThrustLimit, 0.15);
+  const Reference r = hover_reference({0, 0, 2}, 0, 0.31);
+  EXPECT_DOUBLE_EQ(c.update(at({0, 0, 9}), r, 0.01).thrust, 0.15);
+  c.set_thrust_limit(0.1);  // a scale so high that the cap is under the floor
+  EXPECT_DOUBLE_EQ(c.update(at({0, 0, 9}), r, 0.01).thrust, 0.1) << "never above the limit";
+  EXPECT_THROW(PositionController(TrackingGains{}, kThrustLimit, kThrustLimit),
+               std::invalid_argument);
+  EXPECT_THROW(PositionController(TrackingGains{}, kThrustLimit, -0.1), std::invalid_argument);
+}
+
 TEST(PositionController, TiltIsLimitedAndYawTakesTheShortWayRound) {
   TrackingGains g;
   g.max_tilt_deg = 20;

@@ -166,6 +166,34 @@ TEST(BlindDescent, ADescentUnderWayGetsOnlyTheRestOfThePush) {
   EXPECT_DOUBLE_EQ(plan_blind_descent(p, s).push, 0.5);
 }
 
+// The fault campaign's GoalHover cut: mocap lost at 1.8 m just after a descending pass, 1 m/s
+// down. The hold alone touched down at 2 m/s (a fall); the descent is now braked at 125 % of
+// hover to the push's final speed, then held, and touches down under a firm landing's speed.
+TEST(BlindDescent, AFastDescentIsBrakedFirst) {
+  const BlindDescentProfile p;
+  BlindStart s = at_rest(1.8);
+  s.velocity = {0.0, 0.0, -1.0};
+  const BlindPlan plan = plan_blind_descent(p, s);
+  const double pushed = 9.81 * 0.1 * 0.5;
+  EXPECT_NEAR(plan.descent_brake, (1.0 - pushed) / (9.81 * 0.25), 1e-12);
+  EXPECT_NEAR(plan.push, 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(blind_descent(p, plan, 0.1).command.thrust, 1.25 * plan.hover);
+  EXPECT_NEAR(blind_descent(p, plan, plan.descent_brake + 0.01).command.thrust, 0.96 * plan.hover,
+              1e-3)
+      << "then the hold";
+  // Flown on the profile's kinematics with a right hover estimate (and vertical drag).
+  double z = s.height, v = s.velocity.z(), t = 0.0;
+  while (z > 0.0 && t < plan.stop_at) {
+    v += (blind_descent(p, plan, t).command.thrust / 0.3 * 9.81 - 9.81 - 0.27 * v) * 1e-3;
+    z += v * 1e-3;
+    t += 1e-3;
+  }
+  EXPECT_LE(z, 0.0) << "down before the stop";
+  EXPECT_LT(-v, 1.6) << "touchdown at " << -v << " m/s";
+  s.velocity.z() = -0.4;  // a guided landing's speed: not braked
+  EXPECT_EQ(plan_blind_descent(p, s).descent_brake, 0.0);
+}
+
 // A dash is braked with a tilt against it, in the vehicle's yaw frame, for as long as its
 // deceleration takes, with the tilt's lost lift made good; then level.
 TEST(BlindDescent, ADashIsBrakedWithATiltAgainstIt) {

@@ -199,6 +199,68 @@ TEST(SlqSolver, WarmStartReachesTheConvergedCostInFewerIterations) {
   EXPECT_LT(warm->cost[0], cold->cost[0]);
 }
 
+// The far start of the robustness suite (scenarios/suite/far_start.yaml, trial 0 of seed 1):
+// the first plan, 2 m from the hoop, dashes at up to 68° of pitch. The next replan, 50 ms
+// later from a quad still level (its loop had not caught up), was seeded with that plan's
+// feedback, which tipped the model past the Euler singularity: every warm replan failed for
+// 0.6 s and the quad flew the stale first plan. The two requests are the flight's own; a
+// warm seed that diverges is now replaced by the cold one.
+TEST(SlqSolver, AWarmSeedThatDivergesIsSeededColdInstead) {
+  SlqSolver solver(model::QuadParams{}, testing::sim_settings(1));
+  const auto waypoint = [](const Eigen::Vector3d& p, const Eigen::Vector3d& v, double t_anchor,
+                           double t_wp, const Eigen::Vector3d& n) {
+    ProjectileWaypoint::Params w;
+    w.position = p;
+    w.velocity = v;
+    w.t_anchor = t_anchor;
+    w.gravity = 9.81;
+    w.t_wp = t_wp;
+    w.normal = n;
+    w.pass_speed = 1.5;
+    w.velocity_match = 0.6;
+    return ProjectileWaypoint(w);
+  };
+  const ProjectileWaypoint first_hoop = waypoint(
+      {0.01119753765390836, -0.22797457098868448, 1.5316337578646932},
+      {0.077622018819917663, 0.18504665033939857, 4.0530265509566306}, 5.1833333333333336,
+      5.8707257845179344, {0.99513175669261056, -0.098553471891552447, 0});
+  SlqProblem first;
+  first.t0 = 5.19;
+  first.x0 << -2.0028319950600695, 0.001636924992882229, 2.0061606373501579,
+      0.0072681011726601612, -0.00041396953762161425, 0.0096382992457017397,
+      -0.010040719064481968, 0.02524608239132696, -0.024090742448748682, 0.25305566788301109,
+      -0.078083501581801384, 0.36813459015144245;
+  first.goal = model::QuadModel::hover_state({1, 0, 2});
+  first.waypoint = &first_hoop;
+  first.thrust_max = 0.3998161027926313;
+  ASSERT_TRUE(solver.solve(first, Start::kCold));
+
+  const ProjectileWaypoint second_hoop = waypoint(
+      {0.01540177544277334, -0.21705532660107685, 1.737328996686047},
+      {0.081285706017199394, 0.2081305314636322, 3.7612410162539347}, 5.2333333333333334,
+      5.9224392415593785, {0.99428350935464038, -0.10677220155743117, 0});
+  SlqProblem second = first;
+  second.t0 = 5.24;
+  second.x0 << -2.0035131630619691, 0.00085995532642144253, 2.0057808959145587,
+      0.0056045265944314323, 0.012358312792942196, -0.0059569924372466863,
+      -0.048118895627026884, 0.0070560385358595717, -0.0037647997747937046,
+      0.25264722633704412, 0.33056622612614445, -0.24257565968779393;
+  second.waypoint = &second_hoop;
+  const auto warm = solver.solve(second, Start::kWarm);
+  ASSERT_TRUE(warm) << warm.error().describe();
+  EXPECT_TRUE(warm->warm_fell_back);
+  for (const State& x : solver.plan().states) ASSERT_TRUE(x.allFinite());
+
+  // An ordinary warm replan, from where the plan said the quad would be, stays warm.
+  ASSERT_TRUE(solver.solve(first, Start::kCold));
+  SlqProblem on_plan = first;
+  on_plan.t0 = first.t0 + 0.05;
+  on_plan.x0 = solver.plan().states[5];
+  const auto ordinary = solver.solve(on_plan, Start::kWarm);
+  ASSERT_TRUE(ordinary);
+  EXPECT_FALSE(ordinary->warm_fell_back);
+}
+
 TEST(SlqSolver, SameInputsGiveTheSamePlanBitForBit) {
   const FallingHoop hoop;
   SlqSolver a(model::QuadParams{}, testing::sim_settings(3));
