@@ -160,7 +160,7 @@ class SlqSolver {
   double expected_second_order_ = 0.0;
   double regularization_ = 0.0;
   bool linearized_ = false;
-  bool cold_seed_ = false;  // the rollout in progress is the cold seed (saturated LQR error)
+  bool cold_seed_ = false;       // the rollout in progress is the cold seed (saturated LQR error)
   bool warm_fell_back_ = false;  // the last begin() was asked warm and seeded cold
 
   Plan plan_;
