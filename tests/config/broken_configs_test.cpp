@@ -145,6 +145,10 @@ const BrokenConfig kCases[] = {
      kBase + "vehicle:\n  thrust_max: 0.3\n",
      {"t.yaml:9:3: vehicle.thrust_max: thrust_max 0.3 N cannot hold the hover thrust m g = "
       "0.31392 N"}},
+    {"ThrustFloorAtHover",
+     kBase + "vehicle:\n  thrust_min: 0.32\n",
+     {"t.yaml:9:3: vehicle.thrust_min: thrust_min 0.32 N must be below the hover thrust m g = "
+      "0.31392 N"}},
     {"ThrustAboveRotors",
      kBase + "vehicle:\n  thrust_max: 0.45\n",
      {"t.yaml:9:3: vehicle.thrust_max: thrust_max 0.45 N is more than the rotors give at the "
