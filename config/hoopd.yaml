@@ -12,7 +12,7 @@ vehicle:
   drag: [0.0075, 0.0075, 0.0085]  # translational drag A (world frame), N s/m
   gravity: 9.81                   # m/s^2
   thrust_max: 0.4                 # N, collective thrust the planner may use
-  thrust_min: 0.15                # N, least collective thrust planned and commanded in flight
+  thrust_min: 0.15                # N, least collective thrust planned and commanded in a trial
                                   # (under the firmware's cut the motors, and its attitude loop,
                                   # stop); below the hover thrust
   torque_max: [0.01, 0.01, 0.002] # N m, planner's limits on |tau_phi|, |tau_theta|, |tau_psi|

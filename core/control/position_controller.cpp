@@ -65,6 +65,10 @@ void PositionController::set_thrust_limit(double thrust_limit) {
   if (std::isfinite(thrust_limit) && thrust_limit > 0) thrust_max_ = thrust_limit;
 }
 
+void PositionController::set_thrust_floor(double thrust_floor) {
+  if (std::isfinite(thrust_floor) && thrust_floor >= 0) thrust_min_ = thrust_floor;
+}
+
 AttitudeCommand PositionController::update(const Measurement& m, const Reference& r, double dt) {
   const Eigen::Vector3d e = r.position - m.position;
   const Eigen::Vector3d e_dot = r.velocity - m.velocity;

@@ -61,6 +61,8 @@ class PositionController {
   // The vehicle's limit in the loop's own (nominal) newtons: with a learned thrust scale k
   // the rotors' cap is reached at thrust_limit / k (core/estimation/thrust_scale.hpp).
   void set_thrust_limit(double thrust_limit);
+  // The floor for the next ticks (0: none; a bad value keeps the last good one).
+  void set_thrust_floor(double thrust_floor);
   double thrust_limit() const { return thrust_max_; }
   double integral() const { return integral_; }
   const TrackingGains& gains() const { return gains_; }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math/euler_zyx.hpp"
+
 namespace hoop::flight {
 
 double blind_fraction(const BlindDescentProfile& p, double since, double climb_brake, double push,
@@ -51,7 +53,12 @@ BlindPlan plan_blind_descent(const BlindDescentProfile& p, const BlindStart& s) 
     v_after = -pushed_speed;
   }
   plan.push = p.push_time * std::clamp(1.0 + v_after / pushed_speed, 0.0, 1.0);
-  const Eigen::Vector2d vh = s.velocity.head<2>();
+  // The horizontal acceleration of the last tilt at level flight, g tan(tilt) along the
+  // thrust's horizontal direction, carried for the time levelling takes.
+  const Eigen::Vector3d axis = math::thrust_axis(Eigen::Vector3d(s.roll, s.pitch, s.yaw)).axis;
+  const Eigen::Vector2d a_tilt =
+      axis.z() > 0.1 ? Eigen::Vector2d(s.g * axis.head<2>() / axis.z()) : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d vh = s.velocity.head<2>() + a_tilt * p.level_time;
   const double speed = vh.norm();
   if (speed > p.brake_from) {
     // A deceleration along −v̂ in the yaw frame: +pitch tilts the thrust to +x_yaw, +roll to

@@ -33,10 +33,15 @@ struct BlindDescentProfile {
   double brake_fraction = 0.60;
   double brake_tilt = 0.2618;  // rad
   double brake_from = 0.2;     // m/s
+  // The dash braked is the velocity the vehicle will have once level: the last velocity plus
+  // what its last tilt adds in the time its attitude loop takes to level (about 0.15 s). A
+  // loss while the loop was already braking hard (GoalHover, 37° back at 1.2 m/s) had the
+  // blind brake go on against a dash that was gone, and touched down at 1.6 m/s backwards.
+  double level_time = 0.15;  // s
   // A descent under way faster than 0.6 m/s (a loss in or just after a descending pass; a
   // guided landing's 0.4 m/s is not braked) is braked at 125 % of hover, about 2.5 m/s² up,
-  // to the push's own final speed, and goes on to the hold: the hold alone let a 1 m/s
-  // descent from 1.8 m touch down at 2 m/s, a fall (the fault campaign, GoalHover).
+  // to the push's own final speed, and goes on to the hold: by the profile's kinematics the
+  // hold alone takes a 1 m/s descent from 1.8 m to the floor at about 1.8 m/s.
   double descent_brake_from = 0.6;  // m/s
   double descent_brake_fraction = 1.25;
   // Push: a = g·(1 − 0.9) ≈ 1 m/s² down for 0.5 s: about 0.5 m/s down, 0.12 m lower.
@@ -72,6 +77,7 @@ struct BlindStart {
   double height = 0.0;                                 // m, the last height mocap gave
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // m/s, world, its last estimate
   double yaw = 0.0;                                    // rad
+  double roll = 0.0, pitch = 0.0;                      // rad, its last attitude
   double used_hover = 0.0;                             // N, nominal plus the altitude integral
   double nominal_hover = 0.0;                          // N, mass times g
   double g = 9.81;

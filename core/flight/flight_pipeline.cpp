@@ -171,7 +171,9 @@ Result<State, trial::Refusal> FlightPipeline::event(Event e, trial::FailsafeActi
       blind_ = plan_blind_descent(
           settings_.blind_descent,
           {quad_position_.value()[2], coast_.velocity,
-           quad_angles_.valid() ? quad_angles_.value()[2] : 0.0, used_hover_thrust(),
+           quad_angles_.valid() ? quad_angles_.value()[2] : 0.0,
+           quad_angles_.valid() ? quad_angles_.value()[0] : 0.0,
+           quad_angles_.valid() ? quad_angles_.value()[1] : 0.0, used_hover_thrust(),
            settings_.vehicle.hover_thrust(), settings_.vehicle.gravity,
            settings_.vehicle.drag.z() / settings_.vehicle.mass});
       break;
@@ -516,6 +518,12 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
     }
   }
   coast_.velocity = m.velocity;
+  // The trial's flight keeps the thrust floor; a take-off and a landing, slow and near hover,
+  // keep the whole range (with the floor a take-off stopped by SIGTERM overshot 5 cm more and
+  // touched down at 0.7 m/s instead of 0.5).
+  const bool trial_flight =
+      state_ == State::kTracking || state_ == State::kCommitted || state_ == State::kGoalHover;
+  controller_.set_thrust_floor(trial_flight ? settings_.vehicle.thrust_min : 0.0);
   const control::AttitudeCommand c = controller_.update(m, r, tick_dt_);
   if (learning_thrust(t)) {
     const double sent =

@@ -21,7 +21,8 @@ struct QuadParams {
   // 0.04 N (13 % of the 0.314 N hover) and the plan a thrust-to-weight of 1.27
   // (docs/configuration.md, "Thrust and tilt limits").
   double thrust_max = 0.40;
-  // The least collective thrust the planner and the position loop command in flight (N). The
+  // The least collective thrust the planner plans and the position loop commands in a trial
+  // (Tracking to GoalHover; take-off and landing keep the whole range) (N). The
   // paper's bound was 0, and its plans cut the thrust to dive: at a legacy command under the
   // firmware's 1000 cut the motors stop, and with them the attitude loop, which steers by
   // thrust differences. A descent's first plan did that, and the vehicle, uncontrolled, went

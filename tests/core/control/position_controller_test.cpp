@@ -89,6 +89,8 @@ TEST(PositionController, AQuadAboveItsReferenceKeepsTheThrustFloor) {
   EXPECT_DOUBLE_EQ(c.update(at({0, 0, 9}), r, 0.01).thrust, 0.15);
   c.set_thrust_limit(0.1);  // a scale so high that the cap is under the floor
   EXPECT_DOUBLE_EQ(c.update(at({0, 0, 9}), r, 0.01).thrust, 0.1) << "never above the limit";
+  c.set_thrust_floor(0.0);  // a take-off or a landing: the whole range
+  EXPECT_DOUBLE_EQ(c.update(at({0, 0, 9}), r, 0.01).thrust, 0.0);
   EXPECT_THROW(PositionController(TrackingGains{}, kThrustLimit, kThrustLimit),
                std::invalid_argument);
   EXPECT_THROW(PositionController(TrackingGains{}, kThrustLimit, -0.1), std::invalid_argument);

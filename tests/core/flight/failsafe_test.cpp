@@ -166,9 +166,9 @@ TEST(BlindDescent, ADescentUnderWayGetsOnlyTheRestOfThePush) {
   EXPECT_DOUBLE_EQ(plan_blind_descent(p, s).push, 0.5);
 }
 
-// The fault campaign's GoalHover cut: mocap lost at 1.8 m just after a descending pass, 1 m/s
-// down. The hold alone touched down at 2 m/s (a fall); the descent is now braked at 125 % of
-// hover to the push's final speed, then held, and touches down under a firm landing's speed.
+// Mocap lost at 1.8 m just after a descending pass, 1 m/s down: the hold alone would reach the
+// floor at about 1.8 m/s. The descent is braked at 125 % of hover to the push's final speed,
+// then held, and touches down well under that.
 TEST(BlindDescent, AFastDescentIsBrakedFirst) {
   const BlindDescentProfile p;
   BlindStart s = at_rest(1.8);
@@ -192,6 +192,22 @@ TEST(BlindDescent, AFastDescentIsBrakedFirst) {
   EXPECT_LT(-v, 1.6) << "touchdown at " << -v << " m/s";
   s.velocity.z() = -0.4;  // a guided landing's speed: not braked
   EXPECT_EQ(plan_blind_descent(p, s).descent_brake, 0.0);
+}
+
+// The fault campaign's GoalHover cut: mocap lost at 1.2 m/s towards +x while the loop was
+// braking at 37° back. The blind brake went on against that dash for 0.44 s after it was gone
+// and the vehicle touched down at 1.6 m/s backwards. The dash braked is the one it will have
+// once level: here none.
+TEST(BlindDescent, ADashTheLoopIsAlreadyBrakingIsNotBrakedAgain) {
+  const BlindDescentProfile p;
+  BlindStart s = at_rest(1.7);
+  s.velocity = {1.2, 0.0, -0.5};
+  s.pitch = -37.0 * M_PI / 180.0;  // +pitch tilts the thrust to +x: braking is −
+  EXPECT_EQ(plan_blind_descent(p, s).tilt_time, 0.0);
+  s.pitch = 0.0;  // level at 1.2 m/s: braked as before
+  EXPECT_NEAR(plan_blind_descent(p, s).tilt_time, 1.2 / (9.81 * std::tan(p.brake_tilt)), 1e-9);
+  s.pitch = 10.0 * M_PI / 180.0;  // still accelerating: more to brake
+  EXPECT_GT(plan_blind_descent(p, s).tilt_time, 1.2 / (9.81 * std::tan(p.brake_tilt)));
 }
 
 // A dash is braked with a tilt against it, in the vehicle's yaw frame, for as long as its
