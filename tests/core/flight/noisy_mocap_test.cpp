@@ -130,6 +130,48 @@ TEST(NoisyMocap, TheThrustScaleIsLearnedInTheHoverBeforeTheThrow) {
 // The corners of scenarios/suite/vehicle_mismatch.yaml on the current firmware's power path:
 // what holds the hover is true mass over nominal mass times true thrust over nominal map, and
 // that is what the scale must learn (light and strong 0.78, heavy and weak 1.29).
+// Each flight learns its own scale: a second take-off starts from 1, not from the first
+// flight's battery and payload (the scale learned on a weak vehicle, then the vehicle landed,
+// armed and taken off again).
+TEST(NoisyMocap, EachTakeOffStartsTheThrustScaleAfresh) {
+  sim::RotorParams rotors;
+  rotors.thrust_scale = 0.88;
+  PipelineSettings s;
+  s.planner = slq::testing::sim_settings();
+  s.thrust_map = model::ThrustMap(firmware::PowerPath::kLinear120, {});
+  sim::CrazyfliePlant plant(s.vehicle, rotors);
+  plant.reset({-1, 0, 0});
+  FlightPipeline pipeline(s);
+  double learned = 0.0, at_second_takeoff = 0.0;
+  int takeoffs = 0;
+  for (int step = 1; step <= 40000 && takeoffs < 2; ++step) {
+    const double t = step * 1e-3;
+    plant.advance_to(t);
+    if (step % 8 == 0) {
+      MocapFrame f;
+      f.capture_time = t;
+      f.quad.valid = true;
+      f.quad.position = plant.position();
+      f.quad.attitude = plant.attitude();
+      pipeline.on_mocap(f);
+    }
+    if (step % 10 != 0) continue;
+    if (pipeline.state() == State::kDisarmed && t > 0.1) {
+      ASSERT_TRUE(pipeline.command(Event::kArm));
+      ASSERT_TRUE(pipeline.command(Event::kTakeoff));
+      if (++takeoffs == 2) at_second_takeoff = pipeline.stats().thrust_scale;
+    }
+    if (pipeline.state() == State::kHovering && learned == 0.0 && t > 8.0) {
+      learned = pipeline.stats().thrust_scale;
+      ASSERT_TRUE(pipeline.command(Event::kLand));
+    }
+    plant.receive(pipeline.tick(t));
+  }
+  ASSERT_EQ(takeoffs, 2) << "the vehicle did not land and take off again";
+  EXPECT_NEAR(learned, 1.0 / 0.88, 0.03) << "learned in the first hover";
+  EXPECT_DOUBLE_EQ(at_second_takeoff, 1.0);
+}
+
 TEST(NoisyMocap, TheLearnedScaleIsTheMassAndThrustMismatchTogether) {
   for (const auto& [mass, thrust] : {std::pair{1.1, 0.85}, std::pair{0.9, 1.15}}) {
     const Flown f = fly(0.001, 0.5, thrust, true, mass);
