@@ -20,6 +20,22 @@ sim::TrialResult trial(int index, sim::Outcome outcome, double error, bool cross
   return t;
 }
 
+// A scenario whose vehicle section draws an older firmware than the config's power path: the
+// trials are flown, and the run says which were flown on the wrong map.
+TEST(TrialReport, TrialsOnAnotherPowerPathAreWarnedAbout) {
+  std::vector<sim::TrialResult> trials{trial(0, sim::Outcome::kClean, 0.1),
+                                       trial(1, sim::Outcome::kClean, 0.1),
+                                       trial(2, sim::Outcome::kClean, 0.1)};
+  EXPECT_EQ(power_path_warning(trials, firmware::PowerPath::kLinear120), "")
+      << "the default draw is 2026.08, linear_0.120";
+  trials[1].draw.vehicle.release = {2025, 2};
+  trials[2].draw.vehicle.release = {2025, 2};
+  const std::string w = power_path_warning(trials, firmware::PowerPath::kLinear120);
+  EXPECT_NE(w.find("2 of 3 trials"), std::string::npos) << w;
+  EXPECT_NE(w.find("trial 1: 2025.02, battery_scaled"), std::string::npos) << w;
+  EXPECT_NE(w.find("(linear_0.120;"), std::string::npos) << w;
+}
+
 TEST(TrialReport, QuantilesInterpolate) {
   EXPECT_DOUBLE_EQ(quantile({}, 0.5), 0.0);
   EXPECT_DOUBLE_EQ(quantile({3, 1, 2}, 0.5), 2.0);

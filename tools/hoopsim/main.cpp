@@ -198,6 +198,7 @@ int run_trials(const Options& o) {
   const auto& info = batch.info;
   const auto stats = hoop::tools::statistics(results, info);
   std::cout << hoop::tools::summary_table(stats, info);
+  std::cerr << hoop::tools::power_path_warning(results, settings.thrust_map.path());
   if (o.dry) {
     std::cout << hoop::tools::forecast_table(hoop::tools::forecast_statistics(results), o.count);
   }

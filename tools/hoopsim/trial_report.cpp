@@ -190,4 +190,23 @@ std::string to_json(const std::vector<sim::TrialResult>& trials, const RunStatis
   return out;
 }
 
+std::string power_path_warning(const std::vector<sim::TrialResult>& trials,
+                               firmware::PowerPath configured) {
+  int others = 0;
+  const sim::TrialResult* first = nullptr;
+  for (const sim::TrialResult& t : trials) {
+    if (firmware::power_path_of(t.draw.vehicle.release) == configured) continue;
+    if (!first) first = &t;
+    ++others;
+  }
+  if (!first) return "";
+  const firmware::Release& r = first->draw.vehicle.release;
+  return fmt::format(
+      "warning: {} of {} trials flew firmware on another power path than vehicle.power_path "
+      "({}; trial {}: {}, {}): they were flown on the wrong thrust map, where hoopd on a real "
+      "link refuses to arm\n",
+      others, trials.size(), firmware::power_path_name(configured), first->index,
+      firmware::to_string(r), firmware::power_path_name(firmware::power_path_of(r)));
+}
+
 }  // namespace hoop::tools

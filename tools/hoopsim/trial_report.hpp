@@ -48,4 +48,11 @@ std::string summary_table(const RunStatistics& stats, const RunInfo& info);
 std::string to_json(const std::vector<sim::TrialResult>& trials, const RunStatistics& stats,
                     const RunInfo& info);
 
+// A warning (empty when there is none) for the trials whose drawn firmware runs another power
+// path than the config's `configured`: the virtual trials fly them, with a thrust map that is
+// wrong for them, where hoopd on a real link refuses to arm (docs/operating.md, "Firmware
+// release").
+std::string power_path_warning(const std::vector<sim::TrialResult>& trials,
+                               firmware::PowerPath configured);
+
 }  // namespace hoop::tools
