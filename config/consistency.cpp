@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "config/text_util.hpp"
+#include "core/firmware/external_pose.hpp"
 #include "core/firmware/release.hpp"
 #include "core/model/thrust_map.hpp"
 
@@ -181,8 +182,7 @@ void check_trial(const TrialConfig& t, Reporter& report) {
 
 }  // namespace
 
-// As daemon::PoseStream::kMinRateHz (config may not include daemon): both tests pin 50 Hz.
-constexpr double kMinPoseRateHz = 50.0;
+using firmware::kMinPoseRateHz;
 
 void check_consistency(const Config& c, const std::string& file,
                        const std::map<std::string, Place>& places,

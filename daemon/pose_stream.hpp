@@ -29,7 +29,7 @@ struct PoseStreamSettings {
 
 class PoseStream {
  public:
-  static constexpr double kMinRateHz = 50.0;
+  static constexpr double kMinRateHz = firmware::kMinPoseRateHz;
 
   explicit PoseStream(const PoseStreamSettings& settings);
 

@@ -8,6 +8,11 @@
 
 namespace hoop::firmware {
 
+// Hz: the slowest pose stream hoopd sends (transports.pose_rate_hz), declared once for the
+// config's check and the daemon's stream. A dash changes the attitude by tens of degrees in
+// a few tenths of a second; the design keeps at least five poses in each tenth.
+inline constexpr double kMinPoseRateHz = 50.0;
+
 struct ExternalPose {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();

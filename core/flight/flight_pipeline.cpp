@@ -190,7 +190,9 @@ bool FlightPipeline::coasting(double t) const {
 }
 
 double FlightPipeline::used_hover_thrust() const {
-  return std::clamp(settings_.vehicle.hover_thrust() + controller_.integral(), 0.0, thrust_limit_);
+  // In the loop's nominal newtons, so against its limit: the cap over the learned scale.
+  return std::clamp(settings_.vehicle.hover_thrust() + controller_.integral(), 0.0,
+                    controller_.thrust_limit());
 }
 
 // Whether a body's sample is believed: `predicted` is where its observer says it is at t.
