@@ -45,7 +45,9 @@ class SimWorldTask final : public Task {
   void run(double now) override;
 
   // The vehicle's stabilizer.estimator set to the Kalman filter (before the threads start).
-  void select_kalman() { world_.vehicle_firmware().select_estimator(2); }
+  void select_kalman() {
+    world_.vehicle_firmware().select_estimator(static_cast<int>(firmware::Estimator::kKalman));
+  }
   // The thrower releases the hoop at `t` (once per world: later calls are ignored).
   void throw_at(double t);
   bool thrown() const { return throw_requested_.load(std::memory_order_acquire); }

@@ -83,7 +83,8 @@ sim::TrialResult run_trial(const sim::Scenario& sc, const flight::PipelineSettin
   PlannerTask planner(replanner, exchange, options.compute_delay, s.control_period);
   PoseStream poses(options.pose_stream);  // what the daemon's radio thread does, per 1 ms step
   // ... and what its link sets at connect: the Kalman filter, which fuses the poses.
-  if (options.pose_stream.enabled) world.vehicle_firmware().select_estimator(2);
+  if (options.pose_stream.enabled)
+    world.vehicle_firmware().select_estimator(static_cast<int>(firmware::Estimator::kKalman));
   VirtualScheduler scheduler;
   scheduler.add(control);  // the order of a tick: control first, then the planner
   scheduler.add(planner);

@@ -115,10 +115,7 @@ SlqSolver::SlqSolver(const model::QuadParams& params, const SlqSettings& setting
   }
 
   u_hover_ = model_.hover_input();
-  HOOP_CHECK(std::isfinite(params.thrust_min) && params.thrust_min >= 0.0 &&
-                 params.thrust_min < model_.hover_input()[0],
-             "thrust_min = " << params.thrust_min << " N (hover takes " << model_.hover_input()[0]
-                             << " N)");
+  // model_ has validated params: 0 <= thrust_min < hover < thrust_max.
   u_min_ << params.thrust_min, -params.torque_max;
   u_max_ << params.thrust_max, params.torque_max;
   thrust_max_ = params.thrust_max;

@@ -32,10 +32,10 @@ std::string json_vec(const Eigen::Vector3d& v) {
 std::string json_vehicle(const sim::VehicleTruth& v) {
   return fmt::format(
       "{{\"mass_kg\": {}, \"inertia\": {}, \"thrust_scale\": {}, \"motor_lag_s\": {}, "
-      "\"marker_offset_m\": {}, \"firmware\": \"{}.{:02}\", \"battery_charge\": {}}}",
+      "\"marker_offset_m\": {}, \"firmware\": \"{}\", \"battery_charge\": {}}}",
       json_number(v.body.mass), json_vec(v.body.inertia), json_number(v.rotors.thrust_scale),
-      json_number(v.rotors.time_constant), json_vec(v.marker_offset), v.release.year,
-      v.release.month, json_number(v.battery_charge));
+      json_number(v.rotors.time_constant), json_vec(v.marker_offset),
+      firmware::to_string(v.release), json_number(v.battery_charge));
 }
 
 }  // namespace
