@@ -24,7 +24,7 @@ vehicle:
   inertia: [1.657e-05, 1.666e-05, 2.926e-05]   # principal moments Ixx Iyy Izz, kg m^2
   drag: [0.0075, 0.0075, 0.0085]  # translational drag A (world frame), N s/m
   gravity: 9.81                   # m/s^2
-  thrust_max: 0.4                 # N, collective thrust the planner may use
+  thrust_max: 0.42                # N, collective thrust the planner may use
   thrust_min: 0.15                # N, least collective thrust planned and commanded in a trial
                                   # (under the firmware's cut the motors, and its attitude loop,
                                   # stop); below the hover thrust
@@ -91,7 +91,7 @@ tracking:                         # the 100 Hz position loop
   yaw_kp: 2                       # 1/s, yaw-rate command per rad of yaw error
   lookahead: 0                    # s ahead in the trajectory for the position and velocity tracked
   feedforward_lookahead: 0.03     # s ahead for the feed-forward attitude and thrust (attitude lag)
-  max_tilt_deg: 40                # deg, roll and pitch command limit
+  max_tilt_deg: 44                # deg, roll and pitch command limit
 
 trial:
   hoop_radius: 0.44               # m, radius of the hoop's centre line

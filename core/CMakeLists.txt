@@ -7,6 +7,7 @@ add_library(hoop_core STATIC
   flight/blind_descent.cpp
   flight/flight_pipeline.cpp
   flight/replanner.cpp
+  flight/crossing_time.cpp
   estimation/outlier_gate.cpp
   estimation/thrust_scale.cpp
   estimation/velocity_observer.cpp

@@ -214,8 +214,7 @@ void FlightRuntime::on_plan(const slq::Plan& plan) {
   if (!plan.valid || plan.knots() <= 0) return;
   if (trial_active_ && pipeline_.waypoint()) {
     const slq::ProjectileWaypoint& w = *pipeline_.waypoint();
-    forecasts_.forecast(plan.t0, w.crossing_time(),
-                        w.at(w.crossing_time()).segment<3>(model::kPos));
+    forecasts_.forecast(plan.t0, w.passage_time(), w.at(w.passage_time()).segment<3>(model::kPos));
   }
   const int knots = plan.knots();
   const int stride = (knots + PlanPath::kPoints - 2) / (PlanPath::kPoints - 1);

@@ -46,8 +46,8 @@ class WorldRadio final : public SetpointSink {
     if (plan.valid && plan.t0 != forecast_t0_ && pipeline_.waypoint()) {
       forecast_t0_ = plan.t0;
       const slq::ProjectileWaypoint& w = *pipeline_.waypoint();
-      forecasts_.forecast(plan.t0, w.crossing_time(),
-                          w.at(w.crossing_time()).segment<3>(model::kPos));
+      forecasts_.forecast(plan.t0, w.passage_time(),
+                          w.at(w.passage_time()).segment<3>(model::kPos));
     }
     if (recording_) record(*recording_, pipeline_, plan_t0_, t, world_);
   }

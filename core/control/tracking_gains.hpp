@@ -26,9 +26,10 @@ struct TrackingGains {
   // onboard attitude loop takes time to realize.
   double lookahead = 0.0;               // s
   double feedforward_lookahead = 0.03;  // s
-  // Roll and pitch command limit: at 40° the 0.4395 N of linear_0.120 still holds the hover
-  // (cos 40° x 0.4395 = 0.337 N > 0.314 N); config/consistency.cpp checks it for any path.
-  double max_tilt_deg = 40.0;
+  // Roll and pitch command limit: at 44° the 0.4395 N of linear_0.120 still holds the hover
+  // (cos 44° x 0.4395 = 0.316 N > 0.314 N); config/consistency.cpp checks it for any path.
+  // The loop's height-first rule (position_controller.cpp) keeps a weak vehicle below it.
+  double max_tilt_deg = 44.0;
   bool operator==(const TrackingGains&) const = default;
 };
 

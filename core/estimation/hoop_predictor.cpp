@@ -56,6 +56,7 @@ std::optional<slq::ProjectileWaypoint::Params> HoopPredictor::predict(
   p.t_anchor = o.t;
   p.gravity = settings_.gravity;
   p.t_wp = *t_wp;
+  p.t_passage = *t_wp;
   p.pass_speed = settings_.pass_speed;
   p.velocity_match = settings_.velocity_match;
   // The quad flies level through the hoop, so only the normal's horizontal part is usable; a

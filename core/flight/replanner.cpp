@@ -19,9 +19,20 @@ estimation::HoopPredictorSettings predictor_settings(const PipelineSettings& s) 
   return p;
 }
 
+ReachEnvelope reach_envelope(const PipelineSettings& s) {
+  ReachEnvelope e;
+  e.mass = s.vehicle.mass;
+  e.gravity = s.vehicle.gravity;
+  e.thrust_max = s.vehicle.thrust_max;
+  e.thrust_min = s.vehicle.thrust_min;
+  e.max_tilt = s.tracking.max_tilt_deg * M_PI / 180.0;
+  return e;
+}
+
 Replanner::Replanner(const PipelineSettings& s, slq::SlqSolver::Clock clock)
     : goal_(model::QuadModel::hover_state(s.goal)),
       predictor_(predictor_settings(s)),
+      crossing_(reach_envelope(s), s.start[2], s.passage_height),
       solver_(s.vehicle, s.planner) {
   solver_.set_clock(clock);
 }
@@ -32,7 +43,9 @@ PlanOutcome Replanner::solve(const PlanRequest& request) {
   const auto predicted = predictor_.predict(request.hoop);
   if (!predicted) return out;  // kNoCrossing
   out.waypoint = *predicted;
-  waypoint_.emplace(*predicted);
+  out.waypoint.t_wp =
+      crossing_.choose(request.x0, request.t, *predicted, request.thrust_max, request.cold);
+  waypoint_.emplace(out.waypoint);
   slq::SlqProblem problem;
   problem.x0 = request.x0;
   problem.t0 = request.t;

@@ -1,9 +1,11 @@
 #pragma once
-// The planner task's computation: predict the hoop from the request's observation, solve the
-// SLQ problem from the request's state towards the goal through that waypoint, warm-started
-// from the previous solve. Sized at construction; solve() allocates nothing.
+// The planner task's computation: predict the hoop from the request's observation, choose
+// when to cross it (crossing_time.hpp), solve the SLQ problem from the request's state towards
+// the goal through that waypoint, warm-started from the previous solve. Sized at construction;
+// solve() allocates nothing.
 
 #include "core/estimation/hoop_predictor.hpp"
+#include "core/flight/crossing_time.hpp"
 #include "core/flight/pipeline_settings.hpp"
 #include "core/flight/plan_request.hpp"
 #include "core/slq/slq_solver.hpp"
@@ -21,11 +23,14 @@ class Replanner {
  private:
   model::State goal_;
   estimation::HoopPredictor predictor_;
+  CrossingTime crossing_;
   std::optional<slq::ProjectileWaypoint> waypoint_;
   slq::SlqSolver solver_;
 };
 
 // The predictor's settings for a pipeline's (exposed for tests).
 estimation::HoopPredictorSettings predictor_settings(const PipelineSettings& settings);
+// What the crossing time may count on: the nominal vehicle and the loop's tilt limit.
+ReachEnvelope reach_envelope(const PipelineSettings& settings);
 
 }  // namespace hoop::flight

@@ -10,10 +10,10 @@ ProjectileWaypoint::ProjectileWaypoint(const Params& params) : p_(params) {
   HOOP_CHECK(
       p_.position.allFinite() && p_.velocity.allFinite(),
       "hoop position " << p_.position.transpose() << ", velocity " << p_.velocity.transpose());
-  HOOP_CHECK(std::isfinite(p_.t_anchor) && std::isfinite(p_.t_wp) && std::isfinite(p_.gravity) &&
-                 std::isfinite(p_.pass_speed),
-             "t_anchor " << p_.t_anchor << ", t_wp " << p_.t_wp << ", gravity " << p_.gravity
-                         << ", pass_speed " << p_.pass_speed);
+  HOOP_CHECK(std::isfinite(p_.t_anchor) && std::isfinite(p_.t_wp) && std::isfinite(p_.t_passage) &&
+                 std::isfinite(p_.gravity) && std::isfinite(p_.pass_speed),
+             "t_anchor " << p_.t_anchor << ", t_wp " << p_.t_wp << ", t_passage " << p_.t_passage
+                         << ", gravity " << p_.gravity << ", pass_speed " << p_.pass_speed);
   HOOP_CHECK(p_.velocity_match >= 0.0 && p_.velocity_match <= 1.0,
              "velocity_match = " << p_.velocity_match << " is outside [0, 1]");
   HOOP_CHECK(std::abs(p_.normal.norm() - 1.0) < 1e-9,

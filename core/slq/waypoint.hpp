@@ -47,12 +47,17 @@ class ProjectileWaypoint final : public WaypointTrajectory {
     double pass_speed = 1.0;          // m/s along the normal at the crossing
     double velocity_match = 0.0;      // 0..1, fraction of the hoop's in-plane velocity
     double t_wp = 0.0;
+    // When the centre comes down through the task's passage height. t_wp is the crossing the
+    // plan aims at, which may be moved from it (core/flight/crossing_time.hpp); a dry run's
+    // forecasts are of the passage.
+    double t_passage = 0.0;
   };
   // Throws std::invalid_argument when the normal is not a unit vector or a value is not finite.
   explicit ProjectileWaypoint(const Params& params);
 
   model::State at(double t) const override;
   double crossing_time() const override { return p_.t_wp; }
+  double passage_time() const { return p_.t_passage; }
   const Params& params() const { return p_; }
 
  private:

@@ -1,0 +1,162 @@
+#include "core/flight/crossing_time.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "core/estimation/hoop_predictor.hpp"
+
+namespace hoop::flight {
+namespace {
+
+using Eigen::Vector3d;
+
+constexpr double kG = 9.81;
+
+// A hoop thrown straight up from 1.1 m at t = 0 to `apex`, with its passage through `passage`
+// on the way down as t_wp, as the predictor gives it.
+slq::ProjectileWaypoint::Params thrown(double apex, double passage) {
+  slq::ProjectileWaypoint::Params p;
+  p.position = {0, 0, 1.1};
+  p.velocity = {0, 0, std::sqrt(2 * kG * (apex - 1.1))};
+  p.t_anchor = 0.0;
+  p.gravity = kG;
+  p.t_wp = *estimation::HoopPredictor::descending_crossing(0.0, 1.1, p.velocity[2], passage, kG);
+  return p;
+}
+
+double centre_height(const slq::ProjectileWaypoint::Params& p, double t) {
+  return p.position[2] + p.velocity[2] * t - 0.5 * kG * t * t;
+}
+
+model::State at_rest(const Vector3d& position) {
+  model::State x = model::State::Zero();
+  x.segment<3>(model::kPos) = position;
+  return x;
+}
+
+// The shipped vehicle: 32 g, 0.42 N planned, 0.15 N least, 44° of tilt.
+const ReachEnvelope kEnvelope{};
+
+TEST(ReachUsage, MoreTimeNeedsLessAndNoTimeIsOutOfReach) {
+  const auto hoop = thrown(2.5, 2.0);
+  const model::State x = at_rest({-1, 0, 2.0});
+  const double t_p = hoop.t_wp;
+  // 1 m level: with 1 s to go the tilt (18° of 44°) is the largest share, and within half;
+  // with 0.75 s (the paper's task) it is 24°, more than half; 0.45 s needs more than 44°.
+  const double roomy = reach_usage(x, t_p - 1.0, hoop, t_p, kEnvelope);
+  const double paper = reach_usage(x, t_p - 0.75, hoop, t_p, kEnvelope);
+  EXPECT_LE(roomy, CrossingTime::kUsageMax);
+  EXPECT_NEAR(paper, std::atan2(2.0 / std::pow(0.75 - kEnvelope.delay, 2), kG) / kEnvelope.max_tilt,
+              1e-9);
+  EXPECT_GT(paper, roomy);
+  EXPECT_LT(paper, 1.0);
+  EXPECT_GT(reach_usage(x, t_p - 0.45, hoop, t_p, kEnvelope), 1.0);
+  // Within the delay nothing the plan says moves the quad.
+  EXPECT_EQ(reach_usage(x, t_p - 0.5 * kEnvelope.delay, hoop, t_p, kEnvelope),
+            std::numeric_limits<double>::infinity());
+}
+
+TEST(ReachUsage, AClimbIsCountedAgainstTheThrustAboveTheHover) {
+  const auto hoop = thrown(2.5, 2.0);
+  // Straight below the crossing point, 0.5 m down, 0.6 s to go: a = 2 × 0.5 / 0.52².
+  const model::State x = at_rest({0, 0, 1.5});
+  const double a = 1.0 / std::pow(0.6 - kEnvelope.delay, 2);
+  const double hover = kEnvelope.mass * kG;
+  EXPECT_NEAR(reach_usage(x, hoop.t_wp - 0.6, hoop, hoop.t_wp, kEnvelope),
+              (kEnvelope.mass * (kG + a) - hover) / (kEnvelope.thrust_max - hover), 1e-9);
+}
+
+TEST(ReachUsage, AFallFasterThanFreeFallIsOutOfReach) {
+  const auto hoop = thrown(2.5, 2.0);
+  // 2 m above the hoop's centre with 0.3 s to go: that needs the thrust to pull down.
+  const model::State x = at_rest({-0.2, 0, 4.0});
+  EXPECT_EQ(reach_usage(x, hoop.t_wp - 0.3, hoop, hoop.t_wp, kEnvelope),
+            std::numeric_limits<double>::infinity());
+}
+
+TEST(CrossingTime, AReachablePassageIsKept) {
+  const auto hoop = thrown(2.5, 2.0);
+  CrossingTime crossing(kEnvelope, 2.0, 2.0);
+  const double t = hoop.t_wp - 0.75;
+  // near_start.yaml's task: 0.6 m level.
+  EXPECT_EQ(crossing.choose(at_rest({-0.6, 0, 2.0}), t, hoop, kEnvelope.thrust_max, true),
+            hoop.t_wp);
+}
+
+// climb.yaml's task: the quad waits at 1.6 m and the hoop comes down through 2.4 m.
+TEST(CrossingTime, AQuadThatCannotClimbInTimeMeetsTheHoopLower) {
+  const auto hoop = thrown(2.9, 2.4);
+  const model::State x = at_rest({-1, 0, 1.6});
+  const double t = hoop.t_wp - 0.75;
+  ASSERT_GT(reach_usage(x, t, hoop, hoop.t_wp, kEnvelope), CrossingTime::kUsageMax);
+
+  CrossingTime crossing(kEnvelope, 1.6, 2.4);
+  const double t_c = crossing.choose(x, t, hoop, kEnvelope.thrust_max, true);
+  EXPECT_GT(t_c, hoop.t_wp);
+  EXPECT_LE(reach_usage(x, t, hoop, t_c, kEnvelope), CrossingTime::kUsageMax);
+  // The nearest such time: a knot earlier is still out of reach.
+  EXPECT_GT(reach_usage(x, t, hoop, t_c - CrossingTime::kStep, kEnvelope), CrossingTime::kUsageMax);
+  EXPECT_LT(centre_height(hoop, t_c), 2.4);
+  EXPECT_GE(centre_height(hoop, t_c), crossing.lowest());
+}
+
+TEST(CrossingTime, NothingInReachTakesTheLeastOutOfReachWithinTheBand) {
+  const auto hoop = thrown(2.5, 2.0);
+  const model::State x = at_rest({-4, 0, 2.0});  // 4 m in 0.75 s: never
+  const double t = hoop.t_wp - 0.75;
+  CrossingTime crossing(kEnvelope, 2.0, 2.0);
+  EXPECT_DOUBLE_EQ(crossing.lowest(), 2.0 - CrossingTime::kBelow);
+  EXPECT_DOUBLE_EQ(crossing.highest(), 2.0);
+  const double t_c = crossing.choose(x, t, hoop, kEnvelope.thrust_max, true);
+  const double usage = reach_usage(x, t, hoop, t_c, kEnvelope);
+  EXPECT_GT(usage, CrossingTime::kUsageMax);
+  EXPECT_LT(usage, reach_usage(x, t, hoop, hoop.t_wp, kEnvelope));
+  // The band's lowest height bounds it: the hoop is not followed to the floor.
+  EXPECT_GE(centre_height(hoop, t_c), crossing.lowest() - 1e-9);
+  EXPECT_LT(centre_height(hoop, t_c - CrossingTime::kStep), 2.0);
+  EXPECT_LT(centre_height(hoop, t_c + CrossingTime::kStep), crossing.lowest());
+}
+
+TEST(CrossingTime, AChoiceIsKeptWhileInReachAndForgottenAtTheNextTrial) {
+  const auto hoop = thrown(2.9, 2.4);
+  CrossingTime crossing(kEnvelope, 1.6, 2.4);
+  const double t = hoop.t_wp - 0.75;
+  const double first = crossing.choose(at_rest({-1, 0, 1.6}), t, hoop, kEnvelope.thrust_max, true);
+  ASSERT_GT(first, hoop.t_wp);
+
+  // 0.2 s on, climbing and dashing: from here a fresh choice would be 0.1 s earlier, nearer the
+  // passage, and the kept one is still in reach.
+  model::State x = at_rest({-0.5, 0, 1.8});
+  x.segment<3>(model::kVel) = Vector3d(1.0, 0, 0.6);
+  const double later = t + 0.2;
+  ASSERT_LE(reach_usage(x, later, hoop, first, kEnvelope), CrossingTime::kUsageMax);
+  CrossingTime fresh(kEnvelope, 1.6, 2.4);
+  ASSERT_LT(fresh.choose(x, later, hoop, kEnvelope.thrust_max, true), first - 0.05);
+  EXPECT_EQ(crossing.choose(x, later, hoop, kEnvelope.thrust_max, false), first);
+  // A new trial starts afresh.
+  EXPECT_EQ(crossing.choose(x, later, hoop, kEnvelope.thrust_max, true),
+            fresh.choose(x, later, hoop, kEnvelope.thrust_max, true));
+}
+
+TEST(CrossingTime, ALowerThrustLimitMovesTheCrossing) {
+  const auto hoop = thrown(2.9, 2.4);
+  const model::State x = at_rest({-1, 0, 1.6});
+  const double t = hoop.t_wp - 0.75;
+  CrossingTime crossing(kEnvelope, 1.6, 2.4);
+  const double nominal = crossing.choose(x, t, hoop, kEnvelope.thrust_max, true);
+  // A weak vehicle's learned scale lowers the plan's limit: it needs longer.
+  EXPECT_GT(crossing.choose(x, t, hoop, 0.36, true), nominal);
+}
+
+TEST(CrossingTime, RefusesHeightsThatAreNotNumbersAndAnEnvelopeThatCannotHover) {
+  EXPECT_THROW(CrossingTime(kEnvelope, NAN, 2.0), std::invalid_argument);
+  ReachEnvelope none = kEnvelope;
+  none.thrust_max = 0.3;  // below the 0.314 N hover
+  EXPECT_THROW(CrossingTime(none, 2.0, 2.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hoop::flight
