@@ -272,7 +272,8 @@ void FlightRuntime::after_tick(double now, const control::LegacySetpoint& setpoi
   };
   body(view_.quad, quad_seen_);
   body(view_.hoop, hoop_seen_);
-  if (pipeline_.state() != view_.state) {
+  const bool changed = pipeline_.state() != view_.state;
+  if (changed) {
     if (view_.state == State::kDisarmed) ++view_.flight;  // armed, or taken over
     const bool faulted = pipeline_.stats().faults != view_.faults;
     transitions_.push(
@@ -287,7 +288,9 @@ void FlightRuntime::after_tick(double now, const control::LegacySetpoint& setpoi
   view_.replans = pipeline_.stats().replans;
   view_.faults = pipeline_.stats().faults;
   snapshot_.store(view_);
-  if (limits_.telemetry_every > 0 && view_.ticks % limits_.telemetry_every == 0) {
+  // A state's first tick is always a row, so that every state a flight passes through is in
+  // its log: Armed can last less than a row's period when the take-off follows the arm.
+  if (limits_.telemetry_every > 0 && (changed || view_.ticks % limits_.telemetry_every == 0)) {
     TelemetryRow row;
     row.t = now;
     row.flight = view_.flight;

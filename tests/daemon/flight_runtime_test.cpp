@@ -95,6 +95,30 @@ TEST(FlightRuntime, ArmingChecksTheHoopTheLinkAndTheBattery) {
   }
 }
 
+// A take-off one tick after the arm: Armed lasts less than a row's period (two ticks), and is
+// in the flight log all the same, whichever tick of the period it fell on.
+TEST(FlightRuntime, EveryStateAFlightPassesThroughIsInItsLog) {
+  for (int before = 1; before <= 2; ++before) {
+    FakeLink link;
+    Rig rig(link);
+    double t = 0.0;
+    std::deque<flight::MocapFrame> frames;
+    for (int i = 0; i < 100; ++i) frames.push_back(frame(0.001 * i, {-1, 0, 0.0}));
+    rig.feed(frames);
+    for (int i = 0; i < before; ++i) rig.tick(t += 0.01);
+    ASSERT_TRUE(rig.command(Event::kArm, t).ok);
+    ASSERT_TRUE(rig.command(Event::kTakeoff, t).ok);
+    std::vector<State> states;
+    TelemetryRow row;
+    while (rig.runtime.take_telemetry(row)) {
+      const bool flying = row.state != State::kDisarmed;
+      if (flying && (states.empty() || states.back() != row.state)) states.push_back(row.state);
+    }
+    const std::vector<State> expected{State::kArmed, State::kTakingOff};
+    EXPECT_EQ(states, expected) << before << " ticks before the arm";
+  }
+}
+
 TEST(FlightRuntime, KillSendsTheStopFirstAndOnlyStopsUntilDisarmed) {
   FakeLink link;
   Rig rig(link);
