@@ -1,12 +1,14 @@
 # The paper's own schedule on the simulated world, for comparison rows (hoopsim trials
 # --config config/paper_baseline.yaml): one SLQ iteration per replan, a replan every 200 ms,
 # commit after 4; a 30 degree tilt limit and one 30 ms look-ahead for position and
-# feed-forward alike; a level pass and the waypoint velocity weight of the first rows.
+# feed-forward alike; a level pass and the waypoint velocity weight of the first rows; the
+# plans aim at the passage itself.
 # Everything not listed is config/sim.yaml's default.
 planner:
   replan_period: 0.2              # s between replans
   iterations: 1                   # SLQ iterations per replan
   hoop_velocity_match: 0          # the paper flies level through the hoop
+  crossing: passage               # the paper's waypoint: the hoop at the passage height
   weights:
     W_p:
       velocity: [50, 50, 50]      # the weight the comparison rows were first measured with

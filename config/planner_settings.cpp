@@ -50,6 +50,7 @@ flight::PipelineSettings pipeline_settings(const Config& c) {
   s.hoop_velocity_match = c.planner.hoop_velocity_match;
   s.commit_after_replans = c.planner.commit.after_replans;
   s.commit_window = c.planner.commit.window;
+  s.crossing = c.planner.crossing;
   s.tracking = c.tracking;
   s.observer_cutoff_hz = c.estimation.cutoff_hz;
   s.observer_max_gap = c.estimation.max_gap;

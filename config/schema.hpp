@@ -13,6 +13,7 @@
 
 #include "core/control/tracking_gains.hpp"
 #include "core/firmware/release.hpp"
+#include "core/flight/crossing_time.hpp"
 #include "core/model/quad_params.hpp"
 #include "core/slq/slq_settings.hpp"
 #include "core/trial/state_machine.hpp"
@@ -94,6 +95,8 @@ struct PlannerConfig {
   double compute_delay = 0.003;  // s
   // The model's discretization in the planner: one evaluation per step, or RK4's four.
   slq::Integrator integrator = slq::Integrator::kConstantAcceleration;
+  // The crossing a plan aims at: the passage, or the reachable time nearest it.
+  flight::CrossingRule crossing = flight::CrossingRule::kReachable;
   PlannerWeights weights;
   CommitRule commit;
   int knots() const;  // round(horizon / step)

@@ -44,6 +44,8 @@ inline constexpr ChoiceTable<FailsafeAction, 2> kFailsafeActions{
 inline constexpr ChoiceTable<slq::Integrator, 2> kIntegrators{
     {{"constant_acceleration", slq::Integrator::kConstantAcceleration},
      {"rk4", slq::Integrator::kRk4}}};
+inline constexpr ChoiceTable<flight::CrossingRule, 2> kCrossingRules{
+    {{"reachable", flight::CrossingRule::kReachable}, {"passage", flight::CrossingRule::kPassage}}};
 inline constexpr ChoiceTable<LogLevel, 5> kLogLevels{{{"trace", LogLevel::kTrace},
                                                       {"debug", LogLevel::kDebug},
                                                       {"info", LogLevel::kInfo},
@@ -130,6 +132,7 @@ void visit(V& v, PlannerConfig& c) {
   v.number("hoop_velocity_match", c.hoop_velocity_match, between(0.0, 1.0), "", kOptional);
   v.number("compute_delay", c.compute_delay, between(0.0, 1.0), "s", kOptional);
   v.choice("integrator", c.integrator, kIntegrators);
+  v.choice("crossing", c.crossing, kCrossingRules);
   v.section("weights", c.weights, kOptional);
   v.section("commit", c.commit, kOptional);
 }

@@ -43,6 +43,8 @@ planner:
   compute_delay: 0.003            # s; simulation only: a replan is flown this long after it
                                   # was asked for (hoopsim trials --measured-delay: its solve time)
   integrator: constant_acceleration  # model discretization: constant_acceleration (fast) or rk4
+  crossing: reachable             # the crossing plans aim at: passage (the hoop at trial.passage_height,
+                                  # as the paper) or reachable (the time nearest it the quad can make)
   weights:                        # diagonal cost weights; initial values, tuned by the planner work
     Q:                            # running state cost, about the goal
       position: [0.5, 0.5, 0.5]   # x y z

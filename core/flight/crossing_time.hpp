@@ -16,6 +16,10 @@
 
 namespace hoop::flight {
 
+// Which crossing a plan aims at (`planner.crossing`): the passage itself, as the paper did, or
+// the reachable time nearest it (CrossingTime below).
+enum class CrossingRule { kPassage, kReachable };
+
 // What the quad can do, as the position loop flies it.
 struct ReachEnvelope {
   double mass = 0.032;       // kg

@@ -7,6 +7,7 @@
 
 #include "core/control/tracking_gains.hpp"
 #include "core/flight/blind_descent.hpp"
+#include "core/flight/crossing_time.hpp"
 #include "core/model/quad_params.hpp"
 #include "core/model/thrust_map.hpp"
 #include "core/slq/slq_settings.hpp"
@@ -23,6 +24,7 @@ struct PipelineSettings {
   double replan_period = 0.05;  // s
   int commit_after_replans = 20;
   double commit_window = 0.05;  // s before t_wp
+  CrossingRule crossing = CrossingRule::kReachable;
   control::TrackingGains tracking;
   double observer_cutoff_hz = 10.0;
   double observer_max_gap = 0.1;

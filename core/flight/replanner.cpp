@@ -33,6 +33,7 @@ Replanner::Replanner(const PipelineSettings& s, slq::SlqSolver::Clock clock)
     : goal_(model::QuadModel::hover_state(s.goal)),
       predictor_(predictor_settings(s)),
       crossing_(reach_envelope(s), s.start[2], s.passage_height),
+      rule_(s.crossing),
       solver_(s.vehicle, s.planner) {
   solver_.set_clock(clock);
 }
@@ -43,8 +44,10 @@ PlanOutcome Replanner::solve(const PlanRequest& request) {
   const auto predicted = predictor_.predict(request.hoop);
   if (!predicted) return out;  // kNoCrossing
   out.waypoint = *predicted;
-  out.waypoint.t_wp =
-      crossing_.choose(request.x0, request.t, *predicted, request.thrust_max, request.cold);
+  if (rule_ == CrossingRule::kReachable) {
+    out.waypoint.t_wp =
+        crossing_.choose(request.x0, request.t, *predicted, request.thrust_max, request.cold);
+  }
   waypoint_.emplace(out.waypoint);
   slq::SlqProblem problem;
   problem.x0 = request.x0;

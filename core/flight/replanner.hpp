@@ -24,6 +24,7 @@ class Replanner {
   model::State goal_;
   estimation::HoopPredictor predictor_;
   CrossingTime crossing_;
+  CrossingRule rule_;
   std::optional<slq::ProjectileWaypoint> waypoint_;
   slq::SlqSolver solver_;
 };

@@ -94,6 +94,9 @@ const BrokenConfig kCases[] = {
      kBase + "failsafes:\n  action: lnd\n",
      {"t.yaml:9:11: failsafes.action: expected one of land, stop, found 'lnd'; did you mean "
       "'land'?"}},
+    {"UnknownCrossingRule",
+     kBase + "planner:\n  crossing: early\n",
+     {"t.yaml:9:13: planner.crossing: expected one of reachable, passage, found 'early'"}},
     {"SectionIsAScalar",
      kBase + "planner: fast\n",
      {"t.yaml:8:10: planner: expected a mapping of keys, found 'fast'"}},

@@ -26,6 +26,16 @@ TEST(PlannerSettings, SimYamlMapsOntoTheSolversDiagonals) {
   EXPECT_EQ(s.weights.rho, expected.rho);
 }
 
+TEST(PlannerSettings, TheCrossingRuleReachesThePipeline) {
+  const LoadResult shipped = load_config_file(std::string(HOOP_SOURCE_DIR) + "/config/sim.yaml");
+  ASSERT_TRUE(shipped);
+  EXPECT_EQ(pipeline_settings(*shipped).crossing, flight::CrossingRule::kReachable);
+  const LoadResult paper =
+      load_config_file(std::string(HOOP_SOURCE_DIR) + "/config/paper_baseline.yaml");
+  ASSERT_TRUE(paper);
+  EXPECT_EQ(pipeline_settings(*paper).crossing, flight::CrossingRule::kPassage);
+}
+
 TEST(PlannerSettings, GroupsLandOnTheirStates) {
   StateWeights w;
   w.position = {1, 2, 3};

@@ -7,6 +7,8 @@
 #include <stdexcept>
 
 #include "core/estimation/hoop_predictor.hpp"
+#include "core/flight/replanner.hpp"
+#include "tests/core/slq/slq_fixtures.hpp"
 
 namespace hoop::flight {
 namespace {
@@ -156,6 +158,37 @@ TEST(CrossingTime, RefusesHeightsThatAreNotNumbersAndAnEnvelopeThatCannotHover) 
   ReachEnvelope none = kEnvelope;
   none.thrust_max = 0.3;  // below the 0.314 N hover
   EXPECT_THROW(CrossingTime(none, 2.0, 2.0), std::invalid_argument);
+}
+
+// The planner task: with the rule `reachable` its plan aims at the moved crossing and says
+// where the passage is; with `passage` it aims at the passage, as the paper did.
+TEST(Replanner, AimsAtTheReachableCrossingOrAtThePassageByTheRule) {
+  for (const CrossingRule rule : {CrossingRule::kReachable, CrossingRule::kPassage}) {
+    PipelineSettings s;
+    s.start = {-2, 0, 2};  // far_start.yaml's
+    s.goal = {1, 0, 2};
+    s.crossing = rule;
+    s.planner.weights = slq::testing::sim_weights();
+    Replanner replanner(s);
+    const auto hoop = thrown(2.5, 2.0);
+    PlanRequest r;
+    r.t = hoop.t_wp - 0.75;
+    r.x0 = at_rest(s.start);
+    r.hoop = {r.t,
+              hoop.position + hoop.velocity * r.t - Vector3d(0, 0, 0.5 * kG * r.t * r.t),
+              hoop.velocity - Vector3d(0, 0, kG * r.t),
+              {1, 0, 0}};
+    r.cold = true;
+    r.thrust_max = s.vehicle.thrust_max;
+    const PlanOutcome o = replanner.solve(r);
+    ASSERT_EQ(o.status, PlanStatus::kSolved);
+    EXPECT_NEAR(o.waypoint.t_passage, hoop.t_wp, 1e-9);
+    if (rule == CrossingRule::kPassage) {
+      EXPECT_EQ(o.waypoint.t_wp, o.waypoint.t_passage);
+    } else {
+      EXPECT_GT(o.waypoint.t_wp, o.waypoint.t_passage + 0.05) << "2 m in 0.75 s is out of reach";
+    }
+  }
 }
 
 }  // namespace
