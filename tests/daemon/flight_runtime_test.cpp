@@ -95,6 +95,13 @@ TEST(FlightRuntime, ArmingChecksTheHoopTheLinkAndTheBattery) {
   }
 }
 
+// 0.1 s of the quad on the floor at the start.
+void feed_on_the_floor(Rig& rig) {
+  std::deque<flight::MocapFrame> frames;
+  for (int i = 0; i < 100; ++i) frames.push_back(frame(0.001 * i, {-1, 0, 0.0}));
+  rig.feed(frames);
+}
+
 // A take-off one tick after the arm: Armed lasts less than a row's period (two ticks), and is
 // in the flight log all the same, whichever tick of the period it fell on.
 TEST(FlightRuntime, EveryStateAFlightPassesThroughIsInItsLog) {
@@ -102,9 +109,7 @@ TEST(FlightRuntime, EveryStateAFlightPassesThroughIsInItsLog) {
     FakeLink link;
     Rig rig(link);
     double t = 0.0;
-    std::deque<flight::MocapFrame> frames;
-    for (int i = 0; i < 100; ++i) frames.push_back(frame(0.001 * i, {-1, 0, 0.0}));
-    rig.feed(frames);
+    feed_on_the_floor(rig);
     for (int i = 0; i < before; ++i) rig.tick(t += 0.01);
     ASSERT_TRUE(rig.command(Event::kArm, t).ok);
     ASSERT_TRUE(rig.command(Event::kTakeoff, t).ok);
@@ -123,9 +128,7 @@ TEST(FlightRuntime, KillSendsTheStopFirstAndOnlyStopsUntilDisarmed) {
   FakeLink link;
   Rig rig(link);
   double t = 0.0;
-  std::deque<flight::MocapFrame> frames;
-  for (int i = 0; i < 100; ++i) frames.push_back(frame(0.001 * i, {-1, 0, 0.0}));
-  rig.feed(frames);
+  feed_on_the_floor(rig);
   rig.tick(t += 0.1);
   ASSERT_TRUE(rig.command(Event::kArm, t).ok);
   ASSERT_TRUE(rig.command(Event::kTakeoff, t).ok);
