@@ -9,13 +9,6 @@ namespace hoop::flight {
 
 namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-Eigen::Vector3d centre_at(const slq::ProjectileWaypoint::Params& h, double t) {
-  const double tau = t - h.t_anchor;
-  Eigen::Vector3d c = h.position + h.velocity * tau;
-  c[2] -= 0.5 * h.gravity * tau * tau;
-  return c;
-}
 }  // namespace
 
 double reach_usage(const model::State& x, double t, const slq::ProjectileWaypoint::Params& hoop,
@@ -25,7 +18,8 @@ double reach_usage(const model::State& x, double t, const slq::ProjectileWaypoin
   // Until the delay has passed the quad drifts on its velocity.
   const Eigen::Vector3d v = x.segment<3>(model::kVel);
   const Eigen::Vector3d q = x.segment<3>(model::kPos) + v * e.delay;
-  const Eigen::Vector3d a = 2.0 * (centre_at(hoop, t_c) - q - v * tau) / (tau * tau);
+  const Eigen::Vector3d a =
+      2.0 * (slq::ProjectileWaypoint::centre(hoop, t_c) - q - v * tau) / (tau * tau);
   const Eigen::Vector3d f = a + Eigen::Vector3d(0, 0, e.gravity);  // thrust per unit mass
   if (!f.allFinite() || f[2] <= 1e-6) return kInfinity;
   // Each margin as a share: the thrust above the hover, the tilt, the thrust below it.
@@ -53,7 +47,7 @@ CrossingTime::CrossingTime(const ReachEnvelope& e, double start_height, double p
 // On the hoop's way down, within the band of heights.
 bool CrossingTime::allowed(const slq::ProjectileWaypoint::Params& hoop, double t_c) const {
   const double vz = hoop.velocity[2] - hoop.gravity * (t_c - hoop.t_anchor);
-  const double z = centre_at(hoop, t_c)[2];
+  const double z = slq::ProjectileWaypoint::centre(hoop, t_c)[2];
   return vz <= 0.0 && z >= lowest_ && z <= highest_;
 }
 

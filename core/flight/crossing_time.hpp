@@ -20,13 +20,14 @@ namespace hoop::flight {
 // the reachable time nearest it (CrossingTime below).
 enum class CrossingRule { kPassage, kReachable };
 
-// What the quad can do, as the position loop flies it.
+// What the quad can do, as the position loop flies it; reach_envelope() (replanner.hpp) fills
+// it from the pipeline's settings, whose defaults are the config's.
 struct ReachEnvelope {
-  double mass = 0.032;       // kg
-  double gravity = 9.81;     // m/s^2
-  double thrust_max = 0.42;  // N: collective thrust a plan may use
-  double thrust_min = 0.15;  // N: the least a trial commands
-  double max_tilt = 0.768;   // rad: the loop's roll and pitch limit
+  double mass = 0.0;        // kg
+  double gravity = 9.81;    // m/s^2
+  double thrust_max = 0.0;  // N: collective thrust a plan may use
+  double thrust_min = 0.0;  // N: the least a trial commands
+  double max_tilt = 0.0;    // rad: the loop's roll and pitch limit
   // s before a new plan moves the quad: radio, the attitude loop and the motors' lag
   double delay = 0.08;
 };

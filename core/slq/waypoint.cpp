@@ -20,11 +20,17 @@ ProjectileWaypoint::ProjectileWaypoint(const Params& params) : p_(params) {
              "normal " << p_.normal.transpose() << " has length " << p_.normal.norm());
 }
 
+Eigen::Vector3d ProjectileWaypoint::centre(const Params& p, double t) {
+  const double tau = t - p.t_anchor;
+  Eigen::Vector3d c = p.position + p.velocity * tau;
+  c[2] -= 0.5 * p.gravity * tau * tau;
+  return c;
+}
+
 model::State ProjectileWaypoint::at(double t) const {
   const double tau = t - p_.t_anchor;
   model::State x = model::State::Zero();
-  x.segment<3>(model::kPos) = p_.position + p_.velocity * tau;
-  x[model::kPos + 2] -= 0.5 * p_.gravity * tau * tau;
+  x.segment<3>(model::kPos) = centre(p_, t);
   Eigen::Vector3d hoop_velocity = p_.velocity;
   hoop_velocity[2] -= p_.gravity * tau;
   const Eigen::Vector3d in_plane = hoop_velocity - hoop_velocity.dot(p_.normal) * p_.normal;

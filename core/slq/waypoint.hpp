@@ -56,6 +56,8 @@ class ProjectileWaypoint final : public WaypointTrajectory {
   explicit ProjectileWaypoint(const Params& params);
 
   model::State at(double t) const override;
+  // The hoop's centre at time t on the projectile `params` describes (no checks, no throw).
+  static Eigen::Vector3d centre(const Params& params, double t);
   double crossing_time() const override { return p_.t_wp; }
   double passage_time() const { return p_.t_passage; }
   const Params& params() const { return p_; }

@@ -40,7 +40,14 @@ model::State at_rest(const Vector3d& position) {
 }
 
 // The shipped vehicle: 32 g, 0.42 N planned, 0.15 N least, 44° of tilt.
-const ReachEnvelope kEnvelope{};
+const ReachEnvelope kEnvelope = reach_envelope(PipelineSettings{});
+
+TEST(ReachUsage, TheEnvelopeIsTheShippedVehicles) {
+  EXPECT_DOUBLE_EQ(kEnvelope.mass, 0.032);
+  EXPECT_DOUBLE_EQ(kEnvelope.thrust_max, 0.42);
+  EXPECT_DOUBLE_EQ(kEnvelope.thrust_min, 0.15);
+  EXPECT_NEAR(kEnvelope.max_tilt * 180 / M_PI, 44.0, 1e-12);
+}
 
 TEST(ReachUsage, MoreTimeNeedsLessAndNoTimeIsOutOfReach) {
   const auto hoop = thrown(2.5, 2.0);
