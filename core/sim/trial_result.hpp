@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 
 #include "core/flight/flight_pipeline.hpp"
 #include "core/scoring/forecast_scorer.hpp"
@@ -34,6 +35,10 @@ struct TrialResult {
   double simulated_seconds = 0.0;
   trial::State final_state = trial::State::kDisarmed;
   bool crashed = false;  // hit the floor while flying
+  // The least true height of the quad's centre in Tracking, Committed and GoalHover (m; +inf if
+  // it never flew them): how close the dash and its braking came to the floor, which a clean
+  // crossing says nothing about.
+  double lowest_height = std::numeric_limits<double>::infinity();
   // A dry run (the vehicle held its hover): each replan's forecast of the hoop's passage
   // through the passage height, scored against the world's true hoop.
   bool dry = false;

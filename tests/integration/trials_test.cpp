@@ -87,6 +87,20 @@ TEST_F(Trials, AnIdealThrowInAPerfectWorldIsACleanCentredPass) {
   EXPECT_FALSE(t.crashed);
 }
 
+// The lowest height is the dash's and the goal hover's, not the landing's or the take-off's: a
+// dry run holds its hover at the start, and a flown trial dips below it but not to the floor.
+TEST_F(Trials, TheLowestHeightIsThatOfTheDashAndTheGoalHover) {
+  const auto settings = config::pipeline_settings(config);
+  const auto rotors = config::rotor_params(config.vehicle);
+  daemon::TrialOptions dry;
+  dry.dry = true;
+  const sim::TrialResult held = daemon::run_trial(scenario, settings, rotors, 1, 0, dry);
+  EXPECT_NEAR(held.lowest_height, scenario.quad.start[2], 0.05);
+  const sim::TrialResult flown = daemon::run_trial(scenario, settings, rotors, 1, 0);
+  EXPECT_LT(flown.lowest_height, scenario.quad.start[2] - 0.05);
+  EXPECT_GT(flown.lowest_height, 1.0);
+}
+
 // On the faithful vehicle (current firmware, pose streamed) 1000 trials measured the figures in
 // docs/performance.md "The faithful vehicle" (about 98 % clean, 6 cm); this guards them with
 // room for a 50-trial sample: 95 % clean and a 7 cm mean. The paper's schedule flown by the

@@ -60,6 +60,37 @@ TEST(TrialReport, StatisticsCountOutcomesAndErrorsOfCrossingsOnly) {
   EXPECT_NEAR(s.realtime_factor, 16.0 / 0.016, 1e-6);
 }
 
+// A clean crossing says nothing of the floor: the trials that hit it, or came close to it in
+// the dash or its braking, are counted apart (a trial never tracking has no lowest height).
+TEST(TrialReport, StatisticsCountCrashesAndLowDashesApartFromTheOutcome) {
+  std::vector<sim::TrialResult> trials{
+      trial(0, sim::Outcome::kClean, 0.10), trial(1, sim::Outcome::kClean, 0.20),
+      trial(2, sim::Outcome::kMiss, 0.0, false), trial(3, sim::Outcome::kMiss, 0.0, false)};
+  trials[0].lowest_height = 1.4;
+  trials[1].lowest_height = 0.0;
+  trials[1].crashed = true;  // through the hoop, then into the floor
+  trials[2].lowest_height = 0.3;
+  trials[2].crashed = true;
+  RunInfo info;
+  const RunStatistics s = statistics(trials, info);
+  EXPECT_EQ(s.outcomes[0], 2) << "a crash after the crossing leaves the crossing clean";
+  EXPECT_EQ(s.crashed, 2);
+  EXPECT_EQ(s.crashed_after_clean, 1);
+  EXPECT_EQ(s.below_half_metre, 2);
+  EXPECT_NEAR(s.lowest_p05_m, quantile({1.4, 0.0, 0.3}, 0.05), 1e-12);
+  const std::string table = summary_table(s, info);
+  EXPECT_NE(table.find("floor: 2 crashed (1 after a clean crossing); 2 came below 0.5 m"),
+            std::string::npos)
+      << table;
+  const std::string json = to_json(trials, s, info);
+  EXPECT_NE(json.find("\"floor\": {\"crashed\": 2, \"crashed_after_clean\": 1, "
+                      "\"below_0_5_m\": 2, \"lowest_p5_m\": "),
+            std::string::npos)
+      << json;
+  EXPECT_NE(json.find("\"lowest_m\": 1.4}"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"lowest_m\": null}"), std::string::npos) << "never tracked: " << json;
+}
+
 TEST(TrialReport, JsonHasTheDocumentedKeys) {
   const std::vector<sim::TrialResult> trials{trial(0, sim::Outcome::kClean, 0.1),
                                              trial(1, sim::Outcome::kMiss, 0.0, false)};

@@ -11,6 +11,10 @@ namespace hoop::tools {
 
 namespace {
 
+// A dash or its braking that comes this low has too little room left for a quad falling at
+// metres per second (it brakes at about 3 m/s² on the thrust limit).
+constexpr double kLowHeight = 0.5;  // m
+
 constexpr sim::Outcome kOutcomes[] = {sim::Outcome::kClean, sim::Outcome::kClippedThrough,
                                       sim::Outcome::kClippedMiss, sim::Outcome::kMiss};
 
@@ -52,10 +56,18 @@ double quantile(std::vector<double> v, double p) {
 RunStatistics statistics(const std::vector<sim::TrialResult>& trials, const RunInfo& info) {
   RunStatistics s;
   s.count = static_cast<int>(trials.size());
-  std::vector<double> errors, solves;
+  std::vector<double> errors, solves, lowest;
   double replans = 0.0;
   for (const auto& t : trials) {
     ++s.outcomes[static_cast<std::size_t>(t.score.outcome)];
+    if (t.crashed) {
+      ++s.crashed;
+      if (t.score.outcome == sim::Outcome::kClean) ++s.crashed_after_clean;
+    }
+    if (std::isfinite(t.lowest_height)) {
+      lowest.push_back(t.lowest_height);
+      if (t.lowest_height < kLowHeight) ++s.below_half_metre;
+    }
     if (t.score.crossed) errors.push_back(100.0 * t.score.error);
     replans += t.replans;
     for (int i = 0; i < std::min<int>(t.replans, flight::PipelineStats::kMaxSolves); ++i) {
@@ -74,6 +86,7 @@ RunStatistics statistics(const std::vector<sim::TrialResult>& trials, const RunI
     s.error_p95_cm = quantile(errors, 0.95);
   }
   s.replans_mean = s.count ? replans / s.count : 0.0;
+  s.lowest_p05_m = quantile(lowest, 0.05);
   s.solve_median_ms = quantile(solves, 0.5);
   s.solve_p99_ms = quantile(solves, 0.99);
   s.realtime_factor = info.cpu_seconds > 0 ? s.simulated_seconds / info.cpu_seconds : 0.0;
@@ -92,6 +105,10 @@ std::string summary_table(const RunStatistics& s, const RunInfo& info) {
   out += fmt::format("  crossing error (cm): mean {:.1f}, std {:.1f}, p95 {:.1f} ({} crossed)\n",
                      s.error_mean_cm, s.error_std_cm, s.error_p95_cm, s.crossed);
   out += fmt::format("  replans per trial: {:.1f}\n", s.replans_mean);
+  out += fmt::format(
+      "  floor: {} crashed ({} after a clean crossing); {} came below {:.1f} m; lowest height "
+      "p5 {:.2f} m\n",
+      s.crashed, s.crashed_after_clean, s.below_half_metre, kLowHeight, s.lowest_p05_m);
   out += fmt::format("  planner solve (ms): median {:.3f}, p99 {:.3f}\n", s.solve_median_ms,
                      s.solve_p99_ms);
   out += fmt::format("  {:.0f} s simulated in {:.2f} s of wall time: {:.0f}x real time per core\n",
@@ -145,6 +162,10 @@ std::string to_json(const std::vector<sim::TrialResult>& trials, const RunStatis
                      json_number(s.error_mean_cm), json_number(s.error_std_cm),
                      json_number(s.error_p95_cm));
   out += fmt::format("  \"replans_mean\": {},\n", json_number(s.replans_mean));
+  out += fmt::format(
+      "  \"floor\": {{\"crashed\": {}, \"crashed_after_clean\": {}, \"below_0_5_m\": {}, "
+      "\"lowest_p5_m\": {}}},\n",
+      s.crashed, s.crashed_after_clean, s.below_half_metre, json_number(s.lowest_p05_m));
   out += fmt::format("  \"solve_ms\": {{\"median\": {}, \"p99\": {}}},\n",
                      json_number(s.solve_median_ms), json_number(s.solve_p99_ms));
   out += fmt::format("  \"realtime_factor\": {},\n", json_number(s.realtime_factor));
@@ -162,7 +183,7 @@ std::string to_json(const std::vector<sim::TrialResult>& trials, const RunStatis
         "\"radio_latency_s\": {}, \"vehicle\": {}, \"outcome\": \"{}\", \"reason\": {}, "
         "\"crossed\": {}, "
         "\"crossing_point_m\": [{}, {}], \"error_cm\": {}, \"crossing_time_s\": {}, "
-        "\"replans\": {}, \"solve_ms\": [{}], \"crashed\": {}}}",
+        "\"replans\": {}, \"solve_ms\": [{}], \"crashed\": {}, \"lowest_m\": {}}}",
         i ? "," : "", t.index, json_vec(h.position), json_vec(h.velocity),
         json_number(h.yaw * 180 / M_PI), json_vec(h.spin * 180 / M_PI), json_number(h.apex_height),
         json_number(t.draw.mocap_latency), json_number(t.draw.radio_latency),
@@ -171,7 +192,7 @@ std::string to_json(const std::vector<sim::TrialResult>& trials, const RunStatis
         json_number(t.score.point[0]), json_number(t.score.point[1]),
         t.score.crossed ? json_number(100 * t.score.error) : "null",
         t.score.crossed ? json_number(t.score.time - t.release_time) : "null", t.replans, solves,
-        t.crashed ? "true" : "false");
+        t.crashed ? "true" : "false", json_number(t.lowest_height));
     if (t.dry) {
       // The object's closing brace is the last character written: the forecasts go before it.
       out.pop_back();
