@@ -49,7 +49,6 @@ PositionController::PositionController(const TrackingGains& g, double thrust_lim
   HOOP_CHECK(std::isfinite(thrust_limit) && thrust_limit > 0, "thrust_limit = " << thrust_limit);
   HOOP_CHECK(std::isfinite(thrust_floor) && thrust_floor >= 0 && thrust_floor < thrust_limit,
              "thrust_floor = " << thrust_floor << " with thrust_limit " << thrust_limit);
-  thrust_max_ = thrust_limit;
   HOOP_CHECK(
       g.altitude.kp >= 0 && g.altitude.ki >= 0 && g.altitude.kd >= 0 && g.altitude.i_limit >= 0,
       "altitude gains kp " << g.altitude.kp << ", ki " << g.altitude.ki << ", kd " << g.altitude.kd

@@ -20,7 +20,7 @@
 namespace hoop::firmware {
 
 struct FirmwareSettings {
-  Release release{2026, 8};
+  Release release = kModelledRelease;
   bool requires_arming = false;  // brushless platforms; brushed ones arm themselves
   PidGains gains;
 };

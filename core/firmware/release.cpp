@@ -81,7 +81,7 @@ Release newest_release_with(PowerPath path) {
     case PowerPath::kLinear120:
       break;
   }
-  return {2026, 8};
+  return kModelledRelease;
 }
 
 bool differentiates_measurement(const Release& r) {

@@ -37,6 +37,12 @@ enum class PowerPath {
   kLinear120,      // 2026.04 and later: the same with 0.120 N per motor at full scale
 };
 
+// The release the firmware model follows, and the default of every vehicle that names none
+// (the simulated one, the emulator's, a scenario's): the newest it was checked against.
+inline constexpr Release kModelledRelease{2026, 8};
+// Its name as tagged, for the defaults that are strings; a test holds it to kModelledRelease.
+inline constexpr std::string_view kModelledReleaseName = "2026.08";
+
 // The power path a release runs with its defaults (battery compensation on, where it exists).
 PowerPath power_path_of(const Release& release);
 

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "core/firmware/release.hpp"
 #include "core/sim/distribution.hpp"
 
 namespace hoop::sim {
@@ -58,7 +59,7 @@ struct Scenario {
     // The mocap body's origin from the centre of mass, body frame, m.
     Distribution3 marker_offset{Distribution::fixed(0.0), Distribution::fixed(0.0),
                                 Distribution::fixed(0.0)};
-    std::string firmware = "2026.08";  // a release firmware::parse_release accepts
+    std::string firmware{firmware::kModelledReleaseName};    // as firmware::parse_release reads it
     Distribution battery_charge = Distribution::fixed(1.0);  // state of charge at the start, 0..1
   } vehicle;
 };

@@ -18,7 +18,7 @@ struct VehicleTruth {
   model::QuadParams body;
   RotorParams rotors;
   Eigen::Vector3d marker_offset = Eigen::Vector3d::Zero();  // body frame, m
-  firmware::Release release{2026, 8};
+  firmware::Release release = firmware::kModelledRelease;
   double battery_charge = 1.0;  // state of charge, 0..1
 };
 

@@ -74,7 +74,7 @@ struct CrazyflieEmulatorOptions {
   // as log.c of those releases does; a version that names no release (a development build)
   // behaves as the newest.
   std::string_view firmware_version = kDefaultFirmwareVersion;
-  static constexpr std::string_view kDefaultFirmwareVersion = "2026.08";
+  static constexpr std::string_view kDefaultFirmwareVersion = firmware::kModelledReleaseName;
 };
 
 using firmware::CommanderWatchdog;

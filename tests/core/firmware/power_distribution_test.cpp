@@ -51,6 +51,14 @@ TEST(PowerPath, VersionStringsParseToTheirRelease) {
   }
 }
 
+// One release is modelled; its name and its value, and the newest of the current power path, are
+// the same release.
+TEST(PowerPath, TheModelledReleaseIsOneRelease) {
+  EXPECT_EQ(parse_release(kModelledReleaseName), kModelledRelease);
+  EXPECT_EQ(to_string(kModelledRelease), kModelledReleaseName);
+  EXPECT_EQ(newest_release_with(power_path_of(kModelledRelease)), kModelledRelease);
+}
+
 // 2026.08: command / 65535 × 0.120 N per motor, whatever the battery: the duty that gives it is
 // the inverse of the firmware's voltage fit over the (filtered) battery voltage.
 TEST(PowerPath, LinearThrustIsTheCommandsShareOfTheFullScaleAtAnyBattery) {
