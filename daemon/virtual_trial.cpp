@@ -116,9 +116,7 @@ sim::TrialResult run_trial(const sim::Scenario& sc, const flight::PipelineSettin
     world.finish_step(t);
     if (world.hoop()) result.forecasts.hoop(t, world.hoop()->centre(t));
     // The dash and the goal hover after it; not a landing, which goes to the floor by design.
-    if (const trial::State st = pipeline.state(); st == trial::State::kTracking ||
-                                                  st == trial::State::kCommitted ||
-                                                  st == trial::State::kGoalHover) {
+    if (trial::is_trial_flight(pipeline.state())) {
       result.lowest_height = std::min(result.lowest_height, world.plant().position()[2]);
     }
 

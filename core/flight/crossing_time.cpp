@@ -54,10 +54,10 @@ bool CrossingTime::allowed(const slq::ProjectileWaypoint::Params& hoop, double t
 double CrossingTime::choose(const model::State& x, double t,
                             const slq::ProjectileWaypoint::Params& hoop, double thrust_max,
                             bool first) {
-  const double t_p = hoop.t_wp;
+  const double t_p = hoop.t_passage;
   if (first) kept_ = NAN;
   ReachEnvelope e = envelope_;
-  // A limit at or below the hover leaves no climb to share: the last good one is kept.
+  // A limit at or below the hover leaves no climb to share: the configured one is used.
   if (std::isfinite(thrust_max) && thrust_max > e.mass * e.gravity) e.thrust_max = thrust_max;
   const auto keep = [&](double t_c) {
     kept_ = t_c - t_p;

@@ -47,7 +47,8 @@ class CrossingTime {
   // served climb.yaml, descent.yaml and far_start.yaml as well as any share tried (0.5 to 0.8
   // within 1 % clean on 200 trials each; docs/design.md "The crossing time").
   static constexpr double kUsageMax = 0.5;
-  // Candidates are spaced by a knot of the plan.
+  // Candidates are spaced by the shipped plan's knot (planner.step); finer would not move the
+  // plan's waypoint window (ρ = 1000 /s², σ ≈ 0.03 s) by anything it can resolve.
   static constexpr double kStep = 0.01;  // s
   // How far below the lower of the start and the passage the hoop's centre may be crossed:
   // lower, the quad's fall through the hoop could not be braked above the floor in time.
@@ -58,7 +59,8 @@ class CrossingTime {
   // do not lie either side of the hover.
   CrossingTime(const ReachEnvelope& envelope, double start_height, double passage_height);
 
-  // The crossing time for `hoop` (its t_wp the passage time), from the quad's state x at t.
+  // The crossing time for `hoop` (searched outwards from its t_passage), from the quad's state
+  // x at t.
   // `first` forgets the last trial's choice. Allocation-free; never throws.
   double choose(const model::State& x, double t, const slq::ProjectileWaypoint::Params& hoop,
                 double thrust_max, bool first);

@@ -523,9 +523,7 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
   // The trial's flight keeps the thrust floor; a take-off and a landing, slow and near hover,
   // keep the whole range (with the floor a take-off stopped by SIGTERM overshot 5 cm more and
   // touched down at 0.7 m/s instead of 0.5).
-  const bool trial_flight =
-      state_ == State::kTracking || state_ == State::kCommitted || state_ == State::kGoalHover;
-  controller_.set_thrust_floor(trial_flight ? settings_.vehicle.thrust_min : 0.0);
+  controller_.set_thrust_floor(trial::is_trial_flight(state_) ? settings_.vehicle.thrust_min : 0.0);
   const control::AttitudeCommand c = controller_.update(m, r, tick_dt_);
   if (learning_thrust(t)) {
     const double sent =

@@ -111,6 +111,10 @@ bool is_descending(State state) {
   return state == S::kLanding || state == S::kBlindDescent;
 }
 
+bool is_trial_flight(State state) {
+  return state == S::kTracking || state == S::kCommitted || state == S::kGoalHover;
+}
+
 Result<State, Refusal> transition(State state, Event event, FailsafeAction failsafe) {
   if (event == E::kKill) return S::kEmergency;
   if (event == E::kFault) {

@@ -68,6 +68,8 @@ std::string_view to_string(Event event);
 bool is_flying(State state);
 // True in the states that are already a failsafe's way down (Landing, BlindDescent).
 bool is_descending(State state);
+// True in the trial's own flight, from the throw to the goal (Tracking, Committed, GoalHover).
+bool is_trial_flight(State state);
 
 struct Refusal {
   State state;

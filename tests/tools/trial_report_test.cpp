@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "io/wire/json.hpp"
 
 namespace hoop::tools {
@@ -89,6 +91,13 @@ TEST(TrialReport, StatisticsCountCrashesAndLowDashesApartFromTheOutcome) {
       << json;
   EXPECT_NE(json.find("\"lowest_m\": 1.4}"), std::string::npos) << json;
   EXPECT_NE(json.find("\"lowest_m\": null}"), std::string::npos) << "never tracked: " << json;
+
+  // No trial flew a dash: no lowest height, which is not the floor's 0.
+  const std::vector<sim::TrialResult> none{trial(0, sim::Outcome::kMiss, 0.0, false)};
+  const RunStatistics n = statistics(none, info);
+  EXPECT_TRUE(std::isnan(n.lowest_p05_m)) << n.lowest_p05_m;
+  EXPECT_NE(summary_table(n, info).find("lowest height p5 none"), std::string::npos);
+  EXPECT_NE(to_json(none, n, info).find("\"lowest_p5_m\": null"), std::string::npos);
 }
 
 TEST(TrialReport, JsonHasTheDocumentedKeys) {

@@ -86,7 +86,8 @@ RunStatistics statistics(const std::vector<sim::TrialResult>& trials, const RunI
     s.error_p95_cm = quantile(errors, 0.95);
   }
   s.replans_mean = s.count ? replans / s.count : 0.0;
-  s.lowest_p05_m = quantile(lowest, 0.05);
+  // None flew a dash (every trial failed before it): not a height of 0, which is the floor.
+  s.lowest_p05_m = lowest.empty() ? std::nan("") : quantile(lowest, 0.05);
   s.solve_median_ms = quantile(solves, 0.5);
   s.solve_p99_ms = quantile(solves, 0.99);
   s.realtime_factor = info.cpu_seconds > 0 ? s.simulated_seconds / info.cpu_seconds : 0.0;
@@ -107,8 +108,10 @@ std::string summary_table(const RunStatistics& s, const RunInfo& info) {
   out += fmt::format("  replans per trial: {:.1f}\n", s.replans_mean);
   out += fmt::format(
       "  floor: {} crashed ({} after a clean crossing); {} came below {:.1f} m; lowest height "
-      "p5 {:.2f} m\n",
-      s.crashed, s.crashed_after_clean, s.below_half_metre, kLowHeight, s.lowest_p05_m);
+      "p5 {}\n",
+      s.crashed, s.crashed_after_clean, s.below_half_metre, kLowHeight,
+      std::isnan(s.lowest_p05_m) ? "none (no trial flew a dash)"
+                                 : fmt::format("{:.2f} m", s.lowest_p05_m));
   out += fmt::format("  planner solve (ms): median {:.3f}, p99 {:.3f}\n", s.solve_median_ms,
                      s.solve_p99_ms);
   out += fmt::format("  {:.0f} s simulated in {:.2f} s of wall time: {:.0f}x real time per core\n",

@@ -26,7 +26,7 @@ struct RunStatistics {
   int crashed = 0;              // trials that hit the floor in flight
   int crashed_after_clean = 0;  // ... of them, after a clean crossing
   int below_half_metre = 0;     // trials whose dash or goal hover came below 0.5 m
-  double lowest_p05_m = 0.0;    // the 5th percentile of the trials' lowest heights
+  double lowest_p05_m = 0.0;    // the 5th percentile of the trials' lowest heights; NaN: none
   double solve_median_ms = 0.0, solve_p99_ms = 0.0;
   double simulated_seconds = 0.0;
   double realtime_factor = 0.0;  // simulated seconds per CPU second

@@ -26,11 +26,12 @@ slq::ProjectileWaypoint::Params thrown(double apex, double passage) {
   p.t_anchor = 0.0;
   p.gravity = kG;
   p.t_wp = *estimation::HoopPredictor::descending_crossing(0.0, 1.1, p.velocity[2], passage, kG);
+  p.t_passage = p.t_wp;
   return p;
 }
 
 double centre_height(const slq::ProjectileWaypoint::Params& p, double t) {
-  return p.position[2] + p.velocity[2] * t - 0.5 * kG * t * t;
+  return slq::ProjectileWaypoint::centre(p, t)[2];
 }
 
 model::State at_rest(const Vector3d& position) {
@@ -39,7 +40,7 @@ model::State at_rest(const Vector3d& position) {
   return x;
 }
 
-// The shipped vehicle: 32 g, 0.42 N planned, 0.15 N least, 44° of tilt.
+// PipelineSettings' defaults, the shipped vehicle's: 32 g, 0.42 N planned, 0.15 N least, 44°.
 const ReachEnvelope kEnvelope = reach_envelope(PipelineSettings{});
 
 TEST(ReachUsage, TheEnvelopeIsTheShippedVehicles) {
@@ -53,7 +54,7 @@ TEST(ReachUsage, MoreTimeNeedsLessAndNoTimeIsOutOfReach) {
   const auto hoop = thrown(2.5, 2.0);
   const model::State x = at_rest({-1, 0, 2.0});
   const double t_p = hoop.t_wp;
-  // 1 m level: with 1 s to go the tilt (18° of 44°) is the largest share, and within half;
+  // 1 m level: with 1 s to go the tilt (13.5° of 44°) is the largest share, and within half;
   // with 0.75 s (the paper's task) it is 24°, more than half; 0.45 s needs more than 44°.
   const double roomy = reach_usage(x, t_p - 1.0, hoop, t_p, kEnvelope);
   const double paper = reach_usage(x, t_p - 0.75, hoop, t_p, kEnvelope);
@@ -182,7 +183,7 @@ TEST(Replanner, AimsAtTheReachableCrossingOrAtThePassageByTheRule) {
     r.t = hoop.t_wp - 0.75;
     r.x0 = at_rest(s.start);
     r.hoop = {r.t,
-              hoop.position + hoop.velocity * r.t - Vector3d(0, 0, 0.5 * kG * r.t * r.t),
+              slq::ProjectileWaypoint::centre(hoop, r.t),
               hoop.velocity - Vector3d(0, 0, kG * r.t),
               {1, 0, 0}};
     r.cold = true;
