@@ -128,7 +128,9 @@ TEST(TrialStateMachine, LosingMocapInFlightIsABlindDescentOrAStopEvenWhileLandin
     const auto s = static_cast<S>(i);
     const bool dash = s == S::kTracking || s == S::kCommitted || s == S::kGoalHover;
     EXPECT_EQ(is_trial_flight(s), dash) << to_string(s);
-    if (dash) EXPECT_TRUE(is_flying(s) && !is_descending(s)) << to_string(s);
+    if (dash) {
+      EXPECT_TRUE(is_flying(s) && !is_descending(s)) << to_string(s);
+    }
   }
   EXPECT_EQ(to_string(S::kBlindDescent), "BlindDescent");
 }
