@@ -214,7 +214,8 @@ void FlightRuntime::on_plan(const slq::Plan& plan) {
   if (!plan.valid || plan.knots() <= 0) return;
   if (trial_active_ && pipeline_.waypoint()) {
     const slq::ProjectileWaypoint& w = *pipeline_.waypoint();
-    forecasts_.forecast(plan.t0, w.passage_time(), w.at(w.passage_time()).segment<3>(model::kPos));
+    forecasts_.forecast(plan.t0, w.passage_time(),
+                        slq::ProjectileWaypoint::centre(w.params(), w.passage_time()));
   }
   const int knots = plan.knots();
   const int stride = (knots + PlanPath::kPoints - 2) / (PlanPath::kPoints - 1);

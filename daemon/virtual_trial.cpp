@@ -47,7 +47,7 @@ class WorldRadio final : public SetpointSink {
       forecast_t0_ = plan.t0;
       const slq::ProjectileWaypoint& w = *pipeline_.waypoint();
       forecasts_.forecast(plan.t0, w.passage_time(),
-                          w.at(w.passage_time()).segment<3>(model::kPos));
+                          slq::ProjectileWaypoint::centre(w.params(), w.passage_time()));
     }
     if (recording_) record(*recording_, pipeline_, plan_t0_, t, world_);
   }
