@@ -97,26 +97,6 @@ void check_vehicle(const VehicleConfig& v, Reporter& report) {
   }
 }
 
-// At the tilt limit the most the rotors give must still hold the hover, or a saturated lateral
-// command trades height for it.
-void check_tilt(const Config& c, Reporter& report) {
-  if (report.rejected("vehicle") || report.rejected("tracking")) return;
-  const VehicleConfig& v = c.vehicle;
-  const double physical_max =
-      model::ThrustMap(v.power_path, v.rotor.thrust_coefficients).collective_max();
-  const double tilt = c.tracking.max_tilt_deg * M_PI / 180.0;
-  if (std::cos(tilt) * physical_max < v.model.hover_thrust()) {
-    const double most = std::acos(std::min(1.0, v.model.hover_thrust() / physical_max));
-    report({"tracking.max_tilt_deg", "vehicle.power_path"},
-           "max_tilt_deg " + format_number(c.tracking.max_tilt_deg) +
-               " deg cannot hold the hover " +
-               format_number(std::round(v.model.hover_thrust() * 1e4) / 1e4) + " N with the " +
-               format_number(std::round(physical_max * 1e4) / 1e4) + " N of power path " +
-               std::string(firmware::power_path_name(v.power_path)) + ": at most " +
-               format_number(std::floor(most * 180.0 / M_PI * 10.0) / 10.0) + " deg");
-  }
-}
-
 void check_planner(const PlannerConfig& p, Reporter& report) {
   const double ratio = p.horizon / p.step;
   if (std::abs(ratio - std::round(ratio)) > 1e-6 * ratio) {
@@ -189,7 +169,6 @@ void check_consistency(const Config& c, const std::string& file,
                        const std::vector<std::string>& rejected, ConfigErrors& errors) {
   Reporter report(file, places, rejected, errors);
   check_vehicle(c.vehicle, report);
-  check_tilt(c, report);
   check_planner(c.planner, report);
   check_trial(c.trial, report);
   if (c.transports.quad_body == c.transports.hoop_body) {

@@ -19,6 +19,7 @@ if(HOOP_BUILD_TESTS)
 
   hoop_test(hoop_core_tests
     core/control/legacy_setpoint_test.cpp
+    core/control/floor_guard_test.cpp
     core/control/position_controller_test.cpp
     core/estimation/hoop_predictor_test.cpp
     core/estimation/motion_window_test.cpp

@@ -68,6 +68,12 @@ void PositionController::set_thrust_floor(double thrust_floor) {
   if (std::isfinite(thrust_floor) && thrust_floor >= 0) thrust_min_ = thrust_floor;
 }
 
+void PositionController::set_floor_guard(double floor_height, double hover_thrust, double gravity) {
+  guard_floor_ = floor_height;
+  guard_hover_ = hover_thrust;
+  guard_gravity_ = gravity;
+}
+
 AttitudeCommand PositionController::update(const Measurement& m, const Reference& r, double dt) {
   const Eigen::Vector3d e = r.position - m.position;
   const Eigen::Vector3d e_dot = r.velocity - m.velocity;
@@ -95,7 +101,15 @@ AttitudeCommand PositionController::update(const Measurement& m, const Reference
   // The vertical force the plan wanted, plus the PID's, delivered along the attitude the
   // vehicle actually has: a lagging attitude must not turn the plan's thrust into a climb.
   const double planned_vertical = r.thrust * std::cos(r.roll) * std::cos(r.pitch);
-  const double wanted_vertical = planned_vertical + vertical;
+  double wanted_vertical = planned_vertical + vertical;
+  // Falling faster than the floor leaves room to brake: all of the limit, upright.
+  if (guard_hover_ > 0.0 && guard_gravity_ > 0.0) {
+    const FloorGuard guard(guard_floor_,
+                           (thrust_max_ - guard_hover_) * guard_gravity_ / guard_hover_);
+    if (guard.must_brake(m.position[2], m.velocity[2])) {
+      wanted_vertical = std::max(wanted_vertical, thrust_max_);
+    }
+  }
   // The tilt at which the limit still gives the vertical force wanted: beyond it the thrust
   // saturates and the height is what is lost (a climbing dash crossed the hoop low).
   const double commanded_tilt = std::acos(std::cos(out.roll) * std::cos(out.pitch));

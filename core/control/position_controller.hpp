@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "core/control/floor_guard.hpp"
 #include "core/control/tracking_gains.hpp"
 #include "core/slq/plan.hpp"
 
@@ -63,6 +64,10 @@ class PositionController {
   void set_thrust_limit(double thrust_limit);
   // The floor for the next ticks (0: none; a bad value keeps the last good one).
   void set_thrust_floor(double thrust_floor);
+  // The height to stop above for the next ticks (NaN: none), braking with the margin of the
+  // thrust limit over `hover_thrust` (N, nominal) under `gravity`: a fall that the guard says
+  // must brake gets the whole limit upright (core/control/floor_guard.hpp). Never throws.
+  void set_floor_guard(double floor_height, double hover_thrust, double gravity);
   double thrust_limit() const { return thrust_max_; }
   double integral() const { return integral_; }
   const TrackingGains& gains() const { return gains_; }
@@ -72,7 +77,10 @@ class PositionController {
   double thrust_max_;
   double thrust_min_;
   double max_tilt_;
-  double integral_ = 0.0;  // N, the altitude PID's integral term (already times ki)
+  double guard_floor_ = NAN;    // m
+  double guard_hover_ = 0.0;    // N
+  double guard_gravity_ = 0.0;  // m/s²
+  double integral_ = 0.0;       // N, the altitude PID's integral term (already times ki)
 };
 
 }  // namespace hoop::control

@@ -26,10 +26,11 @@ struct TrackingGains {
   // onboard attitude loop takes time to realize.
   double lookahead = 0.0;               // s
   double feedforward_lookahead = 0.03;  // s
-  // Roll and pitch command limit: at 44° the 0.4395 N of linear_0.120 still holds the hover
-  // (cos 44° x 0.4395 = 0.316 N > 0.314 N); config/consistency.cpp checks it for any path.
-  // The loop's height-first rule (position_controller.cpp) keeps a weak vehicle below it.
-  double max_tilt_deg = 44.0;
+  // Roll and pitch command limit. Beyond 44.4° the 0.4395 N of linear_0.120 no longer holds
+  // the hover, and the loop's height-first rule (position_controller.cpp) takes the tilt back
+  // whenever height is wanted: the rest is for a plan that dives (docs/configuration.md
+  // "Thrust and tilt limits": 52° against 44° took far_start.yaml from 77.5 to 93.5 % clean).
+  double max_tilt_deg = 52.0;
   bool operator==(const TrackingGains&) const = default;
 };
 

@@ -160,10 +160,6 @@ const BrokenConfig kCases[] = {
      kBase + "vehicle:\n  thrust_max: 0.6\n  power_path: raw_duty\n",
      {"t.yaml:9:3: vehicle.thrust_max: thrust_max 0.6 N is more than the rotors give at the "
       "legacy setpoint's cap of 60000 (0.5568 N on power path raw_duty)"}},
-    {"TiltBeyondTheThrust",
-     kBase + "tracking:\n  max_tilt_deg: 50\n",
-     {"t.yaml:9:3: tracking.max_tilt_deg: max_tilt_deg 50 deg cannot hold the hover 0.3139 N "
-      "with the 0.4395 N of power path linear_0.120: at most 44.4 deg"}},
     {"InertiaNotARigidBody",
      kBase + "vehicle:\n  inertia: [1e-5, 1e-5, 3e-5]\n",
      {"t.yaml:9:3: vehicle.inertia: inertia [1e-05, 1e-05, 3e-05] violates the triangle "

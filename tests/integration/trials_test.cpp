@@ -149,5 +149,26 @@ TEST_F(Trials, TheSameTaskTurnedNinetyDegreesDoesAsWell) {
   EXPECT_LE(turned_stats.mean_error(), 0.07);
 }
 
+// descent.yaml dives 0.8 m to a hoop that falls on below the passage: the plan, which knows no
+// floor, reaches the crossing falling at up to 3 m/s, more than the rotors can stop in what is
+// left. The floor guard (core/control/floor_guard.hpp) brakes in time: with 52° of tilt and
+// no guard, 7 of these 40 trials hit the floor, all after a clean crossing, and 3 more came
+// within 10 cm of it.
+TEST_F(Trials, ADiveToALowCrossingIsBrakedAboveTheFloor) {
+  const auto s =
+      config::load_scenario_file(std::string(HOOP_SOURCE_DIR) + "/scenarios/suite/descent.yaml");
+  ASSERT_TRUE(s) << s.error().front().to_string();
+  const auto settings = config::pipeline_settings(config);
+  const auto rotors = config::rotor_params(config.vehicle);
+  int clean = 0;
+  for (int i = 0; i < 40; ++i) {
+    const sim::TrialResult t = daemon::run_trial(*s, settings, rotors, 1, i);
+    EXPECT_FALSE(t.crashed) << "trial " << i;
+    EXPECT_GT(t.lowest_height, 0.1) << "trial " << i;
+    if (t.score.outcome == sim::Outcome::kClean) ++clean;
+  }
+  EXPECT_GE(clean, 36);  // 90 %: braking must not cost the crossing
+}
+
 }  // namespace
 }  // namespace hoop

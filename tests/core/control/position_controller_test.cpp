@@ -96,6 +96,39 @@ TEST(PositionController, AQuadAboveItsReferenceKeepsTheThrustFloor) {
   EXPECT_THROW(PositionController(TrackingGains{}, kThrustLimit, -0.1), std::invalid_argument);
 }
 
+// A dive the floor has no room left to brake: the whole limit, upright (the 10° the loop always
+// keeps for the lateral error), whatever the plan asks for. Without the guard the same tick
+// passes the plan's dive on.
+TEST(PositionController, AFallTheFloorGuardCannotStopGetsTheWholeLimitUpright) {
+  const double hover = 0.032 * 9.81;
+  Reference r = hover_reference({0.2, 0, 1.0}, 0.0, 0.42);
+  r.pitch = 50.0 * M_PI / 180.0;  // the plan's dive: 0.27 N of vertical force
+  r.velocity = {3.0, 0, -3.0};
+  Measurement m = at({0.2, 0, 1.0});
+  m.velocity = r.velocity;
+  m.euler = {0, r.pitch, 0};
+
+  PositionController diving(TrackingGains{}, kThrustLimit, 0.15);
+  const AttitudeCommand passed = diving.update(m, r, 0.01);
+  EXPECT_GT(passed.pitch, 45.0 * M_PI / 180.0);
+  EXPECT_LT(passed.thrust * std::cos(passed.pitch), hover);
+
+  PositionController guarded(TrackingGains{}, kThrustLimit, 0.15);
+  guarded.set_floor_guard(0.3, hover, 9.81);
+  const AttitudeCommand braked = guarded.update(m, r, 0.01);
+  EXPECT_DOUBLE_EQ(braked.thrust, kThrustLimit);
+  EXPECT_NEAR(std::abs(braked.pitch), 10.0 * M_PI / 180.0, 1e-9);
+
+  // High enough to stop in time the dive goes on.
+  m.position[2] = r.position[2] = 3.0;
+  const AttitudeCommand high = guarded.update(m, r, 0.01);
+  EXPECT_GT(high.pitch, 45.0 * M_PI / 180.0);
+  // And with the guard lifted (NaN) the low dive does too.
+  guarded.set_floor_guard(NAN, hover, 9.81);
+  m.position[2] = r.position[2] = 1.0;
+  EXPECT_GT(guarded.update(m, r, 0.01).pitch, 45.0 * M_PI / 180.0);
+}
+
 TEST(PositionController, TiltIsLimitedAndYawTakesTheShortWayRound) {
   TrackingGains g;
   g.max_tilt_deg = 20;

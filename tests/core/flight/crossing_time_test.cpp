@@ -40,14 +40,14 @@ model::State at_rest(const Vector3d& position) {
   return x;
 }
 
-// PipelineSettings' defaults, the shipped vehicle's: 32 g, 0.42 N planned, 0.15 N least, 44°.
+// PipelineSettings' defaults, the shipped vehicle's: 32 g, 0.42 N planned, 0.15 N least, 52°.
 const ReachEnvelope kEnvelope = reach_envelope(PipelineSettings{});
 
 TEST(ReachUsage, TheEnvelopeIsTheShippedVehicles) {
   EXPECT_DOUBLE_EQ(kEnvelope.mass, 0.032);
   EXPECT_DOUBLE_EQ(kEnvelope.thrust_max, 0.42);
   EXPECT_DOUBLE_EQ(kEnvelope.thrust_min, 0.15);
-  EXPECT_NEAR(kEnvelope.max_tilt * 180 / M_PI, 44.0, 1e-12);
+  EXPECT_NEAR(kEnvelope.max_tilt * 180 / M_PI, 52.0, 1e-12);
 }
 
 TEST(ReachUsage, MoreTimeNeedsLessAndNoTimeIsOutOfReach) {

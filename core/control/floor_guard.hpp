@@ -1,0 +1,45 @@
+#pragma once
+// The floor under a trial's dash. A plan that dives to a hoop falling below the passage
+// reaches the crossing falling at up to 3 m/s; the rotors' margin over the hover brakes about
+// 3.9 m/s² (0.4395 N against 0.314 N for 32 g), so such a fall needs 1.2 m to stop, and the
+// plan, which knows no floor, had already spent it (descent.yaml with 52° of tilt: 30 of 200
+// trials hit the floor, all after a clean crossing). The guard is the stopping distance: once
+// a fall at vz from z could no longer be braked above the floor with a share of that margin,
+// after the time the vehicle takes to turn its thrust upright, the position loop brakes with
+// all of it (docs/design.md "The floor guard").
+
+#include <cmath>
+
+namespace hoop::control {
+
+class FloorGuard {
+ public:
+  // Of the braking margin the decision counts on: the rest covers a thrust scale learned a
+  // little high and the lag of the attitude loop's own settling.
+  static constexpr double kBrakeShare = 0.8;
+  // s from the decision to braking thrust: the attitude loop turning a 52° dash upright
+  // (about 0.1 s), the motors' lag (62.5 ms) and the radio.
+  static constexpr double kReactionTime = 0.2;
+  // m above the geofence's floor to stop: the quad's own radius, the overshoot of the loop
+  // turning from braking back to the plan, and the ground effect's first few centimetres.
+  static constexpr double kClearance = 0.3;
+
+  FloorGuard() = default;  // off
+  // `floor` is the height to stop above (m); `brake` the vertical acceleration the thrust
+  // limit gives over the hover (m/s²). A non-finite floor, or no margin to brake with, is off.
+  FloorGuard(double floor, double brake) : floor_(floor), brake_(brake) {}
+
+  // Whether a quad at height z falling at vz (m, m/s) must brake now. Never throws.
+  bool must_brake(double z, double vz) const {
+    if (!std::isfinite(floor_) || !(brake_ > 0.0) || !(vz < 0.0)) return false;
+    const double room = z + vz * kReactionTime - floor_;
+    return !(room > 0.0) || vz * vz > 2.0 * kBrakeShare * brake_ * room;
+  }
+  bool active() const { return std::isfinite(floor_) && brake_ > 0.0; }
+
+ private:
+  double floor_ = NAN;
+  double brake_ = 0.0;
+};
+
+}  // namespace hoop::control

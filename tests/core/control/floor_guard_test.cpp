@@ -1,0 +1,48 @@
+#include "core/control/floor_guard.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace hoop::control {
+namespace {
+
+// The shipped vehicle: linear_0.120's 0.4395 N against the 0.314 N hover of 32 g.
+constexpr double kBrake = (0.4395 - 0.32 * 0.981) / 0.032;  // about 3.9 m/s²
+constexpr double kFloor = 0.3;
+
+TEST(FloorGuard, AFallTheMarginCannotStopAboveTheFloorMustBrake) {
+  const FloorGuard guard(kFloor, kBrake);
+  ASSERT_TRUE(guard.active());
+  // descent.yaml's crossing: 3 m/s down at 1.5 m leaves 1.5 − 0.6 − 0.3 = 0.6 m to stop in,
+  // where 3² / (2 × 0.8 × 3.9) = 1.4 m are needed.
+  EXPECT_TRUE(guard.must_brake(1.5, -3.0));
+  // 1 m/s down there needs 0.16 m of the 1.0 m left.
+  EXPECT_FALSE(guard.must_brake(1.5, -1.0));
+  // Climbing or still, never; below the floor's height already, always while falling.
+  EXPECT_FALSE(guard.must_brake(0.1, 0.5));
+  EXPECT_FALSE(guard.must_brake(0.1, 0.0));
+  EXPECT_TRUE(guard.must_brake(0.2, -0.01));
+}
+
+TEST(FloorGuard, TheThresholdIsTheStoppingDistanceAfterTheReaction) {
+  const FloorGuard guard(kFloor, kBrake);
+  const double vz = -2.0;
+  const double stop = vz * vz / (2.0 * FloorGuard::kBrakeShare * kBrake);
+  const double z = kFloor - vz * FloorGuard::kReactionTime + stop;  // exactly enough room
+  EXPECT_FALSE(guard.must_brake(z + 0.01, vz));
+  EXPECT_TRUE(guard.must_brake(z - 0.01, vz));
+}
+
+TEST(FloorGuard, WithoutAFloorOrAMarginItIsOff) {
+  EXPECT_FALSE(FloorGuard().active());
+  EXPECT_FALSE(FloorGuard().must_brake(0.1, -5.0));
+  EXPECT_FALSE(FloorGuard(NAN, kBrake).must_brake(0.1, -5.0));
+  EXPECT_FALSE(FloorGuard(kFloor, 0.0).must_brake(0.1, -5.0));
+  EXPECT_FALSE(FloorGuard(kFloor, -1.0).must_brake(0.1, -5.0));
+  // A non-finite measurement is not a reason to brake, nor to throw.
+  EXPECT_FALSE(FloorGuard(kFloor, kBrake).must_brake(1.0, NAN));
+}
+
+}  // namespace
+}  // namespace hoop::control
