@@ -24,7 +24,7 @@ vehicle:
   inertia: [1.657e-05, 1.666e-05, 2.926e-05]   # principal moments Ixx Iyy Izz, kg m^2
   drag: [0.0075, 0.0075, 0.0085]  # translational drag A (world frame), N s/m
   gravity: 9.81                   # m/s^2
-  thrust_max: 0.42                # N, collective thrust the planner may use
+  thrust_max: 0.43                # N, collective thrust the planner may use
   thrust_min: 0.15                # N, least collective thrust planned and commanded in a trial
                                   # (under the firmware's cut the motors, and its attitude loop,
                                   # stop); below the hover thrust

@@ -17,10 +17,10 @@ struct QuadParams {
   Eigen::Vector3d drag{7.5e-3, 7.5e-3, 8.5e-3};
   double gravity = 9.81;  // m/s^2
   // Collective thrust limit the planner may use (N). On the default power path (linear_0.120)
-  // the legacy setpoint's 60000 cap gives 4 x 0.1099 = 0.4395 N: 0.42 leaves the tracking loop
-  // 0.02 N (6 % of the 0.314 N hover) and the plan a thrust-to-weight of 1.34, which a climb
+  // the legacy setpoint's 60000 cap gives 4 x 0.1099 = 0.4395 N: 0.43 leaves the tracking loop
+  // 0.0095 N (3 % of the 0.314 N hover) and the plan a thrust-to-weight of 1.37, which a climb
   // of 0.8 m needs (docs/configuration.md, "Thrust and tilt limits").
-  double thrust_max = 0.42;
+  double thrust_max = 0.43;
   // The least collective thrust the planner plans and the position loop commands in a trial
   // (Tracking to GoalHover; take-off and landing keep the whole range) (N). The
   // paper's bound was 0, and its plans cut the thrust to dive: at a legacy command under the

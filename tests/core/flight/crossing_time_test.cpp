@@ -40,12 +40,12 @@ model::State at_rest(const Vector3d& position) {
   return x;
 }
 
-// PipelineSettings' defaults, the shipped vehicle's: 32 g, 0.42 N planned, 0.15 N least, 52°.
+// PipelineSettings' defaults, the shipped vehicle's: 32 g, 0.43 N planned, 0.15 N least, 52°.
 const ReachEnvelope kEnvelope = reach_envelope(PipelineSettings{});
 
 TEST(ReachUsage, TheEnvelopeIsTheShippedVehicles) {
   EXPECT_DOUBLE_EQ(kEnvelope.mass, 0.032);
-  EXPECT_DOUBLE_EQ(kEnvelope.thrust_max, 0.42);
+  EXPECT_DOUBLE_EQ(kEnvelope.thrust_max, 0.43);
   EXPECT_DOUBLE_EQ(kEnvelope.thrust_min, 0.15);
   EXPECT_NEAR(kEnvelope.max_tilt * 180 / M_PI, 52.0, 1e-12);
 }
@@ -54,8 +54,8 @@ TEST(ReachUsage, MoreTimeNeedsLessAndNoTimeIsOutOfReach) {
   const auto hoop = thrown(2.5, 2.0);
   const model::State x = at_rest({-1, 0, 2.0});
   const double t_p = hoop.t_wp;
-  // 1 m level: with 1 s to go the tilt (13.5° of 44°) is the largest share, and within half;
-  // with 0.75 s (the paper's task) it is 24°, more than half; 0.45 s needs more than 44°.
+  // 1 m level: with 1 s to go the tilt (13.5° of 52°) is the largest share, and within half;
+  // with 0.75 s (the paper's task) it is 24°, more; 0.45 s needs 56°, more than 52°.
   const double roomy = reach_usage(x, t_p - 1.0, hoop, t_p, kEnvelope);
   const double paper = reach_usage(x, t_p - 0.75, hoop, t_p, kEnvelope);
   EXPECT_LE(roomy, CrossingTime::kUsageMax);
