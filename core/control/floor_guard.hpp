@@ -17,9 +17,11 @@ class FloorGuard {
   // Of the braking margin the decision counts on: the rest covers a thrust scale learned a
   // little high and the lag of the attitude loop's own settling.
   static constexpr double kBrakeShare = 0.8;
-  // s from the decision to braking thrust: the attitude loop turning a 52° dash upright
-  // (about 0.1 s), the motors' lag (62.5 ms) and the radio.
-  static constexpr double kReactionTime = 0.2;
+  // s counted at the fall's speed before the braking thrust acts: the attitude loop turning a
+  // 52° dash upright, the motors' lag (62.5 ms) and the radio. In a traced descent the tilt
+  // took 0.15 s to come back from 54° to 23° and the fall grew by 0.33 m/s meanwhile; with
+  // 0.2 s one trial of 40 came down to 9 cm, with 0.25 s the lowest is 18 cm.
+  static constexpr double kReactionTime = 0.25;
   // m above the geofence's floor to stop: the quad's own radius, the overshoot of the loop
   // turning from braking back to the plan, and the ground effect's first few centimetres.
   static constexpr double kClearance = 0.3;

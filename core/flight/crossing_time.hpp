@@ -30,14 +30,22 @@ struct ReachEnvelope {
   double max_tilt = 0.0;    // rad: the loop's roll and pitch limit
   // s before a new plan moves the quad: radio, the attitude loop and the motors' lag
   double delay = 0.08;
+  // The floor guard's (core/control/floor_guard.hpp): the height it stops above (NaN: none)
+  // and the braking the rotors' cap gives over the hover (m/s²).
+  double floor = NAN;
+  double brake = 0.0;
 };
 
 // The share of its margins a constant acceleration from the state x at t needs to put the
 // quad on the hoop's centre at t_c, arriving at any velocity: the largest of the thrust above
-// the hover over (thrust_max − hover), the tilt over max_tilt, and the thrust below the hover
-// over (hover − thrust_min). 1 is all of a margin; above 1, or infinity (no time left, or a
-// fall faster than free fall), is out of reach. It is a bound, not a plan: a real path also
-// needs its crossing velocity, to turn its attitude and to brake afterwards.
+// the hover over (thrust_max − hover), the tilt over max_tilt, the thrust below the hover
+// over (hover − thrust_min), and the braking its arrival's fall needs above the floor over
+// what the floor guard allows (with no floor, none). 1 is all of a margin; above 1, or
+// infinity (no time left, a fall faster than free fall, or one already past the floor's
+// room), is out of reach. It is a bound, not a plan: a real path also needs its crossing
+// velocity and to turn its attitude. The braking share took descent.yaml from 94.0 to
+// 96.0 % clean (200 trials; 89.3 → 92.3 % on 300 of seed 2), where the crossing had been
+// aimed so low that the guard braked the quad out of it.
 double reach_usage(const model::State& x, double t, const slq::ProjectileWaypoint::Params& hoop,
                    double t_c, const ReachEnvelope& envelope);
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/control/floor_guard.hpp"
+
 namespace hoop::flight {
 
 estimation::HoopPredictorSettings predictor_settings(const PipelineSettings& s) {
@@ -26,6 +28,9 @@ ReachEnvelope reach_envelope(const PipelineSettings& s) {
   e.thrust_max = s.vehicle.thrust_max;
   e.thrust_min = s.vehicle.thrust_min;
   e.max_tilt = s.tracking.max_tilt_deg * M_PI / 180.0;
+  e.floor = s.geofence_min[2] + control::FloorGuard::kClearance;
+  const double hover = s.vehicle.hover_thrust();
+  e.brake = (s.thrust_map.collective_max() - hover) * s.vehicle.gravity / hover;
   return e;
 }
 

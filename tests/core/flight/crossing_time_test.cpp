@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/control/floor_guard.hpp"
 #include "core/estimation/hoop_predictor.hpp"
 #include "core/flight/replanner.hpp"
 #include "tests/core/slq/slq_fixtures.hpp"
@@ -85,6 +86,41 @@ TEST(ReachUsage, AFallFasterThanFreeFallIsOutOfReach) {
   const model::State x = at_rest({-0.2, 0, 4.0});
   EXPECT_EQ(reach_usage(x, hoop.t_wp - 0.3, hoop, hoop.t_wp, kEnvelope),
             std::numeric_limits<double>::infinity());
+}
+
+TEST(ReachUsage, TheEnvelopeKnowsTheFloorGuard) {
+  // 0.3 m above the default geofence's floor; the rotors' 0.4395 N over the 0.314 N hover.
+  EXPECT_DOUBLE_EQ(kEnvelope.floor, 0.0 + control::FloorGuard::kClearance);
+  EXPECT_NEAR(kEnvelope.brake, (0.4395 - 0.032 * kG) / 0.032, 0.01);
+}
+
+// descent.yaml's task late in a low throw: 1 m across and 0.4 m down onto a hoop that has
+// fallen to 0.9 m, with 0.6 s to go. The fall the constant acceleration arrives with,
+// 2 × 0.4 / 0.52 = 1.5 m/s, could not be braked in the 24 cm left above the guard's floor:
+// that share is the largest, where every other margin is within reach.
+TEST(ReachUsage, AFallTheFloorGuardCouldNotStopIsCountedAgainstItsBraking) {
+  const auto hoop = thrown(1.9, 1.6);
+  const double t_c = hoop.t_wp + 0.2;
+  const Vector3d centre = slq::ProjectileWaypoint::centre(hoop, t_c);
+  ASSERT_NEAR(centre[2], 0.9, 0.05);
+  const double t = t_c - 0.6;
+  const double tau = 0.6 - kEnvelope.delay;
+  const model::State x = at_rest(centre + Vector3d(-1.0, 0, 0.4));
+  const double vz = -2.0 * 0.4 / tau;
+  const double room = centre[2] + vz * control::FloorGuard::kReactionTime - kEnvelope.floor;
+  ASSERT_GT(room, 0.0);
+  const double usage = reach_usage(x, t, hoop, t_c, kEnvelope);
+  EXPECT_NEAR(usage, vz * vz / (2 * control::FloorGuard::kBrakeShare * kEnvelope.brake * room),
+              1e-9);
+  EXPECT_GT(usage, 1.0);
+  ReachEnvelope open = kEnvelope;  // no floor
+  open.floor = NAN;
+  EXPECT_LT(reach_usage(x, t, hoop, t_c, open), 1.0);
+  // From 0.8 m above it the fall (3.1 m/s) has no room at all: out of reach, though the thrust
+  // still points up.
+  const model::State high = at_rest(centre + Vector3d(-1.0, 0, 0.8));
+  EXPECT_EQ(reach_usage(high, t, hoop, t_c, kEnvelope), std::numeric_limits<double>::infinity());
+  EXPECT_LT(reach_usage(high, t, hoop, t_c, open), std::numeric_limits<double>::infinity());
 }
 
 TEST(CrossingTime, AReachablePassageIsKept) {
