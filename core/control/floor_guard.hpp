@@ -9,6 +9,7 @@
 // all of it (docs/design.md "The floor guard").
 
 #include <cmath>
+#include <limits>
 
 namespace hoop::control {
 
@@ -31,12 +32,17 @@ class FloorGuard {
   // limit gives over the hover (m/s²). A non-finite floor, or no margin to brake with, is off.
   FloorGuard(double floor, double brake) : floor_(floor), brake_(brake) {}
 
-  // Whether a quad at height z falling at vz (m, m/s) must brake now. Never throws.
-  bool must_brake(double z, double vz) const {
-    if (!std::isfinite(floor_) || !(brake_ > 0.0) || !(vz < 0.0)) return false;
+  // The braking a quad at height z falling at vz (m, m/s) needs to stop above the floor, over
+  // the share of the margin the guard counts on: 0 when it is not falling (or the guard is
+  // off), infinity when the fall leaves no room at all. Never throws.
+  double usage(double z, double vz) const {
+    if (!active() || !(vz < 0.0)) return 0.0;
     const double room = z + vz * kReactionTime - floor_;
-    return !(room > 0.0) || vz * vz > 2.0 * kBrakeShare * brake_ * room;
+    if (!(room > 0.0)) return std::numeric_limits<double>::infinity();
+    return vz * vz / (2.0 * kBrakeShare * brake_ * room);
   }
+  // Whether that quad must brake now: it needs more than the share.
+  bool must_brake(double z, double vz) const { return usage(z, vz) > 1.0; }
   bool active() const { return std::isfinite(floor_) && brake_ > 0.0; }
 
  private:

@@ -28,16 +28,10 @@ double reach_usage(const model::State& x, double t, const slq::ProjectileWaypoin
   const double climb = std::max(0.0, e.mass * f.norm() - hover) / (e.thrust_max - hover);
   const double tilt = std::atan2(f.head<2>().norm(), f[2]) / e.max_tilt;
   const double fall = std::max(0.0, hover - e.mass * f[2]) / (hover - e.thrust_min);
-  // And the braking a fall through the hoop at the arrival's speed needs, over what the floor
-  // guard allows: at 1 the guard would brake at the crossing itself.
-  double brake = 0.0;
-  const double vz = v[2] + a[2] * tau;
-  if (std::isfinite(e.floor) && e.brake > 0.0 && vz < 0.0) {
-    const double room = slq::ProjectileWaypoint::centre(hoop, t_c)[2] +
-                        vz * control::FloorGuard::kReactionTime - e.floor;
-    brake = room > 0.0 ? vz * vz / (2.0 * control::FloorGuard::kBrakeShare * e.brake * room)
-                       : kInfinity;
-  }
+  // And the braking the arrival's fall through the hoop needs, over what the floor guard
+  // allows: at 1 the guard would brake at the crossing itself.
+  const double brake = control::FloorGuard(e.floor, e.brake)
+                           .usage(slq::ProjectileWaypoint::centre(hoop, t_c)[2], v[2] + a[2] * tau);
   return std::max({climb, tilt, fall, brake});
 }
 

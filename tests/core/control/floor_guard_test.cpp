@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace hoop::control {
 namespace {
@@ -32,6 +33,15 @@ TEST(FloorGuard, TheThresholdIsTheStoppingDistanceAfterTheReaction) {
   const double z = kFloor - vz * FloorGuard::kReactionTime + stop;  // exactly enough room
   EXPECT_FALSE(guard.must_brake(z + 0.01, vz));
   EXPECT_TRUE(guard.must_brake(z - 0.01, vz));
+}
+
+TEST(FloorGuard, ItsUsageIsTheBrakingNeededOverTheShareCountedOn) {
+  const FloorGuard guard(kFloor, kBrake);
+  const double room = 1.5 - 2.0 * FloorGuard::kReactionTime - kFloor;
+  EXPECT_DOUBLE_EQ(guard.usage(1.5, -2.0), 4.0 / (2.0 * FloorGuard::kBrakeShare * kBrake * room));
+  EXPECT_EQ(guard.usage(1.5, 0.3), 0.0);
+  EXPECT_EQ(guard.usage(0.2, -1.0), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(FloorGuard().usage(0.2, -1.0), 0.0);
 }
 
 TEST(FloorGuard, WithoutAFloorOrAMarginItIsOff) {
