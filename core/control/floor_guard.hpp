@@ -15,9 +15,11 @@ namespace hoop::control {
 
 class FloorGuard {
  public:
-  // Of the braking margin the decision counts on: the rest covers a thrust scale learned a
-  // little high and the lag of the attitude loop's own settling.
-  static constexpr double kBrakeShare = 0.8;
+  // Of the braking margin the decision counts on: the rest covers a fall that goes on growing
+  // while the attitude comes upright, a decision taken a tick late, and a thrust scale learned
+  // a little high. With 0.8, 3 of 1000 descent.yaml trials still hit the floor; with 0.7 none
+  // (clean 91.3 → 90.6 %).
+  static constexpr double kBrakeShare = 0.7;
   // s counted at the fall's speed before the braking thrust acts: the attitude loop turning a
   // 52° dash upright, the motors' lag (62.5 ms) and the radio. In a traced descent the tilt
   // took 0.15 s to come back from 54° to 23° and the fall grew by 0.33 m/s meanwhile; with
