@@ -28,6 +28,16 @@ class FloorGuard {
   // m above the geofence's floor to stop: the quad's own radius, the overshoot of the loop
   // turning from braking back to the plan, and the ground effect's first few centimetres.
   static constexpr double kClearance = 0.3;
+  // m/s: a slower fall is a touchdown, not a crash (a landing comes down at 0.4 m/s), and a
+  // hover near the floor must not be sent the whole limit for its mocap noise.
+  static constexpr double kSlowestFall = 0.25;
+
+  // The height the guard stops above, over a floor at `ground` (m).
+  static double floor_over(double ground) { return ground + kClearance; }
+  // The vertical acceleration a thrust limit gives over the hover (m/s²).
+  static double braking(double thrust_limit, double hover_thrust, double gravity) {
+    return hover_thrust > 0.0 ? (thrust_limit - hover_thrust) * gravity / hover_thrust : 0.0;
+  }
 
   FloorGuard() = default;  // off
   // `floor` is the height to stop above (m); `brake` the vertical acceleration the thrust
@@ -35,10 +45,11 @@ class FloorGuard {
   FloorGuard(double floor, double brake) : floor_(floor), brake_(brake) {}
 
   // The braking a quad at height z falling at vz (m, m/s) needs to stop above the floor, over
-  // the share of the margin the guard counts on: 0 when it is not falling (or the guard is
-  // off), infinity when the fall leaves no room at all. Never throws.
+  // the share of the margin the guard counts on: 0 when it falls slower than kSlowestFall
+  // (or the guard is off, or a value is not a number), infinity when the fall leaves no room
+  // at all. Never throws.
   double usage(double z, double vz) const {
-    if (!active() || !(vz < 0.0)) return 0.0;
+    if (!active() || !std::isfinite(z) || !(vz < -kSlowestFall)) return 0.0;
     const double room = z + vz * kReactionTime - floor_;
     if (!(room > 0.0)) return std::numeric_limits<double>::infinity();
     return vz * vz / (2.0 * kBrakeShare * brake_ * room);

@@ -103,12 +103,10 @@ AttitudeCommand PositionController::update(const Measurement& m, const Reference
   const double planned_vertical = r.thrust * std::cos(r.roll) * std::cos(r.pitch);
   double wanted_vertical = planned_vertical + vertical;
   // Falling faster than the floor leaves room to brake: all of the limit, upright.
-  if (guard_hover_ > 0.0 && guard_gravity_ > 0.0) {
-    const FloorGuard guard(guard_floor_,
-                           (thrust_max_ - guard_hover_) * guard_gravity_ / guard_hover_);
-    if (guard.must_brake(m.position[2], m.velocity[2])) {
-      wanted_vertical = std::max(wanted_vertical, thrust_max_);
-    }
+  const FloorGuard guard(guard_floor_,
+                         FloorGuard::braking(thrust_max_, guard_hover_, guard_gravity_));
+  if (guard.must_brake(m.position[2], m.velocity[2])) {
+    wanted_vertical = std::max(wanted_vertical, thrust_max_);
   }
   // The tilt at which the limit still gives the vertical force wanted: beyond it the thrust
   // saturates and the height is what is lost (a climbing dash crossed the hoop low).

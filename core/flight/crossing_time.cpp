@@ -30,8 +30,10 @@ double reach_usage(const model::State& x, double t, const slq::ProjectileWaypoin
   const double fall = std::max(0.0, hover - e.mass * f[2]) / (hover - e.thrust_min);
   // And the braking the arrival's fall through the hoop needs, over what the floor guard
   // allows: at 1 the guard would brake at the crossing itself.
-  const double brake = control::FloorGuard(e.floor, e.brake)
-                           .usage(slq::ProjectileWaypoint::centre(hoop, t_c)[2], v[2] + a[2] * tau);
+  const control::FloorGuard guard(e.floor,
+                                  control::FloorGuard::braking(e.thrust_cap, hover, e.gravity));
+  const double brake =
+      guard.usage(slq::ProjectileWaypoint::centre(hoop, t_c)[2], v[2] + a[2] * tau);
   return std::max({climb, tilt, fall, brake});
 }
 
@@ -62,8 +64,12 @@ double CrossingTime::choose(const model::State& x, double t,
   const double t_p = hoop.t_passage;
   if (first) kept_ = NAN;
   ReachEnvelope e = envelope_;
-  // A limit at or below the hover leaves no climb to share: the configured one is used.
-  if (std::isfinite(thrust_max) && thrust_max > e.mass * e.gravity) e.thrust_max = thrust_max;
+  // A limit at or below the hover leaves no climb to share: the configured one is used. A
+  // learned thrust scale lowers the rotors' cap, which the floor guard brakes with, alike.
+  if (std::isfinite(thrust_max) && thrust_max > e.mass * e.gravity) {
+    e.thrust_cap *= thrust_max / e.thrust_max;
+    e.thrust_max = thrust_max;
+  }
   const auto keep = [&](double t_c) {
     kept_ = t_c - t_p;
     return t_c;

@@ -31,9 +31,9 @@ struct ReachEnvelope {
   // s before a new plan moves the quad: radio, the attitude loop and the motors' lag
   double delay = 0.08;
   // The floor guard's (core/control/floor_guard.hpp): the height it stops above (NaN: none)
-  // and the braking the rotors' cap gives over the hover (m/s²).
+  // and the rotors' most, which it brakes with (N: the cap at 60000, above thrust_max).
   double floor = NAN;
-  double brake = 0.0;
+  double thrust_cap = 0.0;
 };
 
 // The share of its margins a constant acceleration from the state x at t needs to put the

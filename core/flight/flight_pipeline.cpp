@@ -525,7 +525,7 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
   // touched down at 0.7 m/s instead of 0.5).
   controller_.set_thrust_floor(trial::is_trial_flight(state_) ? settings_.vehicle.thrust_min : 0.0);
   controller_.set_floor_guard(trial::is_trial_flight(state_)
-                                  ? settings_.geofence_min[2] + control::FloorGuard::kClearance
+                                  ? control::FloorGuard::floor_over(settings_.geofence_min[2])
                                   : NAN,
                               settings_.vehicle.hover_thrust(), settings_.vehicle.gravity);
   const control::AttitudeCommand c = controller_.update(m, r, tick_dt_);

@@ -28,9 +28,8 @@ ReachEnvelope reach_envelope(const PipelineSettings& s) {
   e.thrust_max = s.vehicle.thrust_max;
   e.thrust_min = s.vehicle.thrust_min;
   e.max_tilt = s.tracking.max_tilt_deg * M_PI / 180.0;
-  e.floor = s.geofence_min[2] + control::FloorGuard::kClearance;
-  const double hover = s.vehicle.hover_thrust();
-  e.brake = (s.thrust_map.collective_max() - hover) * s.vehicle.gravity / hover;
+  e.floor = control::FloorGuard::floor_over(s.geofence_min[2]);
+  e.thrust_cap = s.thrust_map.collective_max();
   return e;
 }
 

@@ -20,10 +20,12 @@ TEST(FloorGuard, AFallTheMarginCannotStopAboveTheFloorMustBrake) {
   EXPECT_TRUE(guard.must_brake(1.5, -3.0));
   // 1 m/s down there needs 0.18 m of the 0.95 m left.
   EXPECT_FALSE(guard.must_brake(1.5, -1.0));
-  // Climbing or still, never; below the floor's height already, always while falling.
+  // Climbing or still, never; below the floor's height already, always while falling faster
+  // than a touchdown.
   EXPECT_FALSE(guard.must_brake(0.1, 0.5));
   EXPECT_FALSE(guard.must_brake(0.1, 0.0));
-  EXPECT_TRUE(guard.must_brake(0.2, -0.01));
+  EXPECT_TRUE(guard.must_brake(0.2, -0.3));
+  EXPECT_FALSE(guard.must_brake(0.2, -0.1));  // a hover's noise, or a landing's last metres
 }
 
 TEST(FloorGuard, TheThresholdIsTheStoppingDistanceAfterTheReaction) {
@@ -44,6 +46,13 @@ TEST(FloorGuard, ItsUsageIsTheBrakingNeededOverTheShareCountedOn) {
   EXPECT_EQ(FloorGuard().usage(0.2, -1.0), 0.0);
 }
 
+TEST(FloorGuard, TheBrakingIsTheLimitsMarginOverTheHoverAndTheFloorIsAboveTheGround) {
+  EXPECT_NEAR(FloorGuard::braking(0.4395, 0.32 * 0.981, 9.81), kBrake, 1e-12);
+  EXPECT_EQ(FloorGuard::braking(0.4395, 0.0, 9.81), 0.0);
+  EXPECT_DOUBLE_EQ(FloorGuard::floor_over(0.0), FloorGuard::kClearance);
+  EXPECT_DOUBLE_EQ(FloorGuard::floor_over(-1.0), FloorGuard::kClearance - 1.0);
+}
+
 TEST(FloorGuard, WithoutAFloorOrAMarginItIsOff) {
   EXPECT_FALSE(FloorGuard().active());
   EXPECT_FALSE(FloorGuard().must_brake(0.1, -5.0));
@@ -52,6 +61,7 @@ TEST(FloorGuard, WithoutAFloorOrAMarginItIsOff) {
   EXPECT_FALSE(FloorGuard(kFloor, -1.0).must_brake(0.1, -5.0));
   // A non-finite measurement is not a reason to brake, nor to throw.
   EXPECT_FALSE(FloorGuard(kFloor, kBrake).must_brake(1.0, NAN));
+  EXPECT_FALSE(FloorGuard(kFloor, kBrake).must_brake(NAN, -3.0));
 }
 
 }  // namespace

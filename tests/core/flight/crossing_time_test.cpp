@@ -56,7 +56,8 @@ TEST(ReachUsage, MoreTimeNeedsLessAndNoTimeIsOutOfReach) {
   const model::State x = at_rest({-1, 0, 2.0});
   const double t_p = hoop.t_wp;
   // 1 m level: with 1 s to go the tilt (13.5° of 52°) is the largest share, and within half;
-  // with 0.75 s (the paper's task) it is 24°, more; 0.45 s needs 56°, more than 52°.
+  // with 0.75 s (the paper's task) it is 24°, more, though still within half of 52°; 0.45 s
+  // needs 56°, more than all of it.
   const double roomy = reach_usage(x, t_p - 1.0, hoop, t_p, kEnvelope);
   const double paper = reach_usage(x, t_p - 0.75, hoop, t_p, kEnvelope);
   EXPECT_LE(roomy, CrossingTime::kUsageMax);
@@ -91,13 +92,13 @@ TEST(ReachUsage, AFallFasterThanFreeFallIsOutOfReach) {
 TEST(ReachUsage, TheEnvelopeKnowsTheFloorGuard) {
   // 0.3 m above the default geofence's floor; the rotors' 0.4395 N over the 0.314 N hover.
   EXPECT_DOUBLE_EQ(kEnvelope.floor, 0.0 + control::FloorGuard::kClearance);
-  EXPECT_NEAR(kEnvelope.brake, (0.4395 - 0.032 * kG) / 0.032, 0.01);
+  EXPECT_NEAR(kEnvelope.thrust_cap, 0.4395, 1e-4);
 }
 
 // descent.yaml's task late in a low throw: 1 m across and 0.4 m down onto a hoop that has
 // fallen to 0.9 m, with 0.6 s to go. The fall the constant acceleration arrives with,
 // 2 × 0.4 / 0.52 = 1.5 m/s, could not be braked in the 24 cm left above the guard's floor:
-// that share is the largest, where every other margin is within reach.
+// that share is the largest, where every other margin needs less than all of itself.
 TEST(ReachUsage, AFallTheFloorGuardCouldNotStopIsCountedAgainstItsBraking) {
   const auto hoop = thrown(1.9, 1.6);
   const double t_c = hoop.t_wp + 0.2;
@@ -110,8 +111,8 @@ TEST(ReachUsage, AFallTheFloorGuardCouldNotStopIsCountedAgainstItsBraking) {
   const double room = centre[2] + vz * control::FloorGuard::kReactionTime - kEnvelope.floor;
   ASSERT_GT(room, 0.0);
   const double usage = reach_usage(x, t, hoop, t_c, kEnvelope);
-  EXPECT_NEAR(usage, vz * vz / (2 * control::FloorGuard::kBrakeShare * kEnvelope.brake * room),
-              1e-9);
+  const double brake = (kEnvelope.thrust_cap - 0.032 * kG) / 0.032;
+  EXPECT_NEAR(usage, vz * vz / (2 * control::FloorGuard::kBrakeShare * brake * room), 1e-9);
   EXPECT_GT(usage, 1.0);
   ReachEnvelope open = kEnvelope;  // no floor
   open.floor = NAN;
