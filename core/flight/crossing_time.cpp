@@ -63,13 +63,7 @@ double CrossingTime::choose(const model::State& x, double t,
                             bool first) {
   const double t_p = hoop.t_passage;
   if (first) kept_ = NAN;
-  ReachEnvelope e = envelope_;
-  // A limit at or below the hover leaves no climb to share: the configured one is used. A
-  // learned thrust scale lowers the rotors' cap, which the floor guard brakes with, alike.
-  if (std::isfinite(thrust_max) && thrust_max > e.mass * e.gravity) {
-    e.thrust_cap *= thrust_max / e.thrust_max;
-    e.thrust_max = thrust_max;
-  }
+  const ReachEnvelope e = envelope_.under_limit(thrust_max);
   const auto keep = [&](double t_c) {
     kept_ = t_c - t_p;
     return t_c;

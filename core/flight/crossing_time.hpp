@@ -34,6 +34,19 @@ struct ReachEnvelope {
   // and the rotors' most, which it brakes with (N: the cap at 60000, above thrust_max).
   double floor = NAN;
   double thrust_cap = 0.0;
+
+  // The envelope under a plan's limit `thrust_max` (N): a learned thrust scale lowers the
+  // plan's limit and the rotors' cap alike, so the cap follows the limit's ratio. A limit at or
+  // below the hover leaves no climb to share, and a non-finite one is none: the envelope is
+  // kept as it is.
+  ReachEnvelope under_limit(double limit) const {
+    ReachEnvelope e = *this;
+    if (std::isfinite(limit) && limit > mass * gravity && thrust_max > 0.0) {
+      e.thrust_cap = thrust_cap * limit / thrust_max;
+      e.thrust_max = limit;
+    }
+    return e;
+  }
 };
 
 // The share of its margins a constant acceleration from the state x at t needs to put the

@@ -95,6 +95,21 @@ TEST(ReachUsage, TheEnvelopeKnowsTheFloorGuard) {
   EXPECT_NEAR(kEnvelope.thrust_cap, 0.4395, 1e-4);
 }
 
+// A weak vehicle's learned scale k lowers the plan's limit to thrust_max / k, and the rotors'
+// cap the floor guard brakes with by the same ratio; a limit that leaves no climb is ignored.
+TEST(ReachEnvelope, UnderALowerLimitTheRotorsCapFollowsIt) {
+  const ReachEnvelope weak = kEnvelope.under_limit(kEnvelope.thrust_max / 1.1);
+  EXPECT_DOUBLE_EQ(weak.thrust_max, kEnvelope.thrust_max / 1.1);
+  EXPECT_NEAR(weak.thrust_cap, kEnvelope.thrust_cap / 1.1, 1e-12);
+  EXPECT_EQ(weak.floor, kEnvelope.floor);
+  for (const double none :
+       {0.3, static_cast<double>(NAN), std::numeric_limits<double>::infinity()}) {
+    const ReachEnvelope kept = kEnvelope.under_limit(none);
+    EXPECT_EQ(kept.thrust_max, kEnvelope.thrust_max) << none;
+    EXPECT_EQ(kept.thrust_cap, kEnvelope.thrust_cap) << none;
+  }
+}
+
 // descent.yaml's task late in a low throw: 1 m across and 0.4 m down onto a hoop that has
 // fallen to 0.9 m, with 0.6 s to go. The fall the constant acceleration arrives with,
 // 2 × 0.4 / 0.52 = 1.5 m/s, could not be braked in the 24 cm left above the guard's floor:
