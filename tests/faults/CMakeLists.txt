@@ -19,8 +19,9 @@ add_dependencies(hoop_fault_tests hoopd hoopctl hoopsim)
 gtest_discover_tests(hoop_fault_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS faults TIMEOUT 180)
 
 # The harness's own parts, fast and deterministic enough for the default pass: the verdicts
-# on made-up truth, and the relay between two local sockets.
+# on made-up truth, the relay between two local sockets, and the free ports.
 add_executable(hoop_fault_harness_tests
+  free_ports_test.cpp
   udp_relay.cpp
   udp_relay_test.cpp
   world_truth.cpp

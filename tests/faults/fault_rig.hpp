@@ -24,6 +24,7 @@
 
 #include "tests/faults/udp_relay.hpp"
 #include "tests/faults/world_truth.hpp"
+#include "tests/free_ports.hpp"
 #include "tests/integration/process_rig.hpp"
 #include "tests/tools/hoopsim_process.hpp"
 
@@ -40,7 +41,7 @@ class FaultRig {
   explicit FaultRig(const RigOptions& o = {}) : options_(o) {
     char dir[] = "/tmp/hoop-fault-XXXXXX";
     dir_ = mkdtemp(dir);
-    const int base = 40000 + static_cast<int>(getpid() % 2000) * 8;
+    const int base = free_udp_block(5);  // natnet, its relay, crtp, its relay, natnet data
     natnet_ = base;
     natnet_relay_ = base + 1;
     crtp_ = base + 2;

@@ -18,6 +18,7 @@
 
 #include "io/dds/dds_entities.hpp"
 #include "io/dds/dds_msgs.hpp"
+#include "tests/free_ports.hpp"
 #include "tests/integration/process_rig.hpp"
 #include "tests/io/dds/dds_test_support.hpp"
 #include "tests/tools/hoopsim_process.hpp"
@@ -35,7 +36,7 @@ struct Ports {
   int natnet, data, crtp;
 };
 Ports ports() {
-  const int base = 30000 + static_cast<int>(getpid() % 3000) * 10;
+  const int base = hoop::testing::free_udp_block(3);
   return {base, base + 1, base + 2};
 }
 

@@ -1,8 +1,8 @@
 // `hoopsim serve` as a process, driven the way hoopd drives it: a NatNet client on its command
 // port (CONNECT, REQUEST_MODELDEF, frames) and a Crazyflie client on its CRTP UDP port
 // (setpoints, the hoopsim.throw param, a pm.vbat log block), then SIGTERM; and the set-up
-// errors (a bad scenario, a port in use) that exit 2. Ports come from the pid (below the
-// kernel's ephemeral range), so that test processes side by side do not collide.
+// errors (a bad scenario, a port in use) that exit 2. Ports are ones the kernel found free
+// (tests/free_ports.hpp), so that test processes side by side do not collide.
 
 #include <arpa/inet.h>
 #include <fcntl.h>
@@ -32,6 +32,7 @@
 #include "io/wire/natnet_frame.hpp"
 #include "io/wire/natnet_message.hpp"
 #include "io/wire/natnet_modeldef.hpp"
+#include "tests/free_ports.hpp"
 #include "tests/tools/hoopsim_process.hpp"
 
 namespace {
@@ -40,9 +41,10 @@ using namespace std::chrono_literals;
 namespace wire = hoop::io::wire;
 using Clock = std::chrono::steady_clock;
 
-// 16 ports per test process, in 20000..31999.
+// 16 ports per test process (tests/free_ports.hpp), chosen at its first use.
 std::uint16_t port_base() {
-  return static_cast<std::uint16_t>(20000 + (getpid() * 16) % 12000);
+  static const std::uint16_t base = hoop::testing::free_udp_block(16);
+  return base;
 }
 
 using Hoopsim = hoop::testing::HoopsimProcess;

@@ -21,6 +21,7 @@
 #include "io/mocap/natnet_source.hpp"
 #include "io/monotonic_clock.hpp"
 #include "io/wire/natnet_frame.hpp"
+#include "tests/free_ports.hpp"
 
 namespace hoop::io {
 namespace {
@@ -48,7 +49,7 @@ std::vector<std::uint8_t> frame_bytes(std::int32_t number, float x) {
 
 void BM_NatnetDatagramToObserver(benchmark::State& state) {
   // A port of its own per process, so that parallel runs do not share a group and port.
-  const auto port = static_cast<std::uint16_t>(20000 + getpid() % 20000);
+  const auto port = hoop::testing::free_udp_port();
   const std::string uri_text =
       "natnet://239.255.42.99:" + std::to_string(port) + "?server=127.0.0.1&iface=127.0.0.1";
   const auto endpoint = uri::parse_mocap_uri(uri_text);

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "tests/counting_allocator.hpp"
+#include "tests/free_ports.hpp"
 #include "tests/io/mocap/fake_motive.hpp"
 
 namespace hoop::io {
@@ -28,18 +29,7 @@ using testing::tracked;
 using wire::NatnetRigidBody;
 using wire::NatnetVersion;
 
-// A free UDP port on loopback (bound and released; the tests that need one bind it at once).
-std::uint16_t free_port() {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  socklen_t len = sizeof a;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
-  ::close(fd);
-  return ntohs(a.sin_port);
-}
+using hoop::testing::free_udp_port;
 
 // Linux turns on receive timestamps for the whole host a moment after the first socket asks
 // (a deferred static key), and off again when the last one closes; datagrams in between are
@@ -84,7 +74,7 @@ class NatnetSourceTest : public ::testing::Test {
     uri::NatnetEndpoint e;
     e.host = "127.0.0.1";
     e.multicast = false;
-    e.port = free_port();
+    e.port = free_udp_port();
     e.up = up;
     auto options = options_for(motive);
     options.retry_interval_s = retry_interval_s;
@@ -198,7 +188,7 @@ TEST_F(NatnetSourceTest, SendsKeepalivesWithinTheInterval) {
   uri::NatnetEndpoint e;
   e.host = "127.0.0.1";
   e.multicast = false;
-  e.port = free_port();
+  e.port = free_udp_port();
   auto options = options_for(motive);
   options.keepalive_interval_s = 0.1;
   auto source = open_natnet_source(e, {"1", ""}, time_base, options);
@@ -337,7 +327,7 @@ TEST_F(NatnetSourceTest, WithoutServerInfoFramesAreDecodedInTheLayoutTheyParseAs
   uri::NatnetEndpoint e;
   e.host = "127.0.0.1";
   e.multicast = false;
-  e.port = free_port();
+  e.port = free_udp_port();
   auto options = options_for(motive);
   options.server_info_timeout_s = 0.05;
   options.retry_interval_s = 0.05;
@@ -373,7 +363,7 @@ TEST_F(NatnetSourceTest, MulticastOnLoopbackOrTheClearReason) {
   motive.set_bodies({{"cf1", 4}});
   uri::NatnetEndpoint e;
   e.host = "239.255.42.99";
-  e.port = free_port();
+  e.port = free_udp_port();
   e.multicast = true;
   e.server = "127.0.0.1";
   e.iface = "127.0.0.1";
@@ -403,7 +393,7 @@ TEST_F(NatnetSourceTest, SetUpErrorsSayWhatFailed) {
   uri::NatnetEndpoint e;
   e.host = "127.0.0.1";
   e.multicast = false;
-  e.port = free_port();
+  e.port = free_udp_port();
   e.iface = "192.0.2.1";  // TEST-NET-1: no machine's address
   auto r = open_natnet_source(e, {"3", ""}, time_base, options_for(motive));
   ASSERT_FALSE(r);

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "io/dds/ros_conversions.hpp"
+#include "tests/free_ports.hpp"
 #include "tests/io/dds/dds_test_support.hpp"
 #include "tests/tools/hoopsim_process.hpp"
 
@@ -35,10 +36,9 @@ namespace dds_testing = hoop::io::testing;
 
 using Child = hoop::testing::HoopsimProcess;
 
-// The CRTP port: hoopsim_serve_test.cpp takes base + 0..14 of the same per-pid block of 16
-// (its tests and these run one after another in one process, or in processes of their own).
+// A CRTP port nobody holds (tests/free_ports.hpp).
 std::string crtp_uri() {
-  return "udp://127.0.0.1:" + std::to_string(20000 + (getpid() * 16) % 12000 + 15);
+  return "udp://127.0.0.1:" + std::to_string(hoop::testing::free_udp_port());
 }
 
 // "mocap=120 Hz" from the world line.
