@@ -82,6 +82,9 @@ void FlightRuntime::kill() {
 }
 
 CommandAck FlightRuntime::command(Event event, double timeout_s, bool dry) {
+  // Two producers on the command ring, or two consumers of the answers, lose commands and
+  // answers (each caller then timed out on the other's): one caller at a time.
+  const std::lock_guard<std::mutex> one_caller(command_mutex_);
   const std::uint64_t seq = ++next_seq_;
   if (!commands_.push({seq, event, dry})) {
     return {seq, false, snapshot().state, "the control loop's command queue is full"};

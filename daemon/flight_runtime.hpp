@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <mutex>
 #include <string_view>
 
 #include "core/flight/flight_pipeline.hpp"
@@ -180,9 +181,13 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
   // Any thread: motors off now. The radio thread sends the stop within its next period and
   // sends nothing else until the vehicle is disarmed; the control task enters Emergency.
   void kill();
-  // One thread only (the control socket's): an operator command, answered by the control
-  // task within `timeout_s` (on the time source: it waits in its sleep_until). `dry`: a
-  // trigger for a dry-run trial (FlightPipeline::command).
+  // Any thread but the tasks': an operator command, answered by the control task within
+  // `timeout_s` (on the time source: it waits in its sleep_until). `dry`: a trigger for a
+  // dry-run trial (FlightPipeline::command). The daemon has two callers, the control socket's
+  // thread and the main thread (SIGTERM's landing); they are served one at a time, each
+  // command with its answer, so one may wait for another's (at most its timeout, 0.25 s in
+  // the daemon). The rings stay single-producer, single-consumer, and the control task takes
+  // no lock.
   CommandAck command(trial::Event event, double timeout_s, bool dry = false);
 
   ControlSnapshot snapshot() const { return snapshot_.load(); }
@@ -278,7 +283,8 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
   std::atomic<bool> airborne_pending_{false};  // control → radio: link.resume_airborne()
   std::atomic<std::int64_t> kill_requested_ns_{0};
   std::atomic<double> kill_to_stop_ms_{-1.0};
-  std::uint64_t next_seq_ = 0;  // the command thread's
+  std::mutex command_mutex_;    // one caller of command() at a time
+  std::uint64_t next_seq_ = 0;  // under command_mutex_
 
   // The control thread's own.
   ControlSnapshot view_;

@@ -134,6 +134,9 @@ if(HOOP_BUILD_TESTS)
     daemon/virtual_scheduler_test.cpp
   )
   target_link_libraries(hoop_daemon_tests PRIVATE hoop_daemon)
+  # The runtime's own threads: the tsan preset runs these under ThreadSanitizer.
+  hoop_test(hoop_daemon_thread_tests daemon/flight_runtime_threads_test.cpp LABELS concurrency)
+  target_link_libraries(hoop_daemon_thread_tests PRIVATE hoop_daemon)
 
   add_subdirectory(daemon/rt)
   add_subdirectory(daemon/control)
