@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 namespace hoop::daemon {
 
@@ -50,9 +51,10 @@ FlightRuntime::FlightRuntime(const flight::PipelineSettings& settings, const Run
       pipeline_(settings),
       replanner_(settings, &rt::monotonic_ns),
       channel_(settings.planner.knots),
-      control_(pipeline_, channel_, *this, this, limits.tick_on_mocap ? &control_wake_ : nullptr),
+      control_(pipeline_, channel_, *this, this, limits.tick_on_mocap ? &control_wake_ : nullptr,
+               this),
       // Real time has already passed when the answer is posted: no modelled delay.
-      planner_(replanner_, channel_, ComputeDelay{0.0, false}, kPlannerPoll),
+      planner_(replanner_, channel_, ComputeDelay{0.0, false}, kPlannerPoll, this),
       radio_(*this, limits.pose_stream),
       scorer_(limits.hoop_radius, limits.tube_radius, limits.quad_radius, settings.vehicle.gravity),
       forecasts_(settings.passage_height) {}
@@ -62,9 +64,32 @@ void FlightRuntime::seed_last_trial(const TrialRecord& trial) {
   snapshot_.store(view_);
 }
 
+void FlightRuntime::on_exception(const char* task, double now, const char* what,
+                                 bool stopped) noexcept {
+  ExceptionNote note;
+  note.count = exceptions_.fetch_add(1, std::memory_order_acq_rel) + 1;
+  note.t = now;
+  note.task = task;
+  note.stopped = stopped;
+  std::strncpy(note.what, what ? what : "", sizeof note.what - 1);
+  if (!exception_writing_.test_and_set(std::memory_order_acquire)) {
+    exception_.store(note);
+    exception_writing_.clear(std::memory_order_release);
+  }
+  if (stopped) kill();  // the radio's stop: it does not need the control loop
+}
+
 void FlightRuntime::ingest(io::MocapSource& source, const std::atomic<bool>& stop) {
   while (!stop.load(std::memory_order_acquire)) {
-    const auto frame = source.receive(0.05);
+    std::optional<flight::MocapFrame> frame;
+    try {
+      frame = source.receive(0.05);
+    } catch (const std::exception& e) {
+      on_exception("ingest", static_cast<double>(time_.now_ns()) * 1e-9, e.what(), false);
+    } catch (...) {
+      on_exception("ingest", static_cast<double>(time_.now_ns()) * 1e-9,
+                   "an exception that is not a std::exception", false);
+    }
     if (!frame) continue;
     const FrameRecord record = to_record(*frame, time_.now_ns());
     frames_.push(record);
@@ -313,6 +338,18 @@ void FlightRuntime::after_tick(double now, const control::LegacySetpoint& setpoi
 }
 
 void FlightRuntime::RadioTask::run(double now) {
+  // An exception from the link (its driver, a codec's check) is reported and the next run
+  // tries again: a link that keeps failing stops answering, which is the link-loss failsafe.
+  try {
+    service(now);
+  } catch (const std::exception& e) {
+    r_.on_exception(name(), now, e.what(), false);
+  } catch (...) {
+    r_.on_exception(name(), now, "an exception that is not a std::exception", false);
+  }
+}
+
+void FlightRuntime::RadioTask::service(double now) {
   io::RadioLink& link = r_.link_;
   if (r_.stop_now_.exchange(false, std::memory_order_acq_rel)) {
     link.send_stop(now);

@@ -145,6 +145,15 @@ struct RuntimeLimits {
 AckReason arm_refusal_for_firmware(const io::FirmwareInfo& firmware,
                                    firmware::PowerPath configured);
 
+// The last exception a thread of the runtime caught (ExceptionSink), for the log.
+struct ExceptionNote {
+  std::uint64_t count = 0;  // caught so far, on all threads
+  double t = 0.0;           // s (the task's clock) of the last
+  const char* task = "";    // "control", "planner", "radio" or "ingest" (static)
+  bool stopped = false;     // the failsafe stopped the motors
+  char what[160] = {};      // its text, cut to fit
+};
+
 // The newest frame's quad pose as plain words (ingest → radio thread).
 struct QuadPoseRecord {
   double capture_time = 0.0;
@@ -160,7 +169,7 @@ class TrialHooks {
   virtual void on_trigger(double /*now*/) {}
 };
 
-class FlightRuntime final : private ControlHooks, private SetpointSink {
+class FlightRuntime final : private ControlHooks, private SetpointSink, private ExceptionSink {
  public:
   static constexpr double kPlannerPoll = 0.002;  // s: a request waits at most this
   // s: the link's service period; a setpoint wakes the radio thread at once.
@@ -175,7 +184,9 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
   Task& control_task() { return control_; }
   Task& planner_task() { return planner_; }
   Task& radio_task() { return radio_; }
-  // The ingest thread's body: every frame from `source` into the control task's ring.
+  // The ingest thread's body: every frame from `source` into the control task's ring. An
+  // exception from the source is reported (last_exception) and the loop goes on: a source
+  // that keeps failing is stale mocap, which the pipeline's failsafe handles.
   void ingest(io::MocapSource& source, const std::atomic<bool>& stop);
 
   // Any thread: motors off now. The radio thread sends the stop within its next period and
@@ -191,6 +202,9 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
   CommandAck command(trial::Event event, double timeout_s, bool dry = false);
 
   ControlSnapshot snapshot() const { return snapshot_.load(); }
+  // Any thread: the last exception a task or the ingest loop caught (count 0: none). The
+  // control task's first is its failsafe (a landing in flight), its second in a row a kill.
+  ExceptionNote last_exception() const { return exception_.load(); }
   io::LinkStatus link_status() const { return link_status_.load(); }
   // The control loop's health, for the watchdog: ticks so far and the last tick's time.
   std::uint64_t heartbeat() const { return snapshot().ticks; }
@@ -229,10 +243,11 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
     RadioTask(FlightRuntime& r, const PoseStreamSettings& poses) : r_(r), poses_(poses) {}
     const char* name() const override { return "radio"; }
     double period() const override { return kRadioPeriod; }
-    void run(double now) override;
+    void run(double now) override;  // never throws (see service)
     const std::atomic<std::uint32_t>* wake_word() const override { return &r_.radio_wake_; }
 
    private:
+    void service(double now);
     FlightRuntime& r_;
     bool stopped_ = false;  // after a kill, until the vehicle is disarmed
     double stopped_at_ = 0.0, last_stop_ = 0.0;
@@ -246,6 +261,7 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
   void after_tick(double now, const control::LegacySetpoint& setpoint) override;
   void send(double t, const control::LegacySetpoint& setpoint) override;
   void on_plan(const slq::Plan& plan) override;
+  void on_exception(const char* task, double now, const char* what, bool stopped) noexcept override;
   CommandAck apply(const CommandMsg& m, double now);
   void observe(const flight::MocapFrame& frame);
   void follow_trial(double now);
@@ -277,6 +293,11 @@ class FlightRuntime final : private ControlHooks, private SetpointSink {
   // ingest → radio: the newest frame's quad pose, for the external-pose stream.
   rt::LatestValue<QuadPoseRecord> quad_pose_;
   rt::LatestValue<rt::DurationSummary> frame_to_link_;
+  // Written by the thread that caught one; the board has one writer at a time, so a thread
+  // that finds another writing leaves the note to it (the count still counts both).
+  rt::LatestValue<ExceptionNote> exception_;
+  std::atomic<std::uint64_t> exceptions_{0};
+  std::atomic_flag exception_writing_ = ATOMIC_FLAG_INIT;
   std::atomic<std::uint32_t> control_wake_{0}, radio_wake_{0};
   std::atomic<bool> kill_pending_{false}, stop_now_{false};
   std::atomic<bool> trigger_pending_{false};   // control → radio: tell the link (notify_trigger)

@@ -27,15 +27,48 @@ void PlanExchange::post_answer(const flight::PlanOutcome& o, const slq::Plan& p,
 }
 
 ControlTask::ControlTask(flight::FlightPipeline& pipeline, PlanChannel& channel, SetpointSink& sink,
-                         ControlHooks* hooks, const std::atomic<std::uint32_t>* wake)
+                         ControlHooks* hooks, const std::atomic<std::uint32_t>* wake,
+                         ExceptionSink* exceptions)
     : pipeline_(pipeline),
       channel_(channel),
       sink_(sink),
       hooks_(hooks),
       wake_(wake),
+      exceptions_sink_(exceptions),
       period_(pipeline.settings().control_period) {}
 
 void ControlTask::run(double now) {
+  try {
+    tick(now);
+    failing_ = 0;
+  } catch (const std::exception& e) {
+    contain(now, e.what());
+  } catch (...) {
+    contain(now, "an exception that is not a std::exception");
+  }
+}
+
+void ControlTask::contain(double now, const char* what) noexcept {
+  ++exceptions_;
+  bool stop = ++failing_ > 1;
+  if (!stop) {
+    try {
+      // In flight the failsafe lands; on the ground it is refused, and nothing flies.
+      (void)pipeline_.fault(kExceptionFault);
+    } catch (...) {
+      stop = true;
+    }
+  }
+  if (stop) {
+    try {
+      (void)pipeline_.command(trial::Event::kKill);
+    } catch (...) {  // the sink's stop (the radio's) does not need the pipeline
+    }
+  }
+  if (exceptions_sink_) exceptions_sink_->on_exception(name(), now, what, stop);
+}
+
+void ControlTask::tick(double now) {
   if (hooks_) hooks_->before_tick(now);
   flight::PlanOutcome outcome;
   const slq::Plan* plan = nullptr;
@@ -49,9 +82,13 @@ void ControlTask::run(double now) {
   if (hooks_) hooks_->after_tick(now, setpoint);
 }
 
-PlannerTask::PlannerTask(flight::Replanner& replanner, PlanChannel& channel, ComputeDelay delay,
-                         double period)
-    : replanner_(replanner), channel_(channel), delay_(delay), period_(period) {
+PlannerTask::PlannerTask(flight::PlanSolver& replanner, PlanChannel& channel, ComputeDelay delay,
+                         double period, ExceptionSink* exceptions)
+    : replanner_(replanner),
+      channel_(channel),
+      delay_(delay),
+      period_(period),
+      exceptions_sink_(exceptions) {
   HOOP_CHECK(std::isfinite(delay.seconds) && delay.seconds >= 0.0,
              "compute delay = " << delay.seconds << " s");
 }
@@ -59,7 +96,22 @@ PlannerTask::PlannerTask(flight::Replanner& replanner, PlanChannel& channel, Com
 void PlannerTask::run(double now) {
   const std::optional<flight::PlanRequest> request = channel_.take_request();
   if (!request) return;
-  const flight::PlanOutcome outcome = replanner_.solve(*request);
+  flight::PlanOutcome outcome;
+  // Reported inside the handler: the text lives as long as the exception.
+  const auto refused = [&](const char* what) {
+    ++exceptions_;
+    outcome = flight::PlanOutcome{};
+    outcome.status = flight::PlanStatus::kRefused;
+    outcome.requested_at = request->t;
+    if (exceptions_sink_) exceptions_sink_->on_exception(name(), now, what, false);
+  };
+  try {
+    outcome = replanner_.solve(*request);
+  } catch (const std::exception& e) {
+    refused(e.what());
+  } catch (...) {
+    refused("an exception that is not a std::exception");
+  }
   const double delay =
       delay_.measured ? static_cast<double>(outcome.solve_ns) * 1e-9 : delay_.seconds;
   channel_.post_answer(outcome, replanner_.plan(), now + delay);

@@ -7,6 +7,7 @@
 // (daemon/lockfree_plan_channel.hpp).
 
 #include <optional>
+#include <string_view>
 
 #include "core/control/legacy_setpoint.hpp"
 #include "core/flight/flight_pipeline.hpp"
@@ -66,22 +67,38 @@ class ControlHooks {
 class ControlTask final : public Task {
  public:
   // `wake`: the word that wakes the task on new mocap (real time; see Task::wake_word).
+  // `exceptions`: where an exception from a tick is reported (none: it is only acted on).
   ControlTask(flight::FlightPipeline& pipeline, PlanChannel& channel, SetpointSink& sink,
-              ControlHooks* hooks = nullptr, const std::atomic<std::uint32_t>* wake = nullptr);
+              ControlHooks* hooks = nullptr, const std::atomic<std::uint32_t>* wake = nullptr,
+              ExceptionSink* exceptions = nullptr);
   const char* name() const override { return "control"; }
   double period() const override { return period_; }
   // A plan that is ready is flown from this tick; then the tick, its setpoint, and its
-  // replan request, if any (with the hooks, if any, before and after).
+  // replan request, if any (with the hooks, if any, before and after). Never throws: an
+  // exception from any of it (a violated check, a value taken from an error) is the
+  // pipeline's failsafe, kExceptionFault (Landing when flying), and a second in a row, or
+  // one from the failsafe itself, is a kill (motors off): a loop that cannot tick cannot
+  // fly a landing either.
   void run(double now) override;
   const std::atomic<std::uint32_t>* wake_word() const override { return wake_; }
+  std::uint64_t exceptions() const { return exceptions_; }
+
+  static constexpr std::string_view kExceptionFault =
+      "an exception in the control loop (the daemon's log has its text)";
 
  private:
+  void tick(double now);
+  void contain(double now, const char* what) noexcept;
+
   flight::FlightPipeline& pipeline_;
   PlanChannel& channel_;
   SetpointSink& sink_;
   ControlHooks* hooks_;
   const std::atomic<std::uint32_t>* wake_;
+  ExceptionSink* exceptions_sink_;
   double period_;
+  std::uint64_t exceptions_ = 0;
+  int failing_ = 0;  // ticks in a row that threw
 };
 
 // How long a solve takes in virtual time: a configured figure, or the solve's own measured
@@ -94,17 +111,22 @@ struct ComputeDelay {
 class PlannerTask final : public Task {
  public:
   // Polls for requests every `period` (the control period: a request waits at most that).
-  PlannerTask(flight::Replanner& replanner, PlanChannel& channel, ComputeDelay delay,
-              double period);
+  PlannerTask(flight::PlanSolver& replanner, PlanChannel& channel, ComputeDelay delay,
+              double period, ExceptionSink* exceptions = nullptr);
   const char* name() const override { return "planner"; }
   double period() const override { return period_; }
+  // Never throws: an exception from the solve is answered as a refused plan (the pipeline's
+  // failsafe for one) and reported.
   void run(double now) override;
+  std::uint64_t exceptions() const { return exceptions_; }
 
  private:
-  flight::Replanner& replanner_;
+  flight::PlanSolver& replanner_;
   PlanChannel& channel_;
   ComputeDelay delay_;
   double period_;
+  ExceptionSink* exceptions_sink_;
+  std::uint64_t exceptions_ = 0;
 };
 
 }  // namespace hoop::daemon

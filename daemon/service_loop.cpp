@@ -85,6 +85,7 @@ int run_service(const ServiceOptions& options) {
       notifier.watchdog_enabled() ? std::min(0.05, notifier.watchdog_interval_s() / 4.0) : 0.05;
   trial::State shown = session->state();
   double landing_deadline = -1.0;
+  std::uint64_t exceptions_logged = 0;
 
   for (;;) {
     const auto sig = signals.wait(poll);
@@ -102,6 +103,15 @@ int run_service(const ServiceOptions& options) {
         spdlog::warn("state {} -> {} at {:.3f} s: fault: {}", trial::to_string(change.from),
                      trial::to_string(change.to), change.t, change.fault);
       }
+    }
+    // What a real-time thread caught (the failsafe has acted on it already): said here, in a
+    // thread that may allocate.
+    // (A reload builds a new runtime, whose count starts again from 0.)
+    if (const ExceptionNote caught = rt.last_exception();
+        caught.count != 0 && caught.count != exceptions_logged) {
+      spdlog::error("exception on the {} thread at {:.3f} s{}: {} ({} so far)", caught.task,
+                    caught.t, caught.stopped ? ", motors stopped" : "", caught.what, caught.count);
+      exceptions_logged = caught.count;
     }
     const trial::State state = session->state();
     if (state != shown) {

@@ -22,4 +22,18 @@ class Task {
   virtual const std::atomic<std::uint32_t>* wake_word() const { return nullptr; }
 };
 
+// Where a task reports an exception from its body. An exception that leaves a real-time
+// thread calls std::terminate: the daemon would end mid-flight and the vehicle keep its last
+// setpoint until its own watchdog (level at 0.5 s, motors off at 2 s). So the tasks catch
+// every exception, act on it (the failsafe: flight_tasks.hpp), and report it here; the
+// flight runtime logs it (FlightRuntime::last_exception). Called on the task's thread.
+class ExceptionSink {
+ public:
+  virtual ~ExceptionSink() = default;
+  // `task`: its name; `what`: the exception's text, valid only for the call; `stopped`: the
+  // failsafe stopped the motors (the control task's second exception in a row).
+  virtual void on_exception(const char* task, double now, const char* what,
+                            bool stopped) noexcept = 0;
+};
+
 }  // namespace hoop::daemon

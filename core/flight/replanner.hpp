@@ -12,13 +12,22 @@
 
 namespace hoop::flight {
 
-class Replanner {
+// What the planner task calls: a request in, its outcome and plan out. Replanner is the
+// one the flight software uses; the seam lets a test give the task a solve that fails.
+class PlanSolver {
+ public:
+  virtual ~PlanSolver() = default;
+  // The plan is plan() until the next solve() (valid when the outcome is kSolved).
+  virtual PlanOutcome solve(const PlanRequest& request) = 0;
+  virtual const slq::Plan& plan() const = 0;
+};
+
+class Replanner final : public PlanSolver {
  public:
   explicit Replanner(const PipelineSettings& settings, slq::SlqSolver::Clock clock = nullptr);
 
-  // The plan is plan() until the next solve() (valid when the outcome is kSolved).
-  PlanOutcome solve(const PlanRequest& request);
-  const slq::Plan& plan() const { return solver_.plan(); }
+  PlanOutcome solve(const PlanRequest& request) override;
+  const slq::Plan& plan() const override { return solver_.plan(); }
 
  private:
   model::State goal_;

@@ -338,5 +338,52 @@ TEST(FlightRuntime, ADryRunRecordsEachReplansForecastAgainstTheHoopsPassage) {
   EXPECT_LT(std::abs(trial.forecast[trial.forecasts - 1].time_error), 0.01);
 }
 
+// An exception on the control thread in flight (here from the trial's hook, inside the
+// command's tick) does not end the daemon: the tick is the failsafe's (Landing), the note
+// says which thread and what, and the ticks after it fly the landing.
+class JammedThrower final : public TrialHooks {
+ public:
+  void on_trigger(double) override { throw std::runtime_error("the thrower is jammed"); }
+};
+
+TEST(FlightRuntime, AnExceptionOnTheControlThreadInFlightIsALandingNotTheEnd) {
+  FakeLink link;
+  JammedThrower thrower;
+  Rig rig(link, {}, &thrower);
+  double t = 0.0;
+  const Eigen::Vector3d hover = settings().start;
+  rig.steady({hover.x(), hover.y(), 0.0}, 20, t);
+  ASSERT_TRUE(rig.command(Event::kArm, t).ok);
+  ASSERT_TRUE(rig.command(Event::kTakeoff, t).ok);
+  rig.steady(hover, 60, t);
+  ASSERT_EQ(rig.runtime.snapshot().state, State::kHovering);
+  EXPECT_EQ(rig.runtime.last_exception().count, 0u);
+  // The tick that threw answered nothing: the command times out, the ticks go on (with
+  // frames: without, they would be the stale-mocap failsafe's).
+  rig.time.on_sleep = [&] {
+    rig.feed({frame(t, hover)});
+    rig.tick(t += 0.01);
+  };
+  EXPECT_FALSE(rig.runtime.command(Event::kTrigger, 0.05).ok);
+  rig.time.on_sleep = nullptr;
+  EXPECT_EQ(rig.runtime.snapshot().state, State::kLanding);
+  const ExceptionNote note = rig.runtime.last_exception();
+  EXPECT_EQ(note.count, 1u);
+  EXPECT_STREQ(note.task, "control");
+  EXPECT_STREQ(note.what, "the thrower is jammed");
+  EXPECT_FALSE(note.stopped);
+  Transition change;
+  std::string faults;
+  while (rig.runtime.take_transition(change)) faults += std::string(change.fault) + ";";
+  EXPECT_NE(faults.find(ControlTask::kExceptionFault), std::string::npos) << faults;
+  const std::size_t before = link.sent.size();
+  rig.steady(hover, 5, t);
+  EXPECT_EQ(link.sent.size(), before + 5) << "the landing's setpoints go out";
+  EXPECT_EQ(std::count(link.sent.begin() + static_cast<std::ptrdiff_t>(before), link.sent.end(),
+                       FakeLink::kStop),
+            0)
+      << "one exception is a landing, not a stop";
+}
+
 }  // namespace
 }  // namespace hoop::daemon

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+#include <vector>
+
 #include "tests/core/slq/slq_fixtures.hpp"
 
 namespace hoop::daemon {
@@ -91,6 +95,75 @@ TEST(ControlTask, SendsEveryTickAndTakesAnAnswerOnlyOnceItIsReady) {
   EXPECT_EQ(sink.sent, 2);
   EXPECT_DOUBLE_EQ(sink.last, 0.02);
   EXPECT_FALSE(x.request) << "a disarmed pipeline asks for no plan";
+}
+
+// Where the tasks' exceptions go, as the flight runtime's sink receives them.
+struct RecordingSink final : ExceptionSink {
+  void on_exception(const char* task, double, const char* what, bool stopped) noexcept override {
+    seen.push_back(std::string(task) + ": " + what + (stopped ? " (stopped)" : ""));
+  }
+  std::vector<std::string> seen;
+};
+
+// Hooks whose before_tick throws while `throwing` is set.
+struct ThrowingHooks final : ControlHooks {
+  void before_tick(double) override {
+    if (throwing) throw std::logic_error("a check failed");
+  }
+  void after_tick(double, const control::LegacySetpoint&) override { ++after; }
+  bool throwing = false;
+  int after = 0;
+};
+
+TEST(ControlTask, AnExceptionIsTheFailsafeAndASecondInARowAKill) {
+  const auto s = settings();
+  flight::FlightPipeline pipeline(s);
+  PlanExchange x;
+  CountingSink sink;
+  ThrowingHooks hooks;
+  RecordingSink exceptions;
+  ControlTask control(pipeline, x, sink, &hooks, nullptr, &exceptions);
+  control.run(0.01);
+  EXPECT_EQ(sink.sent, 1);
+  hooks.throwing = true;
+  EXPECT_NO_THROW(control.run(0.02));
+  EXPECT_EQ(sink.sent, 1) << "the tick that threw sent nothing";
+  EXPECT_EQ(pipeline.state(), trial::State::kDisarmed) << "on the ground the failsafe is refused";
+  EXPECT_NO_THROW(control.run(0.03));
+  EXPECT_EQ(pipeline.state(), trial::State::kEmergency) << "a second in a row: the kill";
+  hooks.throwing = false;
+  control.run(0.04);
+  EXPECT_EQ(sink.sent, 2);
+  hooks.throwing = true;
+  control.run(0.05);  // after a clean tick, a first again
+  EXPECT_EQ(control.exceptions(), 3u);
+  const std::vector<std::string> expected{
+      "control: a check failed", "control: a check failed (stopped)", "control: a check failed"};
+  EXPECT_EQ(exceptions.seen, expected);
+}
+
+// A solve that throws (the flight software's checks a request could violate).
+struct ThrowingSolver final : flight::PlanSolver {
+  flight::PlanOutcome solve(const flight::PlanRequest&) override {
+    throw std::invalid_argument("t_wp nan");
+  }
+  const slq::Plan& plan() const override { return empty; }
+  slq::Plan empty{10};
+};
+
+TEST(PlannerTask, AnExceptionFromTheSolveIsAnsweredAsARefusedPlan) {
+  ThrowingSolver solver;
+  PlanExchange x;
+  RecordingSink exceptions;
+  PlannerTask planner(solver, x, {0.004, false}, 0.01, &exceptions);
+  x.request = rising_hoop_request(1.0);
+  EXPECT_NO_THROW(planner.run(1.0));
+  ASSERT_TRUE(x.outcome);
+  EXPECT_EQ(x.outcome->status, flight::PlanStatus::kRefused);
+  EXPECT_DOUBLE_EQ(x.outcome->requested_at, 1.0);
+  ASSERT_EQ(exceptions.seen.size(), 1u);
+  EXPECT_EQ(exceptions.seen[0], "planner: t_wp nan");
+  EXPECT_EQ(planner.exceptions(), 1u);
 }
 
 }  // namespace

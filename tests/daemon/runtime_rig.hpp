@@ -109,8 +109,8 @@ class TickingTime final : public rt::TimeSource {
 };
 
 struct Rig {
-  explicit Rig(FakeLink& l, RuntimeLimits limits = {})
-      : link(l), runtime(settings(), limits, link, nullptr, time) {}
+  explicit Rig(FakeLink& l, RuntimeLimits limits = {}, TrialHooks* hooks = nullptr)
+      : link(l), runtime(settings(), limits, link, hooks, time) {}
   // Frames through the ingest loop into the ring, then ticks of control and radio.
   void feed(std::deque<flight::MocapFrame> frames) {
     std::atomic<bool> stop{false};
