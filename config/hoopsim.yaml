@@ -53,6 +53,8 @@ planner:
   rho: 1000                       # 1/s^2, sharpness of the waypoint's Gaussian time window
   hoop_velocity_match: 0.6        # 0..1, share of the hoop's in-plane velocity (its fall) the quad
                                   # matches at the crossing: timing errors then miss by less
+  pass_speed: 1.5                 # m/s, 0..10, the quad's velocity along the hoop's normal the
+                                  # waypoint asks for at the crossing
   compute_delay: 0.003            # s; simulation only: a replan is flown this long after it
                                   # was asked for (hoopsim trials --measured-delay: its solve time)
   integrator: constant_acceleration  # model discretization: constant_acceleration (fast) or rk4
@@ -99,6 +101,7 @@ trial:
   hoop_radius: 0.44               # m, radius of the hoop's centre line
   start_threshold: 1.5            # m; the quad reacts once the rising hoop passes this height
   passage_height: 2               # m, target crossing height on the hoop's way down
+  throw_timeout: 30               # s waiting for a throw before hovering again
   start: [-1, 0, 2]               # m, hover point while waiting for the throw (required)
   goal: [1, 0, 2]                 # m, hover point after the pass (required)
   geofence:                       # box the quad must stay in (required)

@@ -48,6 +48,7 @@ flight::PipelineSettings pipeline_settings(const Config& c) {
   s.planner = slq_settings(c.planner);
   s.replan_period = c.planner.replan_period;
   s.hoop_velocity_match = c.planner.hoop_velocity_match;
+  s.pass_speed = c.planner.pass_speed;
   s.commit_after_replans = c.planner.commit.after_replans;
   s.commit_window = c.planner.commit.window;
   s.crossing = c.planner.crossing;
@@ -57,6 +58,7 @@ flight::PipelineSettings pipeline_settings(const Config& c) {
   s.horizontal_velocity_factor = c.estimation.horizontal_velocity_factor;
   s.start_threshold = c.trial.start_threshold;
   s.passage_height = c.trial.passage_height;
+  s.throw_timeout = c.trial.throw_timeout;
   s.start = c.trial.start;
   s.goal = c.trial.goal;
   s.geofence_min = c.trial.geofence.min;

@@ -90,6 +90,8 @@ struct PlannerConfig {
   double rho = 1000.0;          // 1/s², sharpness of the waypoint's Gaussian time window
   // Fraction of the hoop's in-plane velocity (its fall) the quad matches at the crossing.
   double hoop_velocity_match = 0.6;
+  // The quad's velocity along the hoop's normal the waypoint asks for at the crossing.
+  double pass_speed = 1.5;  // m/s
   // Virtual time: a plan requested at t is flown from the first control tick at or after
   // t + this (hoopsim trials --measured-delay uses each solve's measured time instead).
   double compute_delay = 0.003;  // s
@@ -118,6 +120,7 @@ struct TrialConfig {
   double hoop_radius = 0.44;     // m
   double start_threshold = 1.5;  // m; replanning starts once the rising hoop passes this
   double passage_height = 2.0;   // m; the crossing, on the hoop's way down
+  double throw_timeout = 30.0;   // s waiting for a throw before hovering again
   Vec3 start{0, 0, 0};           // required: hover point while waiting for the throw
   Vec3 goal{0, 0, 0};            // required: hover point after the pass
   Geofence geofence;             // required

@@ -130,6 +130,7 @@ void visit(V& v, PlannerConfig& c) {
   v.number("replan_period", c.replan_period, positive_up_to(10.0), "s", kOptional);
   v.number("rho", c.rho, positive_up_to(1e6), "1/s^2", kOptional);
   v.number("hoop_velocity_match", c.hoop_velocity_match, between(0.0, 1.0), "", kOptional);
+  v.number("pass_speed", c.pass_speed, between(0.0, 10.0), "m/s", kOptional);
   v.number("compute_delay", c.compute_delay, between(0.0, 1.0), "s", kOptional);
   v.choice("integrator", c.integrator, kIntegrators);
   v.choice("crossing", c.crossing, kCrossingRules);
@@ -172,6 +173,7 @@ void visit(V& v, TrialConfig& c) {
   v.number("hoop_radius", c.hoop_radius, positive_up_to(5.0), "m", kOptional);
   v.number("start_threshold", c.start_threshold, between(0.0, 20.0), "m", kOptional);
   v.number("passage_height", c.passage_height, positive_up_to(20.0), "m", kOptional);
+  v.number("throw_timeout", c.throw_timeout, positive_up_to(3600.0), "s", kOptional);
   v.vec3("start", c.start, between(-1000.0, 1000.0), "m", kRequired);
   v.vec3("goal", c.goal, between(-1000.0, 1000.0), "m", kRequired);
   v.section("geofence", c.geofence, kRequired);

@@ -29,7 +29,7 @@ struct PipelineSettings {
   double observer_cutoff_hz = 10.0;
   double observer_max_gap = 0.1;
   double horizontal_velocity_factor = 1.0;
-  double pass_speed = 1.5;           // m/s along the hoop normal at the crossing
+  double pass_speed = 1.5;           // m/s: planner.pass_speed's default (config/schema.hpp)
   double hoop_velocity_match = 0.6;  // fraction of the hoop's in-plane velocity matched there
   double start_threshold = 1.5;
   double passage_height = 2.0;
@@ -39,7 +39,7 @@ struct PipelineSettings {
   Eigen::Vector3d geofence_max{3, 3, 3.5};
   // s: the quad's position older than this is not flown on (docs/failsafes.md)
   double mocap_stale = 0.25;
-  double throw_timeout = 30.0;    // s waiting for a throw before hovering again
+  double throw_timeout = 30.0;    // s: trial.throw_timeout's default (config/schema.hpp)
   double takeoff_timeout = 10.0;  // s in TakingOff without settling at the hover point
   BlindDescentProfile blind_descent;
   trial::FailsafeAction failsafe = trial::FailsafeAction::kLand;

@@ -4,6 +4,7 @@
 // Implementations must be cheap and allocation-free; the solver samples them once per solve.
 
 #include <Eigen/Core>
+#include <cmath>
 
 #include "core/model/quad_model.hpp"
 
@@ -44,7 +45,7 @@ class ProjectileWaypoint final : public WaypointTrajectory {
     double t_anchor = 0.0;
     double gravity = 9.81;
     Eigen::Vector3d normal{1, 0, 0};  // direction the quad should fly through
-    double pass_speed = 1.0;          // m/s along the normal at the crossing
+    double pass_speed = NAN;          // m/s along the normal at the crossing (required)
     double velocity_match = 0.0;      // 0..1, fraction of the hoop's in-plane velocity
     double t_wp = 0.0;
     // When the centre comes down through the task's passage height. t_wp is the crossing the

@@ -36,6 +36,27 @@ TEST(PlannerSettings, TheCrossingRuleReachesThePipeline) {
   EXPECT_EQ(pipeline_settings(*paper).crossing, flight::CrossingRule::kPassage);
 }
 
+// planner.pass_speed and trial.throw_timeout reach the pipeline; the shipped values are the
+// schema's defaults, which PipelineSettings's (the tests' vehicle and site) repeat.
+TEST(PlannerSettings, PassSpeedAndThrowTimeoutReachThePipeline) {
+  const LoadResult shipped = load_config_file(std::string(HOOP_SOURCE_DIR) + "/config/sim.yaml");
+  ASSERT_TRUE(shipped);
+  const flight::PipelineSettings defaults;
+  EXPECT_EQ(pipeline_settings(*shipped).pass_speed, defaults.pass_speed);
+  EXPECT_EQ(pipeline_settings(*shipped).throw_timeout, defaults.throw_timeout);
+  std::string text(embedded_sim_config());
+  text.replace(text.find("pass_speed: 1.5 "), 15, "pass_speed: 2.25");
+  text.replace(text.find("throw_timeout: 30 "), 17, "throw_timeout: 12");
+  const LoadResult set = load_config_text(text, "set.yaml");
+  ASSERT_TRUE(set) << set.error().front().to_string();
+  EXPECT_EQ(pipeline_settings(*set).pass_speed, 2.25);
+  EXPECT_EQ(pipeline_settings(*set).throw_timeout, 12.0);
+  text.replace(text.find("pass_speed: 2.25"), 16, "pass_speed: -1  ");
+  const LoadResult bad = load_config_text(text, "bad.yaml");
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().front().path, "planner.pass_speed") << bad.error().front().to_string();
+}
+
 TEST(PlannerSettings, GroupsLandOnTheirStates) {
   StateWeights w;
   w.position = {1, 2, 3};

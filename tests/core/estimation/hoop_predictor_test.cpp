@@ -14,12 +14,19 @@ using Eigen::Vector3d;
 
 constexpr double kG = 9.81;
 
+// The settings have no pass speed of their own (the config's planner.pass_speed is the one).
+HoopPredictorSettings settings() {
+  HoopPredictorSettings s;
+  s.pass_speed = 1.5;
+  return s;
+}
+
 Vector3d projectile(const Vector3d& p0, const Vector3d& v0, double t) {
   return p0 + v0 * t - Vector3d(0, 0, 0.5 * kG * t * t);
 }
 
 TEST(HoopPredictor, ExactProjectileGivesTheExactCrossing) {
-  const HoopPredictor predictor({});
+  const HoopPredictor predictor(settings());
   const Vector3d p0(0.1, -0.2, 1.1), v0(0.3, 0.1, 6.0);
   for (const double t : {0.0, 0.2, 0.5, 0.7}) {
     const HoopObservation o{t, projectile(p0, v0, t), v0 - Vector3d(0, 0, kG * t), {1, 0, 0}};
@@ -35,7 +42,7 @@ TEST(HoopPredictor, ExactProjectileGivesTheExactCrossing) {
 }
 
 TEST(HoopPredictor, NoCrossingWhenTheHoopStaysLowOrHasPassed) {
-  const HoopPredictor predictor({});
+  const HoopPredictor predictor(settings());
   // Apex at 1.1 + 1.5²/(2g) ≈ 1.21 m: never reaches 2 m.
   EXPECT_FALSE(predictor.predict({0.0, {0, 0, 1.1}, {0, 0, 1.5}, {1, 0, 0}}));
   // At 1.8 m falling: the crossing of 2 m was in the past.
@@ -44,7 +51,7 @@ TEST(HoopPredictor, NoCrossingWhenTheHoopStaysLowOrHasPassed) {
 }
 
 TEST(HoopPredictor, HorizontalVelocityFactorScalesOnlyTheHorizontal) {
-  HoopPredictorSettings s;
+  HoopPredictorSettings s = settings();
   s.horizontal_velocity_factor = 0.5;
   const auto p = HoopPredictor(s).predict({0.0, {0, 0, 1.5}, {1.0, -0.4, 5.0}, {1, 0, 0}});
   ASSERT_TRUE(p);
@@ -52,7 +59,7 @@ TEST(HoopPredictor, HorizontalVelocityFactorScalesOnlyTheHorizontal) {
 }
 
 TEST(HoopPredictor, WaypointMatchesTheConfiguredShareOfTheHoopsFall) {
-  HoopPredictorSettings s;
+  HoopPredictorSettings s = settings();
   s.velocity_match = 0.4;
   const auto p = HoopPredictor(s).predict({0.0, {0, 0, 1.5}, {0.0, 0.0, 5.0}, {1, 0, 0}});
   ASSERT_TRUE(p);
@@ -65,7 +72,7 @@ TEST(HoopPredictor, WaypointMatchesTheConfiguredShareOfTheHoopsFall) {
 }
 
 TEST(HoopPredictor, NormalComesFromTheOrientationFacingTheTravel) {
-  const HoopPredictor predictor({});
+  const HoopPredictor predictor(settings());
   const Vector3d tilted(-std::cos(0.3), -std::sin(0.3), 0.2);  // facing backwards, tipped
   const auto p = predictor.predict({0.0, {0, 0, 1.5}, {0, 0, 5.0}, tilted});
   ASSERT_TRUE(p);
@@ -98,7 +105,7 @@ TEST(HoopPredictor, NoisyObservationsStillPredictTheCrossing) {
   const HoopObservation seen{
       observer.last_time(), observer.value(), observer.velocity(), {1, 0, 0}};
   auto miss = [&](double lag) {
-    HoopPredictorSettings s;
+    HoopPredictorSettings s = settings();
     s.velocity_lag = lag;
     const auto p = HoopPredictor(s).predict(seen);
     EXPECT_TRUE(p);
