@@ -7,7 +7,7 @@ option(HOOP_SANITIZE_THREAD "Build with -fsanitize=thread (the concurrency tests
 option(HOOP_BUILD_TESTS "Build the unit tests" ON)
 option(HOOP_NATIVE "Tune for this machine's CPU (-march=native); the release preset turns it on" OFF)
 option(HOOP_BUILD_BENCH "Build the Google Benchmark suite (tests/bench)" ON)
-option(HOOP_FUZZ "Build only the codecs and their libFuzzer targets (tests/fuzz; clang)" OFF)
+option(HOOP_FUZZ "Build only the input readers and their libFuzzer targets (tests/fuzz; clang)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -67,7 +67,10 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_subdirectory(core)
 add_subdirectory(io)
 if(HOOP_FUZZ)
-  # The fuzz tree is the codecs and their fuzzers, nothing else.
+  # The fuzz tree is what reads outside input (the codecs, the YAML loaders, the control
+  # protocol) and its fuzzers, nothing else.
+  add_subdirectory(config)
+  add_subdirectory(daemon/control)
   add_subdirectory(tests/fuzz)
   return()
 endif()

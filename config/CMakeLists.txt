@@ -18,6 +18,7 @@ add_library(hoop_config STATIC
   scenario_loader.cpp
   summary.cpp
   text_util.cpp
+  yaml_document.cpp
   yaml_reader.cpp
   yaml_writer.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_sim_config.cpp

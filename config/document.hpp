@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "config/config_error.hpp"
+#include "config/yaml_document.hpp"
 #include "config/yaml_reader.hpp"
 
 namespace hoop::config {
@@ -56,23 +57,15 @@ template <class T, class Check>
 ConfigErrors read_document(std::string_view yaml, const std::string& name, std::string_view what,
                            T& out, Check&& check) {
   ConfigErrors errors;
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(std::string(yaml));
-  } catch (const YAML::ParserException& e) {
-    errors.push_back(
-        ConfigError{name, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg});
+  const auto document = parse_one_document(yaml, name);
+  if (!document) {
+    errors.push_back(document.error());
     return errors;
   }
-  if (documents.size() > 1) {
-    errors.push_back(ConfigError{
-        name, 1, 1, "", "expected one YAML document, found " + std::to_string(documents.size())});
-    return errors;
-  }
-  if (!documents.empty()) refuse_tags(documents.front(), name, errors);
+  refuse_tags(*document, name, errors);
   YamlReader reader(name, errors);
-  reader.read(documents.empty() ? YAML::Node() : documents.front(), out, what);
-  if (documents.size() == 1 && documents.front().IsMap()) {
+  reader.read(*document, out, what);
+  if (document->IsMap()) {
     check(out, reader.places(), reader.rejected(), errors);
   }
   std::stable_sort(errors.begin(), errors.end(), [](const ConfigError& a, const ConfigError& b) {

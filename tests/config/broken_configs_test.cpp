@@ -247,6 +247,22 @@ TEST(BrokenConfig, SyntaxErrorIsPlacedAndExplained) {
   EXPECT_NE(errors[0].find("YAML syntax error"), std::string::npos) << errors[0];
 }
 
+// A stray ',' before the first node: Debian's yaml-cpp (0.7.0) loops for ever in LoadAll on
+// it, allocating (config/yaml_document.hpp); the loader answers with an error instead.
+TEST(BrokenConfig, AStrayCommaBeforeTheFirstNodeIsAnErrorNotAHang) {
+  EXPECT_EQ(errors_of(", # a comma\n" + kBase),
+            std::vector<std::string>{"t.yaml:1:1: YAML syntax error: no node can start here"});
+  EXPECT_EQ(errors_of("# a comment first\n ,\n"),
+            std::vector<std::string>{"t.yaml:2:2: YAML syntax error: no node can start here"});
+}
+
+TEST(BrokenConfig, TwoDocumentsAreOneErrorAtTheSecond) {
+  EXPECT_EQ(errors_of(kBase + "---\na: 1\n"),
+            std::vector<std::string>{
+                "t.yaml:" + std::to_string(std::count(kBase.begin(), kBase.end(), '\n') + 1) +
+                ":1: expected one YAML document, found a second one here"});
+}
+
 TEST(BrokenConfig, MissingFileSaysSo) {
   const LoadResult result = load_config_file("/nonexistent/hoopd.yaml");
   ASSERT_FALSE(result);

@@ -1,0 +1,3 @@
+vehicle:
+  mass: -1
+planner: [1, 2
