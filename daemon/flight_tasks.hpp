@@ -12,7 +12,7 @@
 #include "core/control/legacy_setpoint.hpp"
 #include "core/flight/flight_pipeline.hpp"
 #include "core/flight/replanner.hpp"
-#include "daemon/task.hpp"
+#include "daemon/rt/task.hpp"
 
 namespace hoop::daemon {
 

@@ -14,7 +14,7 @@
 #include "daemon/frame_record.hpp"
 #include "daemon/rt/latest_value.hpp"
 #include "daemon/rt/spsc_ring.hpp"
-#include "daemon/task.hpp"
+#include "daemon/rt/task.hpp"
 #include "io/mocap_source.hpp"
 #include "io/radio_link.hpp"
 

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "daemon/task.hpp"
+#include "daemon/rt/task.hpp"
 
 namespace hoop::daemon {
 

@@ -18,5 +18,17 @@ check core 'io|config|daemon|tools'
 check io 'config|daemon|tools'
 check config 'io|daemon|tools'
 check daemon 'tools'
-[ $status -eq 0 ] && echo "layering ok: core < io, config < daemon < tools"
+# daemon/'s own libraries (rt, control, service) sit below the daemon shell: they include
+# each other's headers at most, never the shell's (no include cycle within daemon/).
+for module in rt control service; do
+  hits=$(grep -rnE '#include "daemon/' "daemon/$module" --include='*.hpp' --include='*.cpp' |
+    grep -vE '#include "daemon/(rt|control|service)/' || true)
+  if [ -n "$hits" ]; then
+    echo "daemon/$module/ must not include from daemon/ outside rt, control and service:"
+    echo "$hits"
+    status=1
+  fi
+done
+[ $status -eq 0 ] &&
+  echo "layering ok: core < io, config < daemon < tools; daemon/{rt,control,service} < daemon/"
 exit $status

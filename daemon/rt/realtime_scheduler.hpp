@@ -19,9 +19,9 @@
 #include "core/util/result.hpp"
 #include "daemon/rt/clock.hpp"
 #include "daemon/rt/latest_value.hpp"
+#include "daemon/rt/task.hpp"
 #include "daemon/rt/task_stats.hpp"
 #include "daemon/rt/thread_policy.hpp"
-#include "daemon/task.hpp"
 
 namespace hoop::daemon::rt {
 

@@ -15,7 +15,7 @@
 #include "daemon/rt/clock.hpp"
 #include "daemon/rt/realtime_scheduler.hpp"
 #include "daemon/rt/rt_setup.hpp"
-#include "daemon/task.hpp"
+#include "daemon/rt/task.hpp"
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "daemon/task.hpp"
+#include "daemon/rt/task.hpp"
 #include "tests/daemon/rt/virtual_time.hpp"
 
 namespace hoop::daemon::rt::testing {
