@@ -10,19 +10,19 @@ constexpr double kAnswerTimeout = 0.25;  // s: 25 control periods
 
 // The commands that are trial events, and what an accepted one answers.
 struct StateCommand {
-  control::Command command;
+  control_socket::Command command;
   trial::Event event;
   const char* accepted;
 };
 constexpr StateCommand kStateCommands[] = {
-    {control::Command::kArm, trial::Event::kArm, "armed"},
-    {control::Command::kDisarm, trial::Event::kDisarm, "disarmed"},
-    {control::Command::kTakeoff, trial::Event::kTakeoff, "taking off"},
-    {control::Command::kTrigger, trial::Event::kTrigger, "waiting for the throw"},
-    {control::Command::kLand, trial::Event::kLand, "landing"},
+    {control_socket::Command::kArm, trial::Event::kArm, "armed"},
+    {control_socket::Command::kDisarm, trial::Event::kDisarm, "disarmed"},
+    {control_socket::Command::kTakeoff, trial::Event::kTakeoff, "taking off"},
+    {control_socket::Command::kTrigger, trial::Event::kTrigger, "waiting for the throw"},
+    {control_socket::Command::kLand, trial::Event::kLand, "landing"},
 };
 
-const StateCommand* state_command(control::Command c) {
+const StateCommand* state_command(control_socket::Command c) {
   for (const StateCommand& s : kStateCommands) {
     if (s.command == c) return &s;
   }
@@ -52,11 +52,11 @@ std::optional<SimTruth> DaemonCommands::truth() const {
   return world_->truth();
 }
 
-control::Reply DaemonCommands::handle(const control::Request& request,
-                                      const control::PeerCredentials&) {
-  using control::Command;
+control_socket::Reply DaemonCommands::handle(const control_socket::Request& request,
+                                             const control_socket::PeerCredentials&) {
+  using control_socket::Command;
   const Command command = request.command;
-  control::Reply reply;
+  control_socket::Reply reply;
   if (command == Command::kKill) {
     runtime_.kill();
     reply.ok = true;
@@ -73,8 +73,8 @@ control::Reply DaemonCommands::handle(const control::Request& request,
           request.dry ? "dry run: holding the hover, waiting for the throw" : sc->accepted;
     } else {
       // As the state machine words it: "trigger is refused in TakingOff: it is accepted ...".
-      reply.error = std::string(control::to_string(command)) + " is refused in " + reply.state +
-                    ": " + std::string(ack.reason);
+      reply.error = std::string(control_socket::to_string(command)) + " is refused in " +
+                    reply.state + ": " + std::string(ack.reason);
     }
     return reply;
   }

@@ -16,14 +16,14 @@
 
 namespace hoop::daemon {
 
-class DaemonCommands final : public control::CommandHandler {
+class DaemonCommands final : public control_socket::CommandHandler {
  public:
   // `world` is null unless the transports are sim://; `log` when the flight log is on.
   DaemonCommands(FlightRuntime& runtime, const rt::RealtimeScheduler& scheduler,
                  const rt::DaemonClock& clock, const SimWorldTask* world, DaemonFacts facts,
                  const LogWriter* log = nullptr);
-  control::Reply handle(const control::Request& request,
-                        const control::PeerCredentials& peer) override;
+  control_socket::Reply handle(const control_socket::Request& request,
+                               const control_socket::PeerCredentials& peer) override;
 
  private:
   std::vector<rt::TaskStatsSummary> tasks() const;

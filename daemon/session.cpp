@@ -37,19 +37,19 @@ rt::ThreadPolicy policy(const config::TaskSchedule& s) {
   return {s.priority, s.cpu};
 }
 
-control::Logger server_log() {
-  return [](control::LogLevel level, std::string_view text) {
+control_socket::Logger server_log() {
+  return [](control_socket::LogLevel level, std::string_view text) {
     switch (level) {
-      case control::LogLevel::kDebug:
+      case control_socket::LogLevel::kDebug:
         spdlog::debug("control socket: {}", text);
         break;
-      case control::LogLevel::kInfo:
+      case control_socket::LogLevel::kInfo:
         spdlog::info("control socket: {}", text);
         break;
-      case control::LogLevel::kWarning:
+      case control_socket::LogLevel::kWarning:
         spdlog::warn("control socket: {}", text);
         break;
-      case control::LogLevel::kError:
+      case control_socket::LogLevel::kError:
         spdlog::error("control socket: {}", text);
         break;
     }
@@ -195,11 +195,11 @@ Result<bool> Session::open(const std::string& socket) {
   commands_ = std::make_unique<DaemonCommands>(*runtime_, *scheduler_, clock_, world_.get(),
                                                std::move(facts), log_writer_.get());
 
-  control::ControlServerOptions so;
+  control_socket::ControlServerOptions so;
   so.path = socket;
   so.group = config_.control.group;
   so.max_clients = config_.control.max_clients;
-  auto server = control::ControlServer::open(so, *commands_, server_log());
+  auto server = control_socket::ControlServer::open(so, *commands_, server_log());
   if (!server) return Error{"control socket: " + server.error().message};
   server_ = std::move(server).value();
 

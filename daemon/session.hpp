@@ -65,7 +65,7 @@ class Session {
   std::unique_ptr<FlightRuntime> runtime_;
   std::unique_ptr<rt::RealtimeScheduler> scheduler_;
   std::unique_ptr<DaemonCommands> commands_;
-  std::unique_ptr<control::ControlServer> server_;
+  std::unique_ptr<control_socket::ControlServer> server_;
   std::unique_ptr<LogWriter> log_writer_;
   std::unique_ptr<DdsTelemetry> telemetry_;
   std::atomic<bool> stop_{false};

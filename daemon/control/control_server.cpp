@@ -11,7 +11,7 @@
 
 #include "daemon/control/server_client.hpp"
 
-namespace hoop::control {
+namespace hoop::control_socket {
 
 using server_detail::Clock;
 using server_detail::describe;
@@ -253,4 +253,4 @@ void ControlServer::close_stale(Client& client) {
   }
 }
 
-}  // namespace hoop::control
+}  // namespace hoop::control_socket

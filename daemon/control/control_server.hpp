@@ -34,7 +34,7 @@
 #include "daemon/control/protocol.hpp"
 #include "daemon/control/socket_file.hpp"
 
-namespace hoop::control {
+namespace hoop::control_socket {
 
 struct ControlServerOptions {
   std::string path = "/run/hoopd/control.sock";
@@ -121,4 +121,4 @@ class ControlServer {
   mutable std::uint64_t log_suppressed_ = 0;
 };
 
-}  // namespace hoop::control
+}  // namespace hoop::control_socket

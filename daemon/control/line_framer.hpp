@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-namespace hoop::control {
+namespace hoop::control_socket {
 
 class LineFramer {
  public:
@@ -60,4 +60,4 @@ class LineFramer {
   bool discarding_ = false;
 };
 
-}  // namespace hoop::control
+}  // namespace hoop::control_socket

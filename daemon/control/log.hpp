@@ -5,10 +5,10 @@
 #include <functional>
 #include <string_view>
 
-namespace hoop::control {
+namespace hoop::control_socket {
 
 enum class LogLevel { kDebug, kInfo, kWarning, kError };
 
 using Logger = std::function<void(LogLevel, std::string_view)>;
 
-}  // namespace hoop::control
+}  // namespace hoop::control_socket

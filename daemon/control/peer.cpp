@@ -11,7 +11,7 @@
 
 #include "daemon/control/protocol.hpp"
 
-namespace hoop::control {
+namespace hoop::control_socket {
 
 namespace {
 
@@ -80,4 +80,4 @@ std::string user_name(uid_t uid) {
   return login_name(uid).value_or("");
 }
 
-}  // namespace hoop::control
+}  // namespace hoop::control_socket

@@ -15,7 +15,7 @@
 
 #include "core/util/result.hpp"
 
-namespace hoop::control {
+namespace hoop::control_socket {
 
 struct PeerCredentials {
   pid_t pid = 0;
@@ -51,4 +51,4 @@ std::string refusal_message(const PeerCredentials& peer, const AccessPolicy& pol
 // The login name of `uid`, or empty when the user database has none.
 std::string user_name(uid_t uid);
 
-}  // namespace hoop::control
+}  // namespace hoop::control_socket

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace hoop::control {
+namespace hoop::control_socket {
 
 namespace {
 
@@ -204,4 +204,4 @@ Result<ReceivedReply, std::string> parse_reply(std::string_view line) {
   return received;
 }
 
-}  // namespace hoop::control
+}  // namespace hoop::control_socket

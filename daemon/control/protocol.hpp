@@ -39,7 +39,7 @@
 #include "core/util/result.hpp"
 #include "io/wire/json.hpp"
 
-namespace hoop::control {
+namespace hoop::control_socket {
 
 inline constexpr int kProtocolVersion = 1;
 inline constexpr std::size_t kMaxRequestBytes = 1024;
@@ -96,4 +96,4 @@ Result<ReceivedReply, std::string> parse_reply(std::string_view line);
 // into its permission-denied exit status.
 inline constexpr std::string_view kNotAuthorisedPrefix = "not authorised: ";
 
-}  // namespace hoop::control
+}  // namespace hoop::control_socket

@@ -9,7 +9,7 @@
 #include "daemon/control/control_server.hpp"
 #include "daemon/control/line_framer.hpp"
 
-namespace hoop::control {
+namespace hoop::control_socket {
 
 namespace server_detail {
 
@@ -52,4 +52,4 @@ struct ControlServer::Client {
   int bad_requests = 0;
 };
 
-}  // namespace hoop::control
+}  // namespace hoop::control_socket

@@ -12,7 +12,7 @@
 #include "daemon/control/control_server.hpp"
 #include "daemon/control/server_client.hpp"
 
-namespace hoop::control {
+namespace hoop::control_socket {
 
 using server_detail::Clock;
 
@@ -184,4 +184,4 @@ void ControlServer::close_client(Client& client, LogLevel level, const std::stri
   }
 }
 
-}  // namespace hoop::control
+}  // namespace hoop::control_socket

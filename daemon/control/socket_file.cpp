@@ -13,7 +13,7 @@
 #include <optional>
 #include <vector>
 
-namespace hoop::control {
+namespace hoop::control_socket {
 
 namespace {
 
@@ -174,4 +174,4 @@ void remove_socket_file(const std::string& path, const ListeningSocket& socket) 
   }
 }
 
-}  // namespace hoop::control
+}  // namespace hoop::control_socket

@@ -10,7 +10,7 @@
 #include "core/util/result.hpp"
 #include "daemon/control/log.hpp"
 
-namespace hoop::control {
+namespace hoop::control_socket {
 
 struct SocketGroup {
   gid_t gid = 0;
@@ -36,4 +36,4 @@ Result<ListeningSocket> listen_on(const std::string& path, const SocketGroup& gr
 // Unlinks `path` if it is still the socket `socket` bound (a successor may have replaced it).
 void remove_socket_file(const std::string& path, const ListeningSocket& socket);
 
-}  // namespace hoop::control
+}  // namespace hoop::control_socket

@@ -15,7 +15,7 @@ using namespace hoop::testing;
 // The daemon's last trial, as hoopctl --json trial gives it.
 hoop::io::Json last_trial(FaultRig& rig) {
   const Output o = rig.daemon().ctl("--json trial");
-  const auto reply = hoop::control::parse_reply(o.text.substr(0, o.text.find('\n')));
+  const auto reply = hoop::control_socket::parse_reply(o.text.substr(0, o.text.find('\n')));
   return reply ? reply->reply.data : hoop::io::Json{};
 }
 

@@ -22,7 +22,7 @@
 
 namespace {
 
-namespace control = hoop::control;
+namespace control = hoop::control_socket;
 
 void check(bool ok) {
   if (!ok) std::abort();

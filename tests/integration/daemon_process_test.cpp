@@ -61,7 +61,7 @@ void start_trial(Daemon& d) {
 // real-time host, on how the host scheduled the trial; hoopsim trials measures the controller.)
 void expect_result(const Daemon& d) {
   const Output trial = d.ctl("--json trial");
-  const auto reply = hoop::control::parse_reply(trial.text.substr(0, trial.text.find('\n')));
+  const auto reply = hoop::control_socket::parse_reply(trial.text.substr(0, trial.text.find('\n')));
   ASSERT_TRUE(reply) << trial.text;
   const hoop::io::Json& data = reply->reply.data;
   ASSERT_TRUE(data.find("outcome") && data.find("error_cm") && data.find("sim_truth"))

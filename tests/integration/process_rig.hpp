@@ -94,7 +94,7 @@ class Daemon {
   // The `data` of a status reply.
   hoop::io::Json status() const {
     const Output o = ctl("--json status");
-    const auto reply = hoop::control::parse_reply(o.text.substr(0, o.text.find('\n')));
+    const auto reply = hoop::control_socket::parse_reply(o.text.substr(0, o.text.find('\n')));
     if (!reply) return {};
     return reply->reply.data;
   }

@@ -88,7 +88,7 @@ Trial fly(Daemon& d) {
   EXPECT_EQ(d.ctl("trigger").rc, 0);
   EXPECT_TRUE(d.wait_trial()) << d.log();
   const Output o = d.ctl("--json trial");
-  const auto reply = hoop::control::parse_reply(o.text.substr(0, o.text.find('\n')));
+  const auto reply = hoop::control_socket::parse_reply(o.text.substr(0, o.text.find('\n')));
   if (!reply) return t;
   const hoop::io::Json& data = reply->reply.data;
   if (const auto* v = data.find("outcome")) t.outcome = v->as_string();

@@ -17,7 +17,7 @@
 #include "tests/timing/report.hpp"
 #include "tests/wait_until.hpp"
 
-namespace hoop::control::testing {
+namespace hoop::control_socket::testing {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -61,4 +61,4 @@ TEST(ControlServerTiming, StopWithoutAWakeUpAndAStatusRoundTrip) {
 }
 
 }  // namespace
-}  // namespace hoop::control::testing
+}  // namespace hoop::control_socket::testing

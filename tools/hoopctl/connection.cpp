@@ -113,9 +113,9 @@ Result<std::string, Failure> Connection::call(const std::string& request, double
       pending_.erase(0, newline + 1);
       return reply;
     }
-    if (pending_.size() > control::kMaxReplyBytes) {
+    if (pending_.size() > control_socket::kMaxReplyBytes) {
       return Failure{kProtocolError, "protocol error: a reply longer than " +
-                                         std::to_string(control::kMaxReplyBytes) + " bytes"};
+                                         std::to_string(control_socket::kMaxReplyBytes) + " bytes"};
     }
     if (auto w = waited(POLLIN); !w) return w.error();
     const ssize_t n = ::recv(fd_, buffer, sizeof buffer, 0);

@@ -27,9 +27,9 @@ Failure connect_failure(int error_number, const std::string& path) {
   }
 }
 
-int reply_status(const control::Reply& reply) {
+int reply_status(const control_socket::Reply& reply) {
   if (reply.ok) return kAccepted;
-  if (reply.error.rfind(control::kNotAuthorisedPrefix, 0) == 0) return kPermissionDenied;
+  if (reply.error.rfind(control_socket::kNotAuthorisedPrefix, 0) == 0) return kPermissionDenied;
   return kRefused;
 }
 

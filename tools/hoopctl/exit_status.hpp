@@ -26,7 +26,7 @@ struct Failure {
 Failure connect_failure(int error_number, const std::string& path);
 
 // Accepted (0), refused (1), or not let in by the daemon's credential check (4).
-int reply_status(const control::Reply& reply);
+int reply_status(const control_socket::Reply& reply);
 
 // The "Exit status" section of --help.
 std::string exit_status_help();

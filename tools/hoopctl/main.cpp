@@ -19,7 +19,7 @@
 
 namespace {
 
-using hoop::control::Command;
+using hoop::control_socket::Command;
 namespace hc = hoop::hoopctl;
 
 struct Options {
@@ -44,14 +44,14 @@ int fail(const hc::Failure& failure) {
 }
 
 // One request and its reply on `connection`; the reply's raw line goes to `raw`.
-hoop::Result<hoop::control::Reply, hc::Failure> exchange(hc::Connection& connection,
-                                                         Command command, std::uint64_t id,
-                                                         double timeout_s, std::string& raw,
-                                                         bool dry = false) {
-  auto line = connection.call(hoop::control::encode_request({id, command, dry}), timeout_s);
+hoop::Result<hoop::control_socket::Reply, hc::Failure> exchange(hc::Connection& connection,
+                                                                Command command, std::uint64_t id,
+                                                                double timeout_s, std::string& raw,
+                                                                bool dry = false) {
+  auto line = connection.call(hoop::control_socket::encode_request({id, command, dry}), timeout_s);
   if (!line) return line.error();
   raw = *line;
-  auto reply = hoop::control::parse_reply(raw);
+  auto reply = hoop::control_socket::parse_reply(raw);
   if (!reply) return hc::Failure{hc::kProtocolError, "protocol error: " + reply.error()};
   // A null id is the daemon answering before it read the request (refused, or too many).
   if (reply->id && *reply->id != id) {
@@ -164,7 +164,7 @@ int main(int argc, char** argv) {
 
   std::vector<std::pair<CLI::App*, Command>> subcommands;
   for (const auto& [command, help] : kHelp) {
-    auto* sub = app.add_subcommand(std::string(hoop::control::to_string(command)), help);
+    auto* sub = app.add_subcommand(std::string(hoop::control_socket::to_string(command)), help);
     subcommands.emplace_back(sub, command);
     if (command == Command::kTrigger) {
       sub->add_flag("--dry", o.dry,
@@ -190,7 +190,7 @@ int main(int argc, char** argv) {
     if (app.get_subcommands().empty() && app.remaining_size() > 0 &&
         dynamic_cast<const CLI::RequiredError*>(&e) != nullptr) {
       std::cerr << "hoopctl: unknown command '" << app.remaining().front()
-                << "'; commands: " << hoop::control::command_list() << "\n";
+                << "'; commands: " << hoop::control_socket::command_list() << "\n";
       return hc::kUsage;
     }
     return app.exit(e) == 0 ? hc::kAccepted : hc::kUsage;

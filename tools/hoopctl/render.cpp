@@ -268,8 +268,8 @@ std::string render_status(const Json& data) {
   return out;
 }
 
-std::string render_answer(control::Command command, const control::Reply& reply) {
-  using control::Command;
+std::string render_answer(control_socket::Command command, const control_socket::Reply& reply) {
+  using control_socket::Command;
   switch (command) {
     case Command::kStatus:
       if (reply.data.is_object()) return render_status(reply.data);

@@ -21,7 +21,7 @@ std::string render_trial(const io::Json& trial);
 
 // The human answer to an accepted reply: the view for status, stats and trial, the daemon's
 // message (or the state) for the others. Ends with a newline.
-std::string render_answer(control::Command command, const control::Reply& reply);
+std::string render_answer(control_socket::Command command, const control_socket::Reply& reply);
 
 // Short numbers for a terminal: "1234", "10.3", "0.125", "-" for a missing value.
 std::string format_number(const io::Json* value);

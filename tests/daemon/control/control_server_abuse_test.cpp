@@ -22,7 +22,7 @@
 #include "tests/daemon/control/test_support.hpp"
 #include "tests/wait_until.hpp"
 
-namespace hoop::control::testing {
+namespace hoop::control_socket::testing {
 namespace {
 
 // Lines that are not requests, of every kind the protocol names.
@@ -421,4 +421,4 @@ TEST(ControlServerAbuse, TheLogIsRateLimitedButCommandsAreAlwaysLogged) {
 }
 
 }  // namespace
-}  // namespace hoop::control::testing
+}  // namespace hoop::control_socket::testing

@@ -18,7 +18,7 @@
 #include "tests/daemon/control/test_support.hpp"
 #include "tests/wait_until.hpp"
 
-namespace hoop::control::testing {
+namespace hoop::control_socket::testing {
 namespace {
 
 std::string peer_text() {
@@ -258,4 +258,4 @@ TEST(ControlServer, ClosesAClientAfterIdleTimeoutWithoutARequestAndNoSooner) {
 }
 
 }  // namespace
-}  // namespace hoop::control::testing
+}  // namespace hoop::control_socket::testing

@@ -9,7 +9,7 @@
 namespace {
 
 std::atomic<bool> g_stop{false};
-hoop::control::ControlServer* g_server = nullptr;
+hoop::control_socket::ControlServer* g_server = nullptr;
 
 extern "C" void on_signal(int) {
   g_stop = true;
@@ -23,13 +23,13 @@ int main(int argc, char** argv) {
     std::cerr << "usage: hoopctl_fake_daemon SOCKET\n";
     return 2;
   }
-  hoop::control::testing::FakeHandler handler;
-  hoop::control::ControlServerOptions options;
+  hoop::control_socket::testing::FakeHandler handler;
+  hoop::control_socket::ControlServerOptions options;
   options.path = argv[1];
   options.group = "";
-  auto server = hoop::control::ControlServer::open(
+  auto server = hoop::control_socket::ControlServer::open(
       options, handler,
-      [](hoop::control::LogLevel, std::string_view line) { std::cerr << line << "\n"; });
+      [](hoop::control_socket::LogLevel, std::string_view line) { std::cerr << line << "\n"; });
   if (!server) {
     std::cerr << server.error().message << "\n";
     return 1;

@@ -11,7 +11,7 @@
 
 #include "daemon/control/control_server.hpp"
 
-namespace hoop::control::testing {
+namespace hoop::control_socket::testing {
 
 inline io::Json example_task() {
   const auto stats = [](double min, double mean, double p50, double p99, double max) {
@@ -102,4 +102,4 @@ class FakeHandler : public CommandHandler {
   std::vector<PeerCredentials> peers_;
 };
 
-}  // namespace hoop::control::testing
+}  // namespace hoop::control_socket::testing

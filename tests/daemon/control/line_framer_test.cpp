@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace hoop::control {
+namespace hoop::control_socket {
 namespace {
 
 // Feeds `chunks` one after another and returns what came out: lines, and "<long>" markers.
@@ -75,4 +75,4 @@ TEST(ControlLineFramer, StopsWhenTheCallbackSaysSo) {
 }
 
 }  // namespace
-}  // namespace hoop::control
+}  // namespace hoop::control_socket

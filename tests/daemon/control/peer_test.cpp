@@ -6,7 +6,7 @@
 
 #include <algorithm>
 
-namespace hoop::control {
+namespace hoop::control_socket {
 namespace {
 
 constexpr uid_t kDaemonUid = 995;
@@ -94,4 +94,4 @@ TEST(ControlPeer, TheUserDatabaseKnowsThisProcess) {
 }
 
 }  // namespace
-}  // namespace hoop::control
+}  // namespace hoop::control_socket

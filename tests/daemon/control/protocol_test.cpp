@@ -4,7 +4,7 @@
 
 #include <random>
 
-namespace hoop::control {
+namespace hoop::control_socket {
 namespace {
 
 RequestError request_error(std::string_view line) {
@@ -203,4 +203,4 @@ TEST(Protocol, MangledRequestsNeverThrow) {
 }
 
 }  // namespace
-}  // namespace hoop::control
+}  // namespace hoop::control_socket

@@ -13,7 +13,7 @@
 
 #include "tests/wait_until.hpp"
 
-namespace hoop::control::testing {
+namespace hoop::control_socket::testing {
 
 TempDir::TempDir() {
   char name[] = "/tmp/hoopctl-XXXXXX";
@@ -182,4 +182,4 @@ ControlServerOptions options_in(const TempDir& dir) {
   return options;
 }
 
-}  // namespace hoop::control::testing
+}  // namespace hoop::control_socket::testing

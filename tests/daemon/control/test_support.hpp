@@ -15,7 +15,7 @@
 
 #include "daemon/control/control_server.hpp"
 
-namespace hoop::control::testing {
+namespace hoop::control_socket::testing {
 
 using namespace std::chrono_literals;
 
@@ -113,4 +113,4 @@ class ManualServer {
 
 ControlServerOptions options_in(const TempDir& dir);
 
-}  // namespace hoop::control::testing
+}  // namespace hoop::control_socket::testing

@@ -38,14 +38,15 @@ TEST(HoopctlExitStatus, ConnectErrorsMapToWhatTheOperatorShouldDo) {
 }
 
 TEST(HoopctlExitStatus, RepliesMapToAcceptedRefusedOrNotLetIn) {
-  control::Reply reply;
+  control_socket::Reply reply;
   reply.ok = true;
   EXPECT_EQ(reply_status(reply), kAccepted);
-  reply = control::error_reply("trigger is refused in TakingOff: it is accepted only in Hovering");
+  reply = control_socket::error_reply(
+      "trigger is refused in TakingOff: it is accepted only in Hovering");
   EXPECT_EQ(reply_status(reply), kRefused);
-  reply = control::error_reply("not authorised: uid 1000 is not in group hoop (sudo ...)");
+  reply = control_socket::error_reply("not authorised: uid 1000 is not in group hoop (sudo ...)");
   EXPECT_EQ(reply_status(reply), kPermissionDenied);
-  reply = control::error_reply("too many clients (8)");
+  reply = control_socket::error_reply("too many clients (8)");
   EXPECT_EQ(reply_status(reply), kRefused);
 }
 

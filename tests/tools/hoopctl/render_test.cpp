@@ -135,8 +135,8 @@ TEST(HoopctlRender, NumbersAreShort) {
 }
 
 TEST(HoopctlRender, TheAnswerToEachCommand) {
-  using control::Command;
-  control::Reply reply;
+  using control_socket::Command;
+  control_socket::Reply reply;
   reply.ok = true;
   reply.state = "Armed";
   reply.message = "armed";
