@@ -42,7 +42,7 @@ AckReason arm_refusal_for_firmware(const io::FirmwareInfo& fw, firmware::PowerPa
 }
 
 FlightRuntime::FlightRuntime(const flight::PipelineSettings& settings, const RuntimeLimits& limits,
-                             io::RadioLink& link, TrialHooks* hooks, const rt::TimeSource& time)
+                             io::VehicleLink& link, TrialHooks* hooks, const rt::TimeSource& time)
     : time_(time),
       settings_(settings),
       limits_(limits),
@@ -350,7 +350,7 @@ void FlightRuntime::RadioTask::run(double now) {
 }
 
 void FlightRuntime::RadioTask::service(double now) {
-  io::RadioLink& link = r_.link_;
+  io::VehicleLink& link = r_.link_;
   if (r_.stop_now_.exchange(false, std::memory_order_acq_rel)) {
     link.send_stop(now);
     const std::int64_t asked = r_.kill_requested_ns_.load(std::memory_order_acquire);

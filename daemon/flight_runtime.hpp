@@ -29,7 +29,7 @@
 #include "daemon/rt/time_source.hpp"
 #include "daemon/rt/wake.hpp"
 #include "io/mocap_source.hpp"
-#include "io/radio_link.hpp"
+#include "io/vehicle_link.hpp"
 
 namespace hoop::daemon {
 
@@ -178,7 +178,7 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
   // `time` stamps frames, times kills and bounds command(): the system's clock in the daemon,
   // virtual time in tests. It must outlive the runtime.
   FlightRuntime(const flight::PipelineSettings& settings, const RuntimeLimits& limits,
-                io::RadioLink& link, TrialHooks* hooks,
+                io::VehicleLink& link, TrialHooks* hooks,
                 const rt::TimeSource& time = rt::system_time());
 
   Task& control_task() { return control_; }
@@ -271,7 +271,7 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
   const rt::TimeSource& time_;
   flight::PipelineSettings settings_;
   RuntimeLimits limits_;
-  io::RadioLink& link_;
+  io::VehicleLink& link_;
   TrialHooks* hooks_;
   flight::FlightPipeline pipeline_;
   flight::Replanner replanner_;

@@ -123,7 +123,7 @@ Result<bool> Session::open(const std::string& socket) {
                                             config::rotor_params(config_.vehicle),
                                             static_cast<std::uint64_t>(config_.sim.seed));
     mocap_ = std::make_unique<SimMocapSource>(*world_);
-    link_ = std::make_unique<SimRadioLink>(*world_);
+    link_ = std::make_unique<SimVehicleLink>(*world_);
     // What the CRTP link sets at connect: the Kalman filter, which fuses the streamed pose.
     if (config_.transports.stream_pose) world_->select_kalman();
     hooks_ = std::make_unique<SimThrower>(*world_, config_.sim.throw_delay);

@@ -60,7 +60,7 @@ class Session {
   sim::Scenario scenario_;
   std::unique_ptr<SimWorldTask> world_;
   std::unique_ptr<io::MocapSource> mocap_;
-  std::unique_ptr<io::RadioLink> link_;
+  std::unique_ptr<io::VehicleLink> link_;
   std::unique_ptr<TrialHooks> hooks_;
   std::unique_ptr<FlightRuntime> runtime_;
   std::unique_ptr<rt::RealtimeScheduler> scheduler_;

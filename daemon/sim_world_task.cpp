@@ -68,22 +68,22 @@ std::optional<flight::MocapFrame> SimMocapSource::receive(double timeout_s) {
   }
 }
 
-void SimRadioLink::send(double t, const control::LegacySetpoint& setpoint) {
+void SimVehicleLink::send(double t, const control::LegacySetpoint& setpoint) {
   world_.radio(t, setpoint);
   ++sent_;
 }
 
-void SimRadioLink::send_pose(double t, const firmware::ExternalPose& pose) {
+void SimVehicleLink::send_pose(double t, const firmware::ExternalPose& pose) {
   world_.radio_pose(t, pose);
   ++poses_;
 }
 
-void SimRadioLink::send_stop(double t) {
+void SimVehicleLink::send_stop(double t) {
   world_.radio(t, control::LegacySetpoint{});  // thrust 0: the motors stop
   ++sent_;
 }
 
-io::LinkStatus SimRadioLink::status(double) const {
+io::LinkStatus SimVehicleLink::status(double) const {
   io::LinkStatus s;
   s.alive = true;
   s.quality = NAN;  // the world loses packets, but the link cannot see which

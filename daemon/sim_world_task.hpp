@@ -16,7 +16,7 @@
 #include "daemon/rt/spsc_ring.hpp"
 #include "daemon/rt/task.hpp"
 #include "io/mocap_source.hpp"
-#include "io/radio_link.hpp"
+#include "io/vehicle_link.hpp"
 
 namespace hoop::daemon {
 
@@ -95,9 +95,9 @@ class SimMocapSource final : public io::MocapSource {
 
 // sim:// link: the world's radio (its latency and loss are the world's). It is always alive
 // and reports no battery: the simulated vehicle has none.
-class SimRadioLink final : public io::RadioLink {
+class SimVehicleLink final : public io::VehicleLink {
  public:
-  explicit SimRadioLink(SimWorldTask& world) : world_(world) {}
+  explicit SimVehicleLink(SimWorldTask& world) : world_(world) {}
   void send(double t, const control::LegacySetpoint& setpoint) override;
   void send_stop(double t) override;
   void send_pose(double t, const firmware::ExternalPose& pose) override;

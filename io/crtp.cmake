@@ -21,5 +21,5 @@ target_sources(hoop_crtp PRIVATE
   link/crtp_connect.cpp
   link/crtp_link.cpp
   link/crtp_link_options.cpp
-  radio_link.cpp
+  vehicle_link.cpp
 )

@@ -26,7 +26,7 @@
 
 #include "io/link/crtp_link_options.hpp"
 #include "io/link/crtp_request.hpp"
-#include "io/radio_link.hpp"
+#include "io/vehicle_link.hpp"
 #include "io/wire/crtp_downlink.hpp"
 #include "io/wire/crtp_log.hpp"
 

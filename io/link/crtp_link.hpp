@@ -1,6 +1,6 @@
 #pragma once
 // The CRTP protocol logic every carrier shares (Crazyradio, UDP, CAN: io/link/packet_pipe.hpp):
-// the RadioLink the daemon's radio thread drives. Facts: docs/protocols/crtp.md.
+// the VehicleLink the daemon's radio thread drives. Facts: docs/protocols/crtp.md.
 //
 // SENDING. send() and send_stop() only queue; service() (about every 1 ms) sends at most one
 // packet, except that a stop sends its two or three at once. In priority order:
@@ -52,7 +52,7 @@
 #include "io/link/crtp_link_quality.hpp"
 #include "io/link/crtp_request.hpp"
 #include "io/link/packet_pipe.hpp"
-#include "io/radio_link.hpp"
+#include "io/vehicle_link.hpp"
 
 namespace hoop::io {
 
@@ -80,7 +80,7 @@ struct CrtpLinkStats {
   std::string_view carrier_error;  // the pipe's last error (static text), empty if none
 };
 
-class CrtpLink final : public RadioLink {
+class CrtpLink final : public VehicleLink {
  public:
   // `pipe` must outlive the link.
   explicit CrtpLink(PacketPipe& pipe, const CrtpLinkOptions& options = {});

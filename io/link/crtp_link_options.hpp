@@ -58,7 +58,7 @@ struct CrtpLinkOptions {
   // Set at connect, in this order, each confirmed by the firmware's reply.
   std::array<CrtpParamSetting, kMaxParams> params{};
   std::size_t param_count = 0;
-  // Set when the operator's trigger is accepted (RadioLink::notify_trigger).
+  // Set when the operator's trigger is accepted (VehicleLink::notify_trigger).
   std::optional<CrtpParamSetting> trigger_param;
   // Acknowledging pipes: a null packet (0xFF) when nothing else went out for this long, so
   // that acks and the downlink they carry keep flowing.

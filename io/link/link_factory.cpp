@@ -16,7 +16,7 @@ namespace {
 constexpr double kKalmanEstimator = 2;  // stabilizer.estimator: 1 complementary, 2 Kalman
 
 // The CRTP link over the pipe it owns (CrtpLink only borrows one).
-class OwningCrtpLink final : public RadioLink {
+class OwningCrtpLink final : public VehicleLink {
  public:
   OwningCrtpLink(std::unique_ptr<PacketPipe> pipe, const CrtpLinkOptions& options)
       : pipe_(std::move(pipe)), link_(*pipe_, options) {}
@@ -64,13 +64,14 @@ Result<CrtpLinkOptions> crtp_link_options(const LinkOptions& options) {
   return o;
 }
 
-Result<std::unique_ptr<RadioLink>> open_link(const uri::LinkEndpoint& endpoint,
-                                             const LinkOptions& options) {
+Result<std::unique_ptr<VehicleLink>> open_link(const uri::LinkEndpoint& endpoint,
+                                               const LinkOptions& options) {
   auto o = crtp_link_options(options);
   if (!o) return o.error();
   auto pipe = open_pipe(endpoint);
   if (!pipe) return pipe.error();
-  return std::unique_ptr<RadioLink>(std::make_unique<OwningCrtpLink>(std::move(pipe).value(), *o));
+  return std::unique_ptr<VehicleLink>(
+      std::make_unique<OwningCrtpLink>(std::move(pipe).value(), *o));
 }
 
 }  // namespace hoop::io

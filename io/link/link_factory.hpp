@@ -9,7 +9,7 @@
 #include "core/uri/endpoint.hpp"
 #include "core/util/result.hpp"
 #include "io/link/crtp_link_options.hpp"
-#include "io/radio_link.hpp"
+#include "io/vehicle_link.hpp"
 
 namespace hoop::io {
 
@@ -24,7 +24,7 @@ struct LinkOptions {
 // trigger's.
 Result<CrtpLinkOptions> crtp_link_options(const LinkOptions& options);
 
-Result<std::unique_ptr<RadioLink>> open_link(const uri::LinkEndpoint& endpoint,
-                                             const LinkOptions& options);
+Result<std::unique_ptr<VehicleLink>> open_link(const uri::LinkEndpoint& endpoint,
+                                               const LinkOptions& options);
 
 }  // namespace hoop::io

@@ -61,7 +61,7 @@ TEST(RealtimeAllocation, AWholeTrialAllocatesNothingInTheFlightThreads) {
   ASSERT_TRUE(scenario) << scenario.error().message;
   SimWorldTask world(*scenario, config->vehicle.model, config::rotor_params(config->vehicle), 3);
   SimMocapSource mocap(world);
-  SimRadioLink link(world);
+  SimVehicleLink link(world);
   Thrower thrower(world);
   // A shared CI machine can stall the whole process for 100 ms (tests/integration/sim_ci.yaml):
   // the failsafe would end the trial that the test needs to see through.

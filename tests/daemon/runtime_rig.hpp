@@ -34,7 +34,7 @@ inline flight::MocapFrame frame(double t, const Eigen::Vector3d& quad, bool hoop
   return f;
 }
 
-class FakeLink final : public io::RadioLink {
+class FakeLink final : public io::VehicleLink {
  public:
   void send(double, const control::LegacySetpoint& s) override { sent.push_back(s.thrust); }
   void send_stop(double) override { sent.push_back(kStop); }

@@ -22,7 +22,7 @@ using hoop::daemon::FlightRuntime;
 
 enum Caches : int { kHot = 0, kAfterSleep = 1, kAfterEviction = 2 };
 
-class NullLink final : public hoop::io::RadioLink {
+class NullLink final : public hoop::io::VehicleLink {
  public:
   void send(double, const hoop::control::LegacySetpoint& s) override { last = s.thrust; }
   void send_stop(double) override {}

@@ -1,6 +1,6 @@
-// The link's view of the vehicle's firmware (io/radio_link.hpp).
+// The link's view of the vehicle's firmware (io/vehicle_link.hpp).
 
-#include "io/radio_link.hpp"
+#include "io/vehicle_link.hpp"
 
 #include <algorithm>
 

@@ -57,9 +57,9 @@ struct LinkStatus {
   bool operator==(const LinkStatus&) const = default;
 };
 
-class RadioLink {
+class VehicleLink {
  public:
-  virtual ~RadioLink() = default;
+  virtual ~VehicleLink() = default;
   // One attitude setpoint at time `t` (daemon seconds).
   virtual void send(double t, const control::LegacySetpoint& setpoint) = 0;
   // One external pose (the quad as mocap measured it) for the vehicle's onboard estimator;
