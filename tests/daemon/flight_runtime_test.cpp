@@ -307,11 +307,7 @@ TEST(FlightRuntime, ADryRunRecordsEachReplansForecastAgainstTheHoopsPassage) {
   Rig rig(link);
   double t = 0.0;
   const Eigen::Vector3d hover = settings().start;
-  rig.steady({hover.x(), hover.y(), 0.0}, 20, t);
-  ASSERT_TRUE(rig.command(Event::kArm, t).ok);
-  ASSERT_TRUE(rig.command(Event::kTakeoff, t).ok);
-  rig.steady(hover, 60, t);
-  ASSERT_EQ(rig.runtime.snapshot().state, State::kHovering);
+  ASSERT_TRUE(rig.hover(t));
   rig.time.on_sleep = [&] { rig.tick(t += 0.01); };
   const CommandAck dry = rig.runtime.command(Event::kTrigger, 2.0, true);
   rig.time.on_sleep = nullptr;
@@ -352,11 +348,7 @@ TEST(FlightRuntime, AnExceptionOnTheControlThreadInFlightIsALandingNotTheEnd) {
   Rig rig(link, {}, &thrower);
   double t = 0.0;
   const Eigen::Vector3d hover = settings().start;
-  rig.steady({hover.x(), hover.y(), 0.0}, 20, t);
-  ASSERT_TRUE(rig.command(Event::kArm, t).ok);
-  ASSERT_TRUE(rig.command(Event::kTakeoff, t).ok);
-  rig.steady(hover, 60, t);
-  ASSERT_EQ(rig.runtime.snapshot().state, State::kHovering);
+  ASSERT_TRUE(rig.hover(t));
   EXPECT_EQ(rig.runtime.last_exception().count, 0u);
   // The tick that threw answered nothing: the command times out, the ticks go on (with
   // frames: without, they would be the stale-mocap failsafe's).

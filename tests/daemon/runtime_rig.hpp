@@ -130,6 +130,15 @@ struct Rig {
       tick(t += 0.01);
     }
   }
+  // On the floor below the start, armed, taken off and settled at the start: true once the
+  // runtime says Hovering.
+  bool hover(double& t) {
+    const Eigen::Vector3d at = settings().start;
+    steady({at.x(), at.y(), 0.0}, 20, t);
+    if (!command(Event::kArm, t).ok || !command(Event::kTakeoff, t).ok) return false;
+    steady(at, 60, t);
+    return runtime.snapshot().state == State::kHovering;
+  }
   // A command, as the control socket's thread sends it; the one tick that answers it runs
   // while the command waits.
   CommandAck command(Event e, double& t) {
