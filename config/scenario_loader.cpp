@@ -1,4 +1,5 @@
 #include "config/scenario_loader.hpp"
+#include "config/yaml_document.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -189,13 +190,10 @@ ScenarioResult load_scenario_text_with(std::string_view yaml, const std::string&
     return refuse("'" + std::string(key) +
                   "' is not a key path (keys joined by '.', a list item as key[N])");
   }
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(yaml));
-  } catch (const YAML::Exception&) {
-    return load_scenario_text(yaml, name);  // the loader's own message for a broken file
-  }
-  if (!root.IsMap()) return load_scenario_text(yaml, name);
+  const auto document = parse_one_document(yaml, name);
+  // A broken file, or one that is not a mapping: the loader's own message for it.
+  if (!document || !document->IsMap()) return load_scenario_text(yaml, name);
+  YAML::Node root = *document;
   YAML::Node at = root;  // reset(), not assignment: a yaml-cpp node assigned copies the value
   for (const Step& step : *steps) {
     if (at.IsDefined() && !at.IsNull() && !at.IsMap()) {

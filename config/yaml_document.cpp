@@ -43,14 +43,22 @@ Result<YAML::Node, ConfigError> parse_one_document(std::string_view yaml, const 
     std::istringstream in{std::string(yaml)};
     YAML::Parser parser(in);
     DocumentStarts starts;
-    if (parser.HandleNextDocument(starts)) {
-      const YAML::Mark first = starts.last;
-      if (parser.HandleNextDocument(starts)) {
-        if (same_place(starts.last, first)) {
-          return at(name, first, "YAML syntax error: no node can start here");
-        }
-        return at(name, starts.last, "expected one YAML document, found a second one here");
+    // A document that starts where the last one did is the parser stuck on a token: in the
+    // first document (","), after a good one ("- a\n,"), or after a document marker
+    // ("a: 1\n---\n,", where the stuck token starts the third). A few documents tell a
+    // second real one from a stuck parser; a stream of more real ones is refused either way.
+    constexpr int kLook = 4;
+    YAML::Mark marks[kLook];
+    int documents = 0;
+    while (documents < kLook && parser.HandleNextDocument(starts)) {
+      marks[documents] = starts.last;
+      if (documents > 0 && same_place(marks[documents], marks[documents - 1])) {
+        return at(name, marks[documents], "YAML syntax error: no node can start here");
       }
+      ++documents;
+    }
+    if (documents > 1) {
+      return at(name, marks[1], "expected one YAML document, found a second one here");
     }
     return YAML::Load(std::string(yaml));
   } catch (const YAML::ParserException& e) {

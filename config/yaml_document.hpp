@@ -4,7 +4,7 @@
 // a stream whose first node cannot start where it stands (a stray ',' before anything else:
 // jbeder/yaml-cpp issue 1040, fixed upstream by pull request 1319). Its parser then reports
 // the same empty document again and again without consuming a token. So the documents are
-// counted with the parser's event interface, which stops at the second one or at a document
+// counted with the parser's event interface, looking at four at most and stopping at one
 // that starts where the last one did, and the one document is built by YAML::Load, which
 // parses one. Found by the config loader's fuzz target (tests/fuzz/config_loader_fuzz.cpp).
 

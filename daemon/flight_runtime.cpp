@@ -66,29 +66,39 @@ void FlightRuntime::seed_last_trial(const TrialRecord& trial) {
 
 void FlightRuntime::on_exception(const char* task, double now, const char* what,
                                  bool stopped) noexcept {
+  std::size_t i = 0;
+  while (i + 1 < kExceptionThreads.size() && std::strcmp(kExceptionThreads[i], task) != 0) ++i;
   ExceptionNote note;
-  note.count = exceptions_.fetch_add(1, std::memory_order_acq_rel) + 1;
+  note.count = ++exception_counts_[i];
   note.t = now;
-  note.task = task;
+  note.task = kExceptionThreads[i];
   note.stopped = stopped;
   std::strncpy(note.what, what ? what : "", sizeof note.what - 1);
-  if (!exception_writing_.test_and_set(std::memory_order_acquire)) {
-    exception_.store(note);
-    exception_writing_.clear(std::memory_order_release);
-  }
+  exception_boards_[i].store(note);
   if (stopped) kill();  // the radio's stop: it does not need the control loop
+}
+
+std::array<ExceptionNote, kExceptionThreads.size()> FlightRuntime::exceptions() const {
+  std::array<ExceptionNote, kExceptionThreads.size()> notes;
+  for (std::size_t i = 0; i < notes.size(); ++i) notes[i] = exception_boards_[i].load();
+  return notes;
 }
 
 void FlightRuntime::ingest(io::MocapSource& source, const std::atomic<bool>& stop) {
   while (!stop.load(std::memory_order_acquire)) {
     std::optional<flight::MocapFrame> frame;
+    const auto failed = [&](const char* what) {
+      const std::int64_t now = time_.now_ns();
+      on_exception("ingest", static_cast<double>(now) * 1e-9, what, false);
+      // A source that throws at once would spin this real-time thread: wait as a receive would.
+      time_.sleep_until(now + kIngestWaitNs);
+    };
     try {
-      frame = source.receive(0.05);
+      frame = source.receive(kIngestWaitNs * 1e-9);
     } catch (const std::exception& e) {
-      on_exception("ingest", static_cast<double>(time_.now_ns()) * 1e-9, e.what(), false);
+      failed(e.what());
     } catch (...) {
-      on_exception("ingest", static_cast<double>(time_.now_ns()) * 1e-9,
-                   "an exception that is not a std::exception", false);
+      failed("an exception that is not a std::exception");
     }
     if (!frame) continue;
     const FrameRecord record = to_record(*frame, time_.now_ns());
@@ -134,7 +144,17 @@ void FlightRuntime::before_tick(double now) {
     (void)pipeline_.command(Event::kKill);
   }
   CommandMsg m;
-  while (commands_.pop(m)) acks_.push(apply(m, now));
+  while (commands_.pop(m)) {
+    try {
+      acks_.push(apply(m, now));
+    } catch (...) {
+      // Answered, so that the operator hears why rather than a timeout; the tick's failsafe
+      // (ControlTask::run) follows. The command may have taken effect before the throw.
+      acks_.push(
+          {m.seq, false, pipeline_.state(), "an exception in the control loop (the log has it)"});
+      throw;
+    }
+  }
 
   FrameRecord r;
   while (frames_.pop(r)) {
@@ -338,27 +358,36 @@ void FlightRuntime::after_tick(double now, const control::LegacySetpoint& setpoi
 }
 
 void FlightRuntime::RadioTask::run(double now) {
-  // An exception from the link (its driver, a codec's check) is reported and the next run
-  // tries again: a link that keeps failing stops answering, which is the link-loss failsafe.
+  // An exception from the link (its driver, a codec's check) is reported, and the link is
+  // published as lost until a setpoint goes out again: the link-loss failsafe lands (a link
+  // that cannot send is no link, whatever its own status says). The next run tries again.
+  const auto failed = [&](const char* what) {
+    r_.on_exception(name(), now, what, false);
+    failing_ = true;
+    io::LinkStatus lost = r_.link_status_.load();
+    lost.alive = false;
+    r_.link_status_.store(lost);
+  };
   try {
     service(now);
   } catch (const std::exception& e) {
-    r_.on_exception(name(), now, e.what(), false);
+    failed(e.what());
   } catch (...) {
-    r_.on_exception(name(), now, "an exception that is not a std::exception", false);
+    failed("an exception that is not a std::exception");
   }
 }
 
 void FlightRuntime::RadioTask::service(double now) {
   io::VehicleLink& link = r_.link_;
   if (r_.stop_now_.exchange(false, std::memory_order_acq_rel)) {
+    // Stopped before the stop is sent: a send that throws is tried again within 10 ms below.
+    stopped_ = true;
+    stopped_at_ = now;
+    last_stop_ = now;
     link.send_stop(now);
     const std::int64_t asked = r_.kill_requested_ns_.load(std::memory_order_acquire);
     r_.kill_to_stop_ms_.store(static_cast<double>(r_.time_.now_ns() - asked) * 1e-6,
                               std::memory_order_release);
-    stopped_ = true;
-    stopped_at_ = now;
-    last_stop_ = now;
   }
   Sent s;
   while (r_.setpoints_.pop(s)) {
@@ -370,6 +399,7 @@ void FlightRuntime::RadioTask::service(double now) {
     // link led with its thrust-lock zero in mid-air: the fault harness's restart case).
     if (r_.airborne_pending_.exchange(false, std::memory_order_acq_rel)) link.resume_airborne();
     link.send(s.t, s.setpoint);
+    failing_ = false;
     if (s.frame_received_ns != 0) {
       frame_to_link_.record(r_.time_.now_ns() - s.frame_received_ns);
       if (frame_to_link_.count() % 10 == 1) r_.frame_to_link_.store(rt::summarize(frame_to_link_));
@@ -394,7 +424,11 @@ void FlightRuntime::RadioTask::service(double now) {
   }
   if (const auto pose = poses_.due(now)) link.send_pose(now, *pose);
   link.service(now);
-  if (++runs_ % 10 == 0) r_.link_status_.store(link.status(now));
+  if (++runs_ % 10 == 0) {
+    io::LinkStatus status = link.status(now);
+    status.alive = status.alive && !failing_;
+    r_.link_status_.store(status);
+  }
 }
 
 }  // namespace hoop::daemon

@@ -7,6 +7,7 @@
 // control), the state on a latest-value board. The schedulers and threads that run them are
 // the caller's (daemon/session.cpp); nothing here allocates after construction.
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <mutex>
@@ -145,14 +146,17 @@ struct RuntimeLimits {
 AckReason arm_refusal_for_firmware(const io::FirmwareInfo& firmware,
                                    firmware::PowerPath configured);
 
-// The last exception a thread of the runtime caught (ExceptionSink), for the log.
+// The last exception one thread of the runtime caught (ExceptionSink), for the log.
 struct ExceptionNote {
-  std::uint64_t count = 0;  // caught so far, on all threads
+  std::uint64_t count = 0;  // caught so far on this thread
   double t = 0.0;           // s (the task's clock) of the last
   const char* task = "";    // "control", "planner", "radio" or "ingest" (static)
   bool stopped = false;     // the failsafe stopped the motors
   char what[160] = {};      // its text, cut to fit
 };
+// The threads that report exceptions, in the order of FlightRuntime::exceptions().
+inline constexpr std::array<const char*, 4> kExceptionThreads{"control", "planner", "radio",
+                                                              "ingest"};
 
 // The newest frame's quad pose as plain words (ingest → radio thread).
 struct QuadPoseRecord {
@@ -171,7 +175,8 @@ class TrialHooks {
 
 class FlightRuntime final : private ControlHooks, private SetpointSink, private ExceptionSink {
  public:
-  static constexpr double kPlannerPoll = 0.002;  // s: a request waits at most this
+  static constexpr double kPlannerPoll = 0.002;              // s: a request waits at most this
+  static constexpr std::int64_t kIngestWaitNs = 50'000'000;  // a receive's longest wait
   // s: the link's service period; a setpoint wakes the radio thread at once.
   static constexpr double kRadioPeriod = 0.001;
 
@@ -185,8 +190,8 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
   Task& planner_task() { return planner_; }
   Task& radio_task() { return radio_; }
   // The ingest thread's body: every frame from `source` into the control task's ring. An
-  // exception from the source is reported (last_exception) and the loop goes on: a source
-  // that keeps failing is stale mocap, which the pipeline's failsafe handles.
+  // exception from the source is reported (exceptions()), the loop waits as a receive would and
+  // goes on: a source that keeps failing is stale mocap, which the pipeline's failsafe handles.
   void ingest(io::MocapSource& source, const std::atomic<bool>& stop);
 
   // Any thread: motors off now. The radio thread sends the stop within its next period and
@@ -202,9 +207,10 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
   CommandAck command(trial::Event event, double timeout_s, bool dry = false);
 
   ControlSnapshot snapshot() const { return snapshot_.load(); }
-  // Any thread: the last exception a task or the ingest loop caught (count 0: none). The
-  // control task's first is its failsafe (a landing in flight), its second in a row a kill.
-  ExceptionNote last_exception() const { return exception_.load(); }
+  // Any thread: the last exception each thread caught (count 0: none), in the order of
+  // kExceptionThreads. The control task's first is its failsafe (a landing in flight), its
+  // second in a row a kill.
+  std::array<ExceptionNote, kExceptionThreads.size()> exceptions() const;
   io::LinkStatus link_status() const { return link_status_.load(); }
   // The control loop's health, for the watchdog: ticks so far and the last tick's time.
   std::uint64_t heartbeat() const { return snapshot().ticks; }
@@ -250,6 +256,7 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
     void service(double now);
     FlightRuntime& r_;
     bool stopped_ = false;  // after a kill, until the vehicle is disarmed
+    bool failing_ = false;  // an exception since the last setpoint that went out
     double stopped_at_ = 0.0, last_stop_ = 0.0;
     int runs_ = 0;
     rt::Histogram frame_to_link_;
@@ -293,11 +300,9 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
   // ingest → radio: the newest frame's quad pose, for the external-pose stream.
   rt::LatestValue<QuadPoseRecord> quad_pose_;
   rt::LatestValue<rt::DurationSummary> frame_to_link_;
-  // Written by the thread that caught one; the board has one writer at a time, so a thread
-  // that finds another writing leaves the note to it (the count still counts both).
-  rt::LatestValue<ExceptionNote> exception_;
-  std::atomic<std::uint64_t> exceptions_{0};
-  std::atomic_flag exception_writing_ = ATOMIC_FLAG_INIT;
+  // A board per thread, each written by its own thread only (LatestValue's one writer).
+  std::array<rt::LatestValue<ExceptionNote>, kExceptionThreads.size()> exception_boards_;
+  std::array<std::uint64_t, kExceptionThreads.size()> exception_counts_{};  // each its thread's
   std::atomic<std::uint32_t> control_wake_{0}, radio_wake_{0};
   std::atomic<bool> kill_pending_{false}, stop_now_{false};
   std::atomic<bool> trigger_pending_{false};   // control → radio: tell the link (notify_trigger)

@@ -74,7 +74,9 @@ void ControlTask::tick(double now) {
   const slq::Plan* plan = nullptr;
   if (channel_.take_answer(now, outcome, plan)) {
     pipeline_.deliver(outcome, *plan);
-    if (hooks_) hooks_->on_plan(*plan);
+    // Only a solved plan is shown: after a refusal (or a solve that threw) the plan may be
+    // half written.
+    if (hooks_ && outcome.status == flight::PlanStatus::kSolved) hooks_->on_plan(*plan);
   }
   const control::LegacySetpoint setpoint = pipeline_.tick(now);
   sink_.send(now, setpoint);

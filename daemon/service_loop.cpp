@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 #include <time.h>
+#include <array>
 
 #include <csignal>
 #include <memory>
@@ -85,7 +86,7 @@ int run_service(const ServiceOptions& options) {
       notifier.watchdog_enabled() ? std::min(0.05, notifier.watchdog_interval_s() / 4.0) : 0.05;
   trial::State shown = session->state();
   double landing_deadline = -1.0;
-  std::uint64_t exceptions_logged = 0;
+  std::array<std::uint64_t, kExceptionThreads.size()> exceptions_logged{};
 
   for (;;) {
     const auto sig = signals.wait(poll);
@@ -105,13 +106,14 @@ int run_service(const ServiceOptions& options) {
       }
     }
     // What a real-time thread caught (the failsafe has acted on it already): said here, in a
-    // thread that may allocate.
-    // (A reload builds a new runtime, whose count starts again from 0.)
-    if (const ExceptionNote caught = rt.last_exception();
-        caught.count != 0 && caught.count != exceptions_logged) {
-      spdlog::error("exception on the {} thread at {:.3f} s{}: {} ({} so far)", caught.task,
-                    caught.t, caught.stopped ? ", motors stopped" : "", caught.what, caught.count);
-      exceptions_logged = caught.count;
+    // thread that may allocate; the last of each thread since the last look.
+    const auto caught = rt.exceptions();
+    for (std::size_t i = 0; i < caught.size(); ++i) {
+      if (caught[i].count == exceptions_logged[i]) continue;
+      spdlog::error("exception on the {} thread at {:.3f} s{}: {} ({} there so far)",
+                    caught[i].task, caught[i].t, caught[i].stopped ? ", motors stopped" : "",
+                    caught[i].what, caught[i].count);
+      exceptions_logged[i] = caught[i].count;
     }
     const trial::State state = session->state();
     if (state != shown) {
@@ -185,6 +187,7 @@ int run_service(const ServiceOptions& options) {
       }
       session = std::move(restarted).value();
       shown = session->state();
+      exceptions_logged = {};  // the new runtime counts from 0
       notifier.ready();
       notifier.status(status_text(shown));
     }

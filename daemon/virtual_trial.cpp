@@ -1,6 +1,8 @@
 #include "daemon/virtual_trial.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 #include "core/sim/sim_world.hpp"
 #include "daemon/virtual_scheduler.hpp"
@@ -13,6 +15,20 @@ constexpr double kArmAt = 0.1;              // s: mocap has been flowing for a w
 constexpr double kSettleBeforeThrow = 0.5;  // s of hovering before the hoop is thrown
 constexpr double kAfterCrossing = 1.0;      // s flown after the crossing
 constexpr double kMaxTrial = 20.0;          // s, whatever happens
+
+// The first exception a task caught, kept for the trial to fail with.
+struct FirstException final : ExceptionSink {
+  void on_exception(const char* task, double now, const char* what, bool) noexcept override {
+    if (seen) return;
+    seen = true;
+    try {
+      text = std::string(task) + " task at " + std::to_string(now) + " s: " + what;
+    } catch (...) {  // no room for the text: the flag still fails the trial
+    }
+  }
+  bool seen = false;
+  std::string text;
+};
 
 // A new flying plan, and the true paths, every control tick.
 void record(sim::TrialRecording& rec, const flight::FlightPipeline& pipeline, double& plan_t0,
@@ -79,8 +95,11 @@ sim::TrialResult run_trial(const sim::Scenario& sc, const flight::PipelineSettin
   result.dry = options.dry;
   result.forecasts = scoring::ForecastScorer(s.passage_height);
   WorldRadio radio(world, pipeline, options.recording, result.forecasts);
-  ControlTask control(pipeline, exchange, radio);
-  PlannerTask planner(replanner, exchange, options.compute_delay, s.control_period);
+  // In simulation an exception is a bug to see, not a failsafe to fly: the tasks act on it as
+  // in the daemon, and the trial then fails with its text (below).
+  FirstException exceptions;
+  ControlTask control(pipeline, exchange, radio, nullptr, nullptr, &exceptions);
+  PlannerTask planner(replanner, exchange, options.compute_delay, s.control_period, &exceptions);
   PoseStream poses(options.pose_stream);  // what the daemon's radio thread does, per 1 ms step
   // ... and what its link sets at connect: the Kalman filter, which fuses the poses.
   if (options.pose_stream.enabled)
@@ -131,6 +150,10 @@ sim::TrialResult run_trial(const sim::Scenario& sc, const flight::PipelineSettin
       end = std::min(end, t);
     }
     if (t >= end) break;
+  }
+  if (exceptions.seen) {
+    throw std::runtime_error("trial " + std::to_string(index) + ": an exception in the " +
+                             exceptions.text);
   }
 
   result.score = world.scorer().score();

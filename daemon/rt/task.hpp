@@ -26,7 +26,7 @@ class Task {
 // thread calls std::terminate: the daemon would end mid-flight and the vehicle keep its last
 // setpoint until its own watchdog (level at 0.5 s, motors off at 2 s). So the tasks catch
 // every exception, act on it (the failsafe: flight_tasks.hpp), and report it here; the
-// flight runtime logs it (FlightRuntime::last_exception). Called on the task's thread.
+// flight runtime logs it (FlightRuntime::exceptions). Called on the task's thread.
 class ExceptionSink {
  public:
   virtual ~ExceptionSink() = default;

@@ -254,6 +254,8 @@ TEST(BrokenConfig, AStrayCommaBeforeTheFirstNodeIsAnErrorNotAHang) {
             std::vector<std::string>{"t.yaml:1:1: YAML syntax error: no node can start here"});
   EXPECT_EQ(errors_of("# a comment first\n ,\n"),
             std::vector<std::string>{"t.yaml:2:2: YAML syntax error: no node can start here"});
+  EXPECT_EQ(errors_of("a: 1\n---\n,\n"),  // after a good first document
+            std::vector<std::string>{"t.yaml:3:1: YAML syntax error: no node can start here"});
 }
 
 TEST(BrokenConfig, TwoDocumentsAreOneErrorAtTheSecond) {

@@ -349,17 +349,20 @@ TEST(FlightRuntime, AnExceptionOnTheControlThreadInFlightIsALandingNotTheEnd) {
   double t = 0.0;
   const Eigen::Vector3d hover = settings().start;
   ASSERT_TRUE(rig.hover(t));
-  EXPECT_EQ(rig.runtime.last_exception().count, 0u);
-  // The tick that threw answered nothing: the command times out, the ticks go on (with
-  // frames: without, they would be the stale-mocap failsafe's).
+  EXPECT_EQ(rig.runtime.exceptions()[0].count, 0u);
+  // The command is answered with the exception, and the ticks go on (with frames: without,
+  // they would be the stale-mocap failsafe's).
   rig.time.on_sleep = [&] {
     rig.feed({frame(t, hover)});
     rig.tick(t += 0.01);
   };
-  EXPECT_FALSE(rig.runtime.command(Event::kTrigger, 0.05).ok);
+  const CommandAck trigger = rig.runtime.command(Event::kTrigger, 0.05);
   rig.time.on_sleep = nullptr;
+  EXPECT_FALSE(trigger.ok);
+  EXPECT_EQ(trigger.reason.view(), "an exception in the control loop (the log has it)");
+  rig.steady(hover, 1, t);  // the tick that threw published nothing; this one does
   EXPECT_EQ(rig.runtime.snapshot().state, State::kLanding);
-  const ExceptionNote note = rig.runtime.last_exception();
+  const ExceptionNote note = rig.runtime.exceptions()[0];
   EXPECT_EQ(note.count, 1u);
   EXPECT_STREQ(note.task, "control");
   EXPECT_STREQ(note.what, "the thrower is jammed");
@@ -375,6 +378,41 @@ TEST(FlightRuntime, AnExceptionOnTheControlThreadInFlightIsALandingNotTheEnd) {
                        FakeLink::kStop),
             0)
       << "one exception is a landing, not a stop";
+}
+
+// A link whose sends throw is a lost link: the radio thread reports the exception and
+// publishes the link as dead, and the control task's link-loss failsafe lands.
+TEST(FlightRuntime, ALinkThatThrowsIsALostLink) {
+  FakeLink link;
+  Rig rig(link);
+  double t = 0.0;
+  ASSERT_TRUE(rig.hover(t));
+  link.sends_throw = true;
+  rig.steady(settings().start, 3, t);
+  EXPECT_FALSE(rig.runtime.link_status().alive);
+  const ExceptionNote note = rig.runtime.exceptions()[2];
+  EXPECT_STREQ(note.task, "radio");
+  EXPECT_GE(note.count, 1u);
+  EXPECT_STREQ(note.what, "the radio is gone");
+  EXPECT_EQ(rig.runtime.snapshot().state, State::kLanding);
+}
+
+// A stop whose send throws is sent again by the next radio run 10 ms on, and nothing else
+// goes out meanwhile.
+TEST(FlightRuntime, AKillWhoseStopThrowsIsSentAgain) {
+  FakeLink link;
+  Rig rig(link);
+  double t = 0.0;
+  ASSERT_TRUE(rig.hover(t));
+  link.stops_to_throw = 1;
+  const std::size_t before = link.sent.size();
+  rig.runtime.kill();
+  rig.runtime.radio_task().run(t + 0.001);
+  EXPECT_EQ(link.sent.size(), before) << "the first stop threw";
+  rig.runtime.radio_task().run(t + 0.012);
+  ASSERT_EQ(link.sent.size(), before + 1);
+  EXPECT_EQ(link.sent.back(), FakeLink::kStop);
+  EXPECT_EQ(rig.runtime.exceptions()[2].count, 1u);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <deque>
 #include <functional>
+#include <stdexcept>
 #include <vector>
 
 #include "daemon/flight_runtime.hpp"
@@ -36,8 +37,17 @@ inline flight::MocapFrame frame(double t, const Eigen::Vector3d& quad, bool hoop
 
 class FakeLink final : public io::VehicleLink {
  public:
-  void send(double, const control::LegacySetpoint& s) override { sent.push_back(s.thrust); }
-  void send_stop(double) override { sent.push_back(kStop); }
+  void send(double, const control::LegacySetpoint& s) override {
+    if (sends_throw) throw std::runtime_error("the radio is gone");
+    sent.push_back(s.thrust);
+  }
+  void send_stop(double) override {
+    if (stops_to_throw > 0) {
+      --stops_to_throw;
+      throw std::runtime_error("the stop did not go out");
+    }
+    sent.push_back(kStop);
+  }
   void service(double) override {}
   void notify_trigger(double) override { ++triggers; }
   void resume_airborne() override { ++resumed; }
@@ -57,6 +67,8 @@ class FakeLink final : public io::VehicleLink {
   int resumed = 0;        // resume_airborne() calls
   bool alive = true;
   double battery = NAN;
+  bool sends_throw = false;   // send() throws
+  int stops_to_throw = 0;     // this many send_stop() calls throw
   io::FirmwareInfo firmware;  // kNotAsked: no check, unless a test sets it
   struct Pose {
     double t, x;

@@ -22,7 +22,7 @@
 
 namespace {
 
-namespace control = hoop::control_socket;
+namespace socket = hoop::control_socket;
 
 void check(bool ok) {
   if (!ok) std::abort();
@@ -38,24 +38,24 @@ void check_written(std::string_view line) {
 }
 
 bool on_line(std::string_view line) {
-  check(line.size() <= control::kMaxRequestBytes);
+  check(line.size() <= socket::kMaxRequestBytes);
   check(line.find('\n') == std::string_view::npos);
-  const auto request = control::parse_request(line);
+  const auto request = socket::parse_request(line);
   if (request) {
-    const std::string again = control::encode_request(*request);
+    const std::string again = socket::encode_request(*request);
     check_written(again);
-    const auto reread = control::parse_request(again);
+    const auto reread = socket::parse_request(again);
     check(static_cast<bool>(reread));
     check(reread->id == request->id && reread->command == request->command &&
           reread->dry == request->dry);
   } else {
     check(!request.error().message.empty());
     check_written(
-        control::encode_reply(control::error_reply(request.error().message), request.error().id));
+        socket::encode_reply(socket::error_reply(request.error().message), request.error().id));
   }
-  const auto reply = control::parse_reply(line);
+  const auto reply = socket::parse_reply(line);
   if (reply) {
-    check_written(control::encode_reply(reply->reply, reply->id));
+    check_written(socket::encode_reply(reply->reply, reply->id));
   } else {
     check(!reply.error().empty());
   }
@@ -69,7 +69,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // The first byte: the size of the pieces the rest arrives in (1 to 256 bytes).
   const std::size_t piece = static_cast<std::size_t>(data[0]) + 1;
   std::string_view bytes(reinterpret_cast<const char*>(data + 1), size - 1);
-  control::LineFramer framer(control::kMaxRequestBytes);
+  socket::LineFramer framer(socket::kMaxRequestBytes);
   while (!bytes.empty()) {
     const std::string_view chunk = bytes.substr(0, piece);
     const std::size_t taken = framer.feed(chunk, on_line, [] { return true; });

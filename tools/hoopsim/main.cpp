@@ -4,6 +4,9 @@
 // CRTP over UDP: tools/hoopsim/serve/serve.hpp), for hoopd with config/hoopsim.yaml.
 
 #include <unistd.h>
+#include <mutex>
+#include <stdexcept>
+#include <string>
 
 #include <CLI/CLI.hpp>
 #include <atomic>
@@ -100,11 +103,24 @@ Batch run_batch(const Options& o, const hoop::sim::Scenario& scenario,
   std::vector<double> cpu(static_cast<std::size_t>(count), 0.0);
   std::atomic<int> next{0}, done{0};
   const auto start = std::chrono::steady_clock::now();
+  // A trial that fails (an exception in the flight software: daemon/virtual_trial.cpp) stops
+  // the run; its text is the run's error, in the main thread.
+  std::mutex failed_mutex;
+  std::string failed;
+  std::atomic<bool> aborted{false};
   auto worker = [&] {
     for (int i = next++; i < count; i = next++) {
       const auto t0 = std::chrono::steady_clock::now();
-      batch.results[static_cast<std::size_t>(i)] = hoop::daemon::run_trial(
-          scenario, settings, rotors, o.seed, i, {&steady_ns, delay, nullptr, o.dry, pose_stream});
+      try {
+        batch.results[static_cast<std::size_t>(i)] =
+            hoop::daemon::run_trial(scenario, settings, rotors, o.seed, i,
+                                    {&steady_ns, delay, nullptr, o.dry, pose_stream});
+      } catch (const std::exception& e) {
+        const std::lock_guard<std::mutex> lock(failed_mutex);
+        if (failed.empty()) failed = e.what();
+        next = count;
+        aborted = true;
+      }
       cpu[static_cast<std::size_t>(i)] =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       ++done;
@@ -113,11 +129,12 @@ Batch run_batch(const Options& o, const hoop::sim::Scenario& scenario,
   std::vector<std::thread> pool;
   for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
   const bool terminal = isatty(STDERR_FILENO) != 0;
-  while (terminal && done.load() < count) {
+  while (terminal && done.load() < count && !aborted.load()) {
     progress(done.load(), count);
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   for (auto& t : pool) t.join();
+  if (!failed.empty()) throw std::runtime_error(failed);
   if (terminal) {
     progress(count, count);
     std::fprintf(stderr, "\n");
@@ -355,5 +372,10 @@ int main(int argc, char** argv) {
               << o.count << " trial(s), numbered 0 to " << o.count - 1 << "\n";
     return 2;
   }
-  return run_trials(o);
+  try {
+    return run_trials(o);
+  } catch (const std::exception& e) {
+    std::cerr << "hoopsim: " << e.what() << "\n";
+    return 1;
+  }
 }
