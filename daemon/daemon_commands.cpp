@@ -86,12 +86,12 @@ control_socket::Reply DaemonCommands::handle(const control_socket::Request& requ
       reply.data =
           status_json(facts_, clock_.now(), snap, runtime_.link_status(), runtime_.frame_to_link(),
                       runtime_.kill_to_stop_ms(), tasks(), truth());
-      if (log_) reply.data.set("log", log_json(log_->status()));
+      if (log_) reply.data["log"] = log_json(log_->status());
       break;
     case Command::kStats: {
       reply.ok = true;
       io::Json data = io::Json::object();
-      data.set("tasks", tasks_json(tasks()));
+      data["tasks"] = tasks_json(tasks());
       reply.data = std::move(data);
       break;
     }

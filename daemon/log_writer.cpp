@@ -179,9 +179,9 @@ void LogWriter::write_trial(const TrialRecord& trial) {
   if (directory_.empty() || !trial_json_) return;
   io::Json line = trial_json_(trial);
   if (!line.is_object()) return;
-  line.set("utc", utc_stamp());
-  line.set("vehicle", vehicle_);
-  const std::string text = line.dump() + "\n";
+  line["utc"] = utc_stamp();
+  line["vehicle"] = vehicle_;
+  const std::string text = io::dump_json(line) + "\n";
   std::error_code ec;
   std::filesystem::create_directories(directory_, ec);
   const std::string path = (std::filesystem::path(directory_) / "trials.jsonl").string();

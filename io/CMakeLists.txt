@@ -1,5 +1,5 @@
 # io/: bytes in and out. One static library per area, each defined in its own io/AREA.cmake:
-#   hoop_wire    the control socket's JSON (io/wire/json*)
+#   hoop_wire    the strict JSON reading over nlohmann-json (io/wire/json*)
 #   hoop_crtp    CRTP codecs (io/wire/crtp_*), the CRTP link logic over a PacketPipe
 #                (io/link/crtp_link*) and the packet-level Crazyflie emulator (io/emulation/)
 #   hoop_can_udp CRTP over CAN framing (io/wire/crtp_can*) and the UDP and SocketCAN pipes
@@ -9,8 +9,9 @@
 #   hoop_io      all of them, and the factories that open a transport from its URI
 # Codecs are pure functions over byte spans (no I/O): what tests/fuzz fuzzes.
 
-add_library(hoop_wire STATIC wire/json.cpp wire/json_parser.cpp wire/utf8.cpp)
-target_link_libraries(hoop_wire PUBLIC hoop_core)
+find_package(nlohmann_json 3.11 REQUIRED)
+add_library(hoop_wire STATIC wire/json.cpp)
+target_link_libraries(hoop_wire PUBLIC hoop_core nlohmann_json::nlohmann_json)
 
 find_package(Threads REQUIRED)
 foreach(area crtp can_udp radio natnet)

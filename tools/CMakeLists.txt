@@ -5,7 +5,7 @@ find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
 add_library(hoop_tools_report STATIC hoopsim/sweep.cpp hoopsim/trial_report.cpp)
-target_link_libraries(hoop_tools_report PUBLIC hoop_core PRIVATE hoop_wire fmt::fmt)
+target_link_libraries(hoop_tools_report PUBLIC hoop_core hoop_wire PRIVATE fmt::fmt)
 
 add_executable(hoopsim hoopsim/main.cpp)
 target_link_libraries(hoopsim PRIVATE hoop_tools_report hoop_daemon CLI11::CLI11 Threads::Threads)

@@ -12,23 +12,18 @@ constexpr std::array<std::string_view, kCommands.size()> kNames{
 // A value as it appears in a message: its JSON text, cut short so that a hostile line cannot
 // make the reply (or the log) long.
 std::string quote_value(const io::Json& value) {
-  std::string text = value.dump();
+  std::string text = io::dump_json(value);
   if (text.size() > 40) text = text.substr(0, 37) + "...";
   return text;
 }
 
 // "an array", "a number", "null": the type as a message names it.
-std::string with_article(io::Json::Type type) {
-  switch (type) {
-    case io::Json::Type::kNull:
-      return "null";
-    case io::Json::Type::kArray:
-      return "an array";
-    case io::Json::Type::kObject:
-      return "an object";
-    default:
-      return std::string("a ") + io::to_string(type);
-  }
+std::string with_article(const io::Json& value) {
+  if (value.is_null()) return "null";
+  if (value.is_array()) return "an array";
+  if (value.is_object()) return "an object";
+  if (value.is_boolean()) return "a bool";
+  return std::string("a ") + value.type_name();
 }
 
 // Client text as a message (and so the log) may carry it: printable ASCII as it is, anything
@@ -54,11 +49,11 @@ std::string printable(std::string_view s) {
   return out;
 }
 
-// An integer in [0, 2^53 - 1]: every such integer survives a trip through a double, and any
-// text at or above 2^53 reads as at least 2^53, so none comes back altered.
+// An integer in [0, 2^53 - 1]: every such integer survives a trip through a double, so a
+// client that keeps its numbers as doubles gets its id back intact.
 std::optional<std::uint64_t> as_id(const io::Json& value) {
   if (!value.is_number()) return std::nullopt;
-  const double x = value.as_number();
+  const auto x = value.get<double>();
   if (!(x >= 0) || x > static_cast<double>(kMaxId) || std::floor(x) != x) return std::nullopt;
   return static_cast<std::uint64_t>(x);
 }
@@ -93,72 +88,73 @@ Result<Request, RequestError> parse_request(std::string_view line) {
   if (!json->is_object()) {
     return RequestError{std::nullopt, std::string("a request must be a JSON object like "
                                                   "{\"v\":1,\"cmd\":\"status\"}, found ") +
-                                          with_article(json->type())};
+                                          with_article(*json)};
   }
   Request request;
-  if (const io::Json* id = json->find("id"); id && !id->is_null()) {
+  if (const io::Json* id = io::find_member(*json, "id"); id && !id->is_null()) {
     request.id = as_id(*id);
     if (!request.id) {
       return RequestError{std::nullopt, "\"id\" must be a non-negative integer below 2^53, found " +
                                             quote_value(*id)};
     }
   }
-  const io::Json* v = json->find("v");
+  const io::Json* v = io::find_member(*json, "v");
   if (!v) {
     return RequestError{request.id, "missing \"v\": this daemon speaks protocol version " +
                                         std::to_string(kProtocolVersion)};
   }
-  if (!v->is_number() || v->as_number() != kProtocolVersion) {
+  if (!v->is_number() || v->get<double>() != kProtocolVersion) {
     return RequestError{request.id, "unsupported protocol version " + quote_value(*v) +
                                         "; this daemon speaks " + std::to_string(kProtocolVersion)};
   }
-  const io::Json* cmd = json->find("cmd");
+  const io::Json* cmd = io::find_member(*json, "cmd");
   if (!cmd) return RequestError{request.id, "missing \"cmd\"; commands: " + command_list()};
   if (!cmd->is_string()) {
     return RequestError{request.id, "\"cmd\" must be a string, found " + quote_value(*cmd) +
                                         "; commands: " + command_list()};
   }
-  const auto command = parse_command(cmd->as_string());
+  const auto command = parse_command(cmd->get_ref<const std::string&>());
   if (!command) {
-    return RequestError{request.id, "unknown command '" + printable(cmd->as_string()) +
+    return RequestError{request.id, "unknown command '" +
+                                        printable(cmd->get_ref<const std::string&>()) +
                                         "'; commands: " + command_list()};
   }
   request.command = *command;
-  if (const io::Json* dry = json->find("dry"); dry && !dry->is_null()) {
-    if (!dry->is_bool()) {
+  if (const io::Json* dry = io::find_member(*json, "dry"); dry && !dry->is_null()) {
+    if (!dry->is_boolean()) {
       return RequestError{request.id, "\"dry\" must be true or false, found " + quote_value(*dry)};
     }
-    if (dry->as_bool() && request.command != Command::kTrigger) {
+    if (dry->get<bool>() && request.command != Command::kTrigger) {
       return RequestError{request.id, "\"dry\" goes with trigger only, not " +
                                           std::string(to_string(request.command))};
     }
-    request.dry = dry->as_bool();
+    request.dry = dry->get<bool>();
   }
   return request;
 }
 
 std::string encode_request(const Request& request) {
   io::Json line = io::Json::object();
-  line.set("v", kProtocolVersion);
-  if (request.id) line.set("id", *request.id);
-  line.set("cmd", to_string(request.command));
-  if (request.dry) line.set("dry", true);
-  return line.dump();
+  line["v"] = kProtocolVersion;
+  if (request.id) line["id"] = *request.id;
+  line["cmd"] = to_string(request.command);
+  if (request.dry) line["dry"] = true;
+  return io::dump_json(line);
 }
 
 std::string encode_reply(const Reply& reply, std::optional<std::uint64_t> id) {
   io::Json line = io::Json::object();
-  line.set("v", kProtocolVersion);
-  line.set("id", id ? io::Json(*id) : io::Json());
-  line.set("ok", reply.ok);
-  if (!reply.state.empty()) line.set("state", reply.state);
-  if (!reply.message.empty()) line.set("message", reply.message);
+  line["v"] = kProtocolVersion;
+  line["id"] = id ? io::Json(*id) : io::Json();
+  line["ok"] = reply.ok;
+  if (!reply.state.empty()) line["state"] = reply.state;
+  if (!reply.message.empty()) line["message"] = reply.message;
   // A refusal always says why, even when the handler forgot to.
   if (!reply.ok || !reply.error.empty()) {
-    line.set("error", reply.error.empty() ? std::string("refused") : reply.error);
+    line["error"] = reply.error.empty() ? std::string("refused") : reply.error;
   }
-  if (!reply.data.is_null()) line.set("data", reply.data);
-  return line.dump();
+  if (!reply.data.is_null()) line["data"] = reply.data;
+  return io::dump_json(line);
 }
 
 Reply error_reply(std::string error) {
@@ -172,32 +168,32 @@ Result<ReceivedReply, std::string> parse_reply(std::string_view line) {
   auto json = io::parse_json(line, {.max_depth = 16, .max_bytes = kMaxReplyBytes});
   if (!json) return "malformed reply: " + json.error().to_string();
   if (!json->is_object()) return std::string("malformed reply: not a JSON object");
-  const io::Json* v = json->find("v");
-  if (!v || !v->is_number() || v->as_number() != kProtocolVersion) {
+  const io::Json* v = io::find_member(*json, "v");
+  if (!v || !v->is_number() || v->get<double>() != kProtocolVersion) {
     return "unsupported protocol version " + (v ? quote_value(*v) : std::string("(none)")) +
            " in the reply; this hoopctl speaks " + std::to_string(kProtocolVersion);
   }
   ReceivedReply received;
-  if (const io::Json* id = json->find("id"); id && !id->is_null()) {
+  if (const io::Json* id = io::find_member(*json, "id"); id && !id->is_null()) {
     received.id = as_id(*id);
     if (!received.id) return "malformed reply: bad \"id\" " + quote_value(*id);
   }
-  const io::Json* ok = json->find("ok");
-  if (!ok || !ok->is_bool()) return std::string("malformed reply: \"ok\" must be true or false");
+  const io::Json* ok = io::find_member(*json, "ok");
+  if (!ok || !ok->is_boolean()) return std::string("malformed reply: \"ok\" must be true or false");
   Reply& reply = received.reply;
-  reply.ok = ok->as_bool();
+  reply.ok = ok->get<bool>();
   for (auto [key, field] : {std::pair{"state", &reply.state}, std::pair{"message", &reply.message},
                             std::pair{"error", &reply.error}}) {
-    const io::Json* value = json->find(key);
+    const io::Json* value = io::find_member(*json, key);
     if (!value) continue;
     if (!value->is_string())
       return std::string("malformed reply: \"") + key + "\" must be a string";
-    *field = value->as_string();
+    *field = value->get_ref<const std::string&>();
   }
-  if (!reply.ok && !json->find("error")) {
+  if (!reply.ok && !io::find_member(*json, "error")) {
     return std::string("malformed reply: a refusal without an \"error\"");
   }
-  if (const io::Json* data = json->find("data"); data && !data->is_null()) {
+  if (const io::Json* data = io::find_member(*json, "data"); data && !data->is_null()) {
     if (!data->is_object()) return std::string("malformed reply: \"data\" must be an object");
     reply.data = *data;
   }

@@ -97,7 +97,7 @@ struct Logged {
   TempDir dir;
   LogWriter writer{rig.runtime, dir.path, "cf1", [](const TrialRecord& trial) {
                      io::Json j = io::Json::object();
-                     j.set("number", trial.number);
+                     j["number"] = trial.number;
                      return j;
                    }};
   double t = 0.0;

@@ -111,15 +111,15 @@ TEST(Faults, AFullDiskCostsRowsThatAreCountedNotTheFlight) {
   EXPECT_EQ(v.outcome, "landed") << v.to_string();
   EXPECT_TRUE(rig.daemon().wait_log("flight log: writing")) << rig.daemon().log();
   const hoop::io::Json status = rig.daemon().status();
-  const auto* log = status.find("log");
+  const auto* log = hoop::io::find_member(status, "log");
   ASSERT_TRUE(log) << "status has the flight log's counts";
-  const auto* lost = log->find("rows_lost");
+  const auto* lost = hoop::io::find_member(*log, "rows_lost");
   ASSERT_TRUE(lost && lost->is_number());
-  EXPECT_GT(lost->as_number(), 0.0);
+  EXPECT_GT(lost->get<double>(), 0.0);
   const auto records = rig.records();
   EXPECT_TRUE(records.whole) << "cut back to whole rows";
   rig.report("full disk (file-size limit 48 KiB)",
-             "flight goes on; " + std::to_string(static_cast<long>(lost->as_number())) +
+             "flight goes on; " + std::to_string(static_cast<long>(lost->get<double>())) +
                  " rows lost, counted and said",
              std::nullopt, v, records_text(records));
 }

@@ -20,8 +20,8 @@ hoop::io::Json last_trial(FaultRig& rig) {
 }
 
 std::string text(const hoop::io::Json& j, const char* key) {
-  const auto* v = j.find(key);
-  return v && v->is_string() ? v->as_string() : "";
+  const auto* v = hoop::io::find_member(j, key);
+  return v && v->is_string() ? v->get<std::string>() : "";
 }
 
 struct QualityCase {
@@ -62,11 +62,11 @@ TEST_P(MocapQuality, IsFlownAndSaid) {
   }
   Verdict v;
   const auto records = end_of_one_trial(rig, v);
-  const auto* err = trial.find("error_cm");
+  const auto* err = hoop::io::find_member(trial, "error_cm");
   rig.report(
       std::string("mocap ") + c.name + " in a trial",
       std::string("none: trial ") + outcome +
-          (err && err->is_number() ? " " + std::to_string(std::lround(err->as_number())) + " cm"
+          (err && err->is_number() ? " " + std::to_string(std::lround(err->get<double>())) + " cm"
                                    : "") +
           (*c.warning ? ", warned" : ""),
       std::nullopt, v, records_text(records));

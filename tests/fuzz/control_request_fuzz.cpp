@@ -7,7 +7,8 @@
 //   - a request that parses encodes to a line that parses to the same request;
 //   - a refused request or reply says why;
 //   - every line the protocol writes (the request's encoding, the error reply to a refused
-//     request, a parsed reply encoded again) is valid UTF-8 without a newline.
+//     request, a parsed reply encoded again) is one valid JSON text (so valid UTF-8) without
+//     a newline.
 // Hand-written because no Debian package fuzzes our protocol; libFuzzer drives it.
 
 #include <cstddef>
@@ -18,7 +19,7 @@
 
 #include "daemon/control/line_framer.hpp"
 #include "daemon/control/protocol.hpp"
-#include "io/wire/utf8.hpp"
+#include "io/wire/json.hpp"
 
 namespace {
 
@@ -30,11 +31,8 @@ void check(bool ok) {
 
 void check_written(std::string_view line) {
   check(line.find('\n') == std::string_view::npos);
-  while (!line.empty()) {
-    const std::size_t n = hoop::io::utf8_sequence_length(line);
-    check(n > 0);
-    line.remove_prefix(n);
-  }
+  // nlohmann-json's own reader refuses invalid UTF-8 in strings; outside them JSON is ASCII.
+  check(!hoop::io::Json::parse(line, nullptr, /*allow_exceptions=*/false).is_discarded());
 }
 
 bool on_line(std::string_view line) {

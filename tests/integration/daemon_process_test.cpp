@@ -64,16 +64,17 @@ void expect_result(const Daemon& d) {
   const auto reply = hoop::control_socket::parse_reply(trial.text.substr(0, trial.text.find('\n')));
   ASSERT_TRUE(reply) << trial.text;
   const hoop::io::Json& data = reply->reply.data;
-  ASSERT_TRUE(data.find("outcome") && data.find("error_cm") && data.find("sim_truth"))
+  ASSERT_TRUE(data.contains("outcome") && data.contains("error_cm") && data.contains("sim_truth"))
       << trial.text;
-  const hoop::io::Json& truth = *data.find("sim_truth");
-  EXPECT_TRUE(data.find("crossed")->as_bool()) << trial.text;
-  EXPECT_TRUE(truth.find("crossed")->as_bool()) << trial.text;
-  EXPECT_EQ(data.find("outcome")->as_string(), truth.find("outcome")->as_string()) << trial.text;
-  EXPECT_NEAR(data.find("error_cm")->as_number(), truth.find("error_cm")->as_number(), 2.0)
+  const hoop::io::Json& truth = data.at("sim_truth");
+  EXPECT_TRUE(data.at("crossed").get<bool>()) << trial.text;
+  EXPECT_TRUE(truth.at("crossed").get<bool>()) << trial.text;
+  EXPECT_EQ(data.at("outcome").get<std::string>(), truth.at("outcome").get<std::string>())
       << trial.text;
-  EXPECT_LT(data.find("error_cm")->as_number(), 44.0) << "through the ring: " << trial.text;
-  EXPECT_GT(data.find("replans")->as_number(), 3.0);
+  EXPECT_NEAR(data.at("error_cm").get<double>(), truth.at("error_cm").get<double>(), 2.0)
+      << trial.text;
+  EXPECT_LT(data.at("error_cm").get<double>(), 44.0) << "through the ring: " << trial.text;
+  EXPECT_GT(data.at("replans").get<double>(), 3.0);
   std::printf("trial: %s\n", trial.text.c_str());
 }
 
@@ -184,9 +185,9 @@ TEST(DaemonProcess, MisbehavingClientsDoNotDisturbATrial) {
   EXPECT_EQ(k.rc, 0) << k.text;
   ASSERT_TRUE(d.wait_state("Emergency"));
   const hoop::io::Json s = d.status();
-  const hoop::io::Json* latency = s.find("latency");
-  ASSERT_TRUE(latency && latency->find("kill_to_stop_ms"));
-  const double kill_ms = latency->find("kill_to_stop_ms")->as_number();
+  const hoop::io::Json* latency = hoop::io::find_member(s, "latency");
+  ASSERT_TRUE(latency && latency->contains("kill_to_stop_ms"));
+  const double kill_ms = latency->at("kill_to_stop_ms").get<double>();
   EXPECT_GE(kill_ms, 0.0) << "the stop went out after the kill";
   std::printf("kill -> stop on the link: %.3f ms\n", kill_ms);
   EXPECT_EQ(d.ctl("disarm").rc, 0);

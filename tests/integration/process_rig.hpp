@@ -100,8 +100,8 @@ class Daemon {
   }
   std::string state() const {
     const hoop::io::Json s = status();
-    const hoop::io::Json* st = s.find("state");
-    return st && st->is_string() ? st->as_string() : "";
+    const hoop::io::Json* st = hoop::io::find_member(s, "state");
+    return st && st->is_string() ? st->get<std::string>() : "";
   }
   bool wait_state(const std::string& want) const {
     return hoop::testing::wait_until([&] { return state() == want; });

@@ -91,9 +91,9 @@ Trial fly(Daemon& d) {
   const auto reply = hoop::control_socket::parse_reply(o.text.substr(0, o.text.find('\n')));
   if (!reply) return t;
   const hoop::io::Json& data = reply->reply.data;
-  if (const auto* v = data.find("outcome")) t.outcome = v->as_string();
-  if (const auto* v = data.find("error_cm")) t.error_cm = v->as_number();
-  if (const auto* v = data.find("crossed")) t.crossed = v->as_bool();
+  if (const auto* v = hoop::io::find_member(data, "outcome")) t.outcome = v->get<std::string>();
+  if (const auto* v = hoop::io::find_member(data, "error_cm")) t.error_cm = v->get<double>();
+  if (const auto* v = hoop::io::find_member(data, "crossed")) t.crossed = v->get<bool>();
   std::printf("trial: %s\n", o.text.c_str());
   return t;
 }

@@ -22,6 +22,14 @@ sim::TrialResult trial(int index, sim::Outcome outcome, double error, bool cross
   return t;
 }
 
+// The report as a reader gets it: the text hoopsim writes, parsed.
+io::Json report(const std::vector<sim::TrialResult>& trials, const RunStatistics& s,
+                const RunInfo& info) {
+  const auto parsed = io::parse_json(to_json(trials, s, info));
+  EXPECT_TRUE(parsed) << parsed.error().to_string();
+  return parsed ? *parsed : io::Json();
+}
+
 // A scenario whose vehicle section draws an older firmware than the config's power path: the
 // trials are flown, and the run says which were flown on the wrong map.
 TEST(TrialReport, TrialsOnAnotherPowerPathAreWarnedAbout) {
@@ -84,20 +92,21 @@ TEST(TrialReport, StatisticsCountCrashesAndLowDashesApartFromTheOutcome) {
   EXPECT_NE(table.find("floor: 2 crashed (1 after a clean crossing); 2 came below 0.5 m"),
             std::string::npos)
       << table;
-  const std::string json = to_json(trials, s, info);
-  EXPECT_NE(json.find("\"floor\": {\"crashed\": 2, \"crashed_after_clean\": 1, "
-                      "\"below_0_5_m\": 2, \"lowest_p5_m\": "),
-            std::string::npos)
+  const io::Json json = report(trials, s, info);
+  EXPECT_EQ(json["floor"], (io::Json{{"crashed", 2},
+                                     {"crashed_after_clean", 1},
+                                     {"below_0_5_m", 2},
+                                     {"lowest_p5_m", s.lowest_p05_m}}))
       << json;
-  EXPECT_NE(json.find("\"lowest_m\": 1.4}"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"lowest_m\": null}"), std::string::npos) << "never tracked: " << json;
+  EXPECT_EQ(json["trials"][0]["lowest_m"], 1.4) << json;
+  EXPECT_TRUE(json["trials"][3]["lowest_m"].is_null()) << "never tracked: " << json;
 
   // No trial flew a dash: no lowest height, which is not the floor's 0.
   const std::vector<sim::TrialResult> none{trial(0, sim::Outcome::kMiss, 0.0, false)};
   const RunStatistics n = statistics(none, info);
   EXPECT_TRUE(std::isnan(n.lowest_p05_m)) << n.lowest_p05_m;
   EXPECT_NE(summary_table(n, info).find("lowest height p5 none"), std::string::npos);
-  EXPECT_NE(to_json(none, n, info).find("\"lowest_p5_m\": null"), std::string::npos);
+  EXPECT_TRUE(report(none, n, info)["floor"]["lowest_p5_m"].is_null());
 }
 
 TEST(TrialReport, JsonHasTheDocumentedKeys) {
@@ -105,16 +114,39 @@ TEST(TrialReport, JsonHasTheDocumentedKeys) {
                                              trial(1, sim::Outcome::kMiss, 0.0, false)};
   RunInfo info;
   info.scenario = "p\"aper";
-  const std::string json = to_json(trials, statistics(trials, info), info);
-  for (const char* key :
-       {"\"scenario\": \"p\\\"aper\"", "\"count\": 2", "\"seed\": 1",
-        "\"outcomes\": {\"clean\": 1, \"clipped_through\": 0, "
-        "\"clipped_miss\": 0, \"miss\": 1}",
-        "\"clean_rate\": 0.5", "\"error_cm\": {\"mean\": ", "\"p95\": ", "\"realtime_factor\": ",
-        "\"trials\": [", "\"error_cm\": null", "\"vehicle\": {\"mass_kg\": 0.032, ",
-        "\"firmware\": \"2026.08\"", "\"battery_charge\": 1}"}) {
-    EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
-  }
+  const io::Json json = report(trials, statistics(trials, info), info);
+  EXPECT_EQ(json["scenario"], "p\"aper");
+  EXPECT_EQ(json["count"], 2);
+  EXPECT_EQ(json["seed"], 1);
+  EXPECT_EQ(json["outcomes"].dump(),
+            R"({"clean":1,"clipped_through":0,"clipped_miss":0,"miss":1})");
+  EXPECT_EQ(json["clean_rate"], 0.5);
+  for (const char* key : {"mean", "std", "p95"}) EXPECT_TRUE(json["error_cm"].contains(key)) << key;
+  EXPECT_TRUE(json["realtime_factor"].is_number());
+  ASSERT_EQ(json["trials"].size(), 2u);
+  EXPECT_TRUE(json["trials"][1]["error_cm"].is_null()) << "a miss has no error";
+  const io::Json& vehicle = json["trials"][0]["vehicle"];
+  EXPECT_EQ(vehicle.begin().key(), "mass_kg");
+  EXPECT_EQ(vehicle["mass_kg"], 0.032);
+  EXPECT_EQ(vehicle["firmware"], "2026.08");
+  EXPECT_EQ(vehicle["battery_charge"], 1.0);
+}
+
+// One member a line and one trial a line, so that grep and a pager can read a big report.
+TEST(TrialReport, JsonHasOneTrialALine) {
+  const std::vector<sim::TrialResult> trials{trial(0, sim::Outcome::kClean, 0.1),
+                                             trial(1, sim::Outcome::kMiss, 0.0, false)};
+  RunInfo info;
+  const std::string text = to_json(trials, statistics(trials, info), info);
+  EXPECT_EQ(text.rfind("{\n  \"scenario\": ", 0), 0u) << text;
+  EXPECT_NE(text.find("\n    {\"index\":0,"), std::string::npos) << text;
+  EXPECT_NE(text.find("},\n    {\"index\":1,"), std::string::npos) << text;
+  EXPECT_EQ(text.substr(text.size() - 7), "\n  ]\n}\n");
+  const auto parsed = io::parse_json(text);
+  ASSERT_TRUE(parsed) << parsed.error().to_string();
+  EXPECT_EQ(*parsed, report_json(trials, statistics(trials, info), info));
+  RunInfo empty_info;
+  EXPECT_TRUE(io::parse_json(to_json({}, statistics({}, empty_info), empty_info)));
 }
 
 // Issue 13: a scenario's name is free text; invalid UTF-8 in it made the report invalid JSON.

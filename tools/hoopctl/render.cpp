@@ -15,19 +15,19 @@ namespace {
 using io::Json;
 
 std::optional<double> number(const Json& j, std::string_view key) {
-  const Json* v = j.find(key);
+  const Json* v = io::find_member(j, key);
   if (!v || !v->is_number()) return std::nullopt;
-  return v->as_number();
+  return v->get<double>();
 }
 std::optional<bool> flag(const Json& j, std::string_view key) {
-  const Json* v = j.find(key);
-  if (!v || !v->is_bool()) return std::nullopt;
-  return v->as_bool();
+  const Json* v = io::find_member(j, key);
+  if (!v || !v->is_boolean()) return std::nullopt;
+  return v->get<bool>();
 }
 std::optional<std::string> text(const Json& j, std::string_view key) {
-  const Json* v = j.find(key);
+  const Json* v = io::find_member(j, key);
   if (!v || !v->is_string()) return std::nullopt;
-  return v->as_string();
+  return v->get_ref<const std::string&>();
 }
 
 std::string join(const std::vector<std::string>& parts, std::string_view separator) {
@@ -74,18 +74,19 @@ std::string table(const std::vector<std::vector<std::string>>& rows, std::string
 
 // "2/5/9" from a statistics object's fields, "-" for each one missing.
 std::string triple(const Json& task, std::string_view key, std::array<std::string_view, 3> fields) {
-  const Json* stats = task.find(key);
+  const Json* stats = io::find_member(task, key);
   std::vector<std::string> parts;
-  for (const auto f : fields) parts.push_back(format_number(stats ? stats->find(f) : nullptr));
+  for (const auto f : fields)
+    parts.push_back(format_number(stats ? io::find_member(*stats, f) : nullptr));
   return join(parts, "/");
 }
 
 std::string position(const Json& body) {
-  const Json* p = body.find("position");
-  if (!p || !p->is_array() || p->as_array().size() != 3) return "";
+  const Json* p = io::find_member(body, "position");
+  if (!p || !p->is_array() || p->size() != 3) return "";
   std::vector<std::string> xyz;
-  for (const Json& c : p->as_array()) {
-    xyz.push_back(c.is_number() ? fmt::format("{:.2f}", c.as_number()) : "?");
+  for (const Json& c : *p) {
+    xyz.push_back(c.is_number() ? fmt::format("{:.2f}", c.get<double>()) : "?");
   }
   return "at (" + join(xyz, ", ") + ") m";
 }
@@ -107,7 +108,8 @@ std::string labelled(std::string_view label, const std::vector<std::string>& par
 std::string body_line(std::string_view label, const Json& body) {
   std::vector<std::string> parts;
   if (const auto tracked = flag(body, "tracked")) parts.push_back(*tracked ? "tracked" : "LOST");
-  if (number(body, "age_ms")) parts.push_back(format_number(body.find("age_ms")) + " ms old");
+  if (number(body, "age_ms"))
+    parts.push_back(format_number(io::find_member(body, "age_ms")) + " ms old");
   if (auto at = position(body); !at.empty()) parts.push_back(std::move(at));
   return labelled(label, parts);
 }
@@ -118,8 +120,10 @@ std::string link_line(const Json& link) {
   if (const auto alive = flag(link, "alive")) parts.push_back(*alive ? "alive" : "DOWN");
   if (const auto q = number(link, "quality"))
     parts.push_back(fmt::format("quality {:.0f} %", *q * 100));
-  if (link.find("sent")) parts.push_back("sent " + format_number(link.find("sent")));
-  if (link.find("lost")) parts.push_back("lost " + format_number(link.find("lost")));
+  if (io::find_member(link, "sent"))
+    parts.push_back("sent " + format_number(io::find_member(link, "sent")));
+  if (io::find_member(link, "lost"))
+    parts.push_back("lost " + format_number(io::find_member(link, "lost")));
   const auto up = number(link, "up_per_s");
   const auto down = number(link, "down_per_s");
   if (up && down && (*up > 0 || *down > 0)) {
@@ -130,7 +134,7 @@ std::string link_line(const Json& link) {
     parts.push_back(fmt::format("battery {:.2f} V", *v));
   // The release the connect found, and its power path (the arming check's); nothing for a
   // link without firmware to ask (sim://).
-  if (const Json* fw = link.find("firmware"); fw && fw->is_object()) {
+  if (const Json* fw = io::find_member(link, "firmware"); fw && fw->is_object()) {
     const auto query = text(*fw, "query");
     const auto version = text(*fw, "version");
     const auto path = text(*fw, "power_path");
@@ -146,8 +150,10 @@ std::string link_line(const Json& link) {
 std::string mocap_line(const Json& mocap) {
   std::vector<std::string> parts;
   if (auto uri = text(mocap, "uri")) parts.push_back(std::move(*uri));
-  if (mocap.find("frames")) parts.push_back("frames " + format_number(mocap.find("frames")));
-  if (mocap.find("dropped")) parts.push_back("dropped " + format_number(mocap.find("dropped")));
+  if (io::find_member(mocap, "frames"))
+    parts.push_back("frames " + format_number(io::find_member(mocap, "frames")));
+  if (io::find_member(mocap, "dropped"))
+    parts.push_back("dropped " + format_number(io::find_member(mocap, "dropped")));
   return labelled("mocap", parts);
 }
 
@@ -160,24 +166,26 @@ std::string realtime_lines(const Json& rt) {
     parts.push_back(fmt::format("memory locked {}", yes_no(*locked)));
   }
   std::string out = labelled("real time", {join(parts, ", ")});
-  if (const Json* warnings = rt.find("warnings"); warnings && warnings->is_array()) {
-    for (const Json& w : warnings->as_array()) {
-      if (w.is_string()) out += "  warning: " + w.as_string() + "\n";
+  if (const Json* warnings = io::find_member(rt, "warnings"); warnings && warnings->is_array()) {
+    for (const Json& w : *warnings) {
+      if (w.is_string()) out += "  warning: " + w.get_ref<const std::string&>() + "\n";
     }
   }
   return out;
 }
 
 std::string tasks_table(const Json& tasks, std::string_view indent) {
-  if (!tasks.is_array() || tasks.as_array().empty()) return std::string(indent) + "no tasks\n";
+  if (!tasks.is_array() || tasks.empty()) return std::string(indent) + "no tasks\n";
   // Two header rows keep the table inside 80 columns.
   std::vector<std::vector<std::string>> rows{
       {"task", "period", "runs", "overruns", "run µs", "wake µs", "interval ms"},
       {"", "", "", "", "p50/p99/max", "p50/p99/max", "min/p99/max"}};
-  for (const Json& task : tasks.as_array()) {
+  for (const Json& task : tasks) {
     if (!task.is_object()) continue;
-    rows.push_back({text(task, "name").value_or("?"), format_number(task.find("period_ms")) + " ms",
-                    format_number(task.find("runs")), format_number(task.find("overruns")),
+    rows.push_back({text(task, "name").value_or("?"),
+                    format_number(io::find_member(task, "period_ms")) + " ms",
+                    format_number(io::find_member(task, "runs")),
+                    format_number(io::find_member(task, "overruns")),
                     triple(task, "run_us", {"p50", "p99", "max"}),
                     triple(task, "wake_us", {"p50", "p99", "max"}),
                     triple(task, "interval_ms", {"min", "p99", "max"})});
@@ -189,7 +197,7 @@ std::string tasks_table(const Json& tasks, std::string_view indent) {
 
 std::string format_number(const Json* value) {
   if (!value || !value->is_number()) return "-";
-  const double x = value->as_number();
+  const double x = value->get<double>();
   if (!std::isfinite(x)) return "-";
   const double a = std::abs(x);
   if ((x == std::floor(x) && a < 1e15) || a >= 100) return fmt::format("{:.0f}", x);
@@ -205,16 +213,18 @@ std::string render_tasks(const Json& tasks) {
 std::string render_dry(const Json& trial) {
   const auto passed = flag(trial, "passed");
   std::string out = "dry run";
-  if (trial.find("replans")) out += ", " + format_number(trial.find("replans")) + " replans";
+  if (io::find_member(trial, "replans"))
+    out += ", " + format_number(io::find_member(trial, "replans")) + " replans";
   if (!passed.value_or(false)) return out + ", the hoop's passage was not seen\n";
   out += ", forecasts of the hoop's passage against it:\n";
-  const Json* list = trial.find("forecasts");
+  const Json* list = io::find_member(trial, "forecasts");
   if (!list || !list->is_array()) return out;
-  for (const Json& f : list->as_array()) {
+  for (const Json& f : *list) {
     out += fmt::format("  replan {:>2}  {:>6} s before  time {:>7} ms  position {:>6} cm\n",
-                       format_number(f.find("replan")), format_number(f.find("before_passage_s")),
-                       format_number(f.find("time_error_ms")),
-                       format_number(f.find("position_error_cm")));
+                       format_number(io::find_member(f, "replan")),
+                       format_number(io::find_member(f, "before_passage_s")),
+                       format_number(io::find_member(f, "time_error_ms")),
+                       format_number(io::find_member(f, "position_error_cm")));
   }
   return out;
 }
@@ -228,10 +238,11 @@ std::string render_trial(const Json& trial) {
     const bool crossed = flag(trial, "crossed").value_or(false);
     parts.push_back(std::string("the hoop untracked ") +
                     (crossed ? "at the crossing (" : "at the trial's end (") +
-                    format_number(trial.find("hoop_age_s")) + " s old); estimate " + *estimate);
+                    format_number(io::find_member(trial, "hoop_age_s")) + " s old); estimate " +
+                    *estimate);
   }
-  if (trial.find("error_cm")) {
-    parts.push_back("error " + format_number(trial.find("error_cm")) + " cm");
+  if (io::find_member(trial, "error_cm")) {
+    parts.push_back("error " + format_number(io::find_member(trial, "error_cm")) + " cm");
   }
   if (const auto crossed = flag(trial, "crossed")) {
     parts.push_back(*crossed ? "crossed" : "did not cross");
@@ -239,8 +250,10 @@ std::string render_trial(const Json& trial) {
   if (const auto contact = flag(trial, "contact")) {
     parts.push_back(*contact ? "touched the hoop" : "no contact");
   }
-  if (trial.find("replans")) parts.push_back(format_number(trial.find("replans")) + " replans");
-  if (trial.find("at_s")) parts.push_back("at " + format_number(trial.find("at_s")) + " s");
+  if (io::find_member(trial, "replans"))
+    parts.push_back(format_number(io::find_member(trial, "replans")) + " replans");
+  if (io::find_member(trial, "at_s"))
+    parts.push_back("at " + format_number(io::find_member(trial, "at_s")) + " s");
   return (parts.empty() ? std::string("a trial (no details)") : join(parts, ", ")) + "\n";
 }
 
@@ -251,7 +264,7 @@ std::string render_status(const Json& data) {
   if (auto config = text(data, "config")) head.push_back("config " + *config);
   std::string out = labelled("hoopd", head);
   const auto section = [&](std::string_view key) -> const Json* {
-    const Json* v = data.find(key);
+    const Json* v = io::find_member(data, key);
     return v && v->is_object() ? v : nullptr;
   };
   if (const Json* rt = section("realtime")) out += realtime_lines(*rt);
@@ -259,8 +272,9 @@ std::string render_status(const Json& data) {
   if (const Json* hoop = section("hoop")) out += body_line("hoop", *hoop);
   if (const Json* link = section("link")) out += link_line(*link);
   if (const Json* mocap = section("mocap")) out += mocap_line(*mocap);
-  if (const Json* tasks = data.find("tasks")) out += "tasks\n" + tasks_table(*tasks, "  ");
-  if (const Json* trial = data.find("last_trial")) {
+  if (const Json* tasks = io::find_member(data, "tasks"))
+    out += "tasks\n" + tasks_table(*tasks, "  ");
+  if (const Json* trial = io::find_member(data, "last_trial")) {
     std::string line = render_trial(*trial);
     line.pop_back();  // labelled() ends the line
     out += labelled("last trial", {line});
@@ -275,7 +289,7 @@ std::string render_answer(control_socket::Command command, const control_socket:
       if (reply.data.is_object()) return render_status(reply.data);
       return "hoopd  " + (reply.state.empty() ? std::string("?") : reply.state) + "\n";
     case Command::kStats: {
-      const Json* tasks = reply.data.find("tasks");
+      const Json* tasks = io::find_member(reply.data, "tasks");
       return render_tasks(tasks ? *tasks : Json());
     }
     case Command::kTrial:

@@ -18,28 +18,73 @@ constexpr double kLowHeight = 0.5;  // m
 constexpr sim::Outcome kOutcomes[] = {sim::Outcome::kClean, sim::Outcome::kClippedThrough,
                                       sim::Outcome::kClippedMiss, sim::Outcome::kMiss};
 
-// The project's one JSON string writer: escapes, and replaces bytes that are not UTF-8 (a
-// scenario's name is free text), so the report is always valid JSON.
-std::string json_string(const std::string& s) {
-  return io::Json(s).dump();
+// JSON has no spelling for a missing figure; null says "not measured".
+io::Json number(double x) {
+  return std::isfinite(x) ? io::Json(x) : io::Json();
 }
 
-std::string json_number(double x) {
-  return std::isfinite(x) ? fmt::format("{}", x) : "null";
-}
-
-std::string json_vec(const Eigen::Vector3d& v) {
-  return fmt::format("[{}, {}, {}]", json_number(v[0]), json_number(v[1]), json_number(v[2]));
+io::Json vec(const Eigen::Vector3d& v) {
+  return io::Json::array({number(v[0]), number(v[1]), number(v[2])});
 }
 
 // The vehicle the trial truly flew (the scenario's vehicle section drawn).
-std::string json_vehicle(const sim::VehicleTruth& v) {
-  return fmt::format(
-      "{{\"mass_kg\": {}, \"inertia\": {}, \"thrust_scale\": {}, \"motor_lag_s\": {}, "
-      "\"marker_offset_m\": {}, \"firmware\": \"{}\", \"battery_charge\": {}}}",
-      json_number(v.body.mass), json_vec(v.body.inertia), json_number(v.rotors.thrust_scale),
-      json_number(v.rotors.time_constant), json_vec(v.marker_offset),
-      firmware::to_string(v.release), json_number(v.battery_charge));
+io::Json vehicle_json(const sim::VehicleTruth& v) {
+  io::Json j = io::Json::object();
+  j["mass_kg"] = number(v.body.mass);
+  j["inertia"] = vec(v.body.inertia);
+  j["thrust_scale"] = number(v.rotors.thrust_scale);
+  j["motor_lag_s"] = number(v.rotors.time_constant);
+  j["marker_offset_m"] = vec(v.marker_offset);
+  j["firmware"] = firmware::to_string(v.release);
+  j["battery_charge"] = number(v.battery_charge);
+  return j;
+}
+
+io::Json throw_json(const sim::HoopThrow& h) {
+  io::Json j = io::Json::object();
+  j["position"] = vec(h.position);
+  j["velocity"] = vec(h.velocity);
+  j["yaw_deg"] = number(h.yaw * 180 / M_PI);
+  j["spin_deg_s"] = vec(h.spin * 180 / M_PI);
+  j["apex_height"] = number(h.apex_height);
+  return j;
+}
+
+io::Json trial_json(const sim::TrialResult& t) {
+  io::Json j = io::Json::object();
+  j["index"] = t.index;
+  j["throw"] = throw_json(t.draw.hoop);
+  j["mocap_latency_s"] = number(t.draw.mocap_latency);
+  j["radio_latency_s"] = number(t.draw.radio_latency);
+  j["vehicle"] = vehicle_json(t.draw.vehicle);
+  j["outcome"] = sim::to_string(t.score.outcome);
+  j["reason"] = sim::to_string(t.score.reason);
+  j["crossed"] = t.score.crossed;
+  j["crossing_point_m"] = io::Json::array({number(t.score.point[0]), number(t.score.point[1])});
+  j["error_cm"] = t.score.crossed ? number(100 * t.score.error) : io::Json();
+  j["crossing_time_s"] = t.score.crossed ? number(t.score.time - t.release_time) : io::Json();
+  j["replans"] = t.replans;
+  io::Json solves = io::Json::array();
+  for (int k = 0; k < std::min<int>(t.replans, flight::PipelineStats::kMaxSolves); ++k) {
+    solves.push_back(number(t.solve_ms[static_cast<std::size_t>(k)]));
+  }
+  j["solve_ms"] = std::move(solves);
+  j["crashed"] = t.crashed;
+  j["lowest_m"] = number(t.lowest_height);
+  if (t.dry) {
+    j["dry"] = true;
+    io::Json forecasts = io::Json::array();
+    for (int k = 0; k < (t.forecasts.passed() ? t.forecasts.count() : 0); ++k) {
+      const scoring::Forecast& f = t.forecasts.at(k);
+      io::Json one = io::Json::object();
+      one["before_passage_s"] = number(t.forecasts.passage_time() - f.asked_at);
+      one["time_error_ms"] = number(f.time_error * 1e3);
+      one["position_error_cm"] = number(f.position_error * 100.0);
+      forecasts.push_back(std::move(one));
+    }
+    j["forecasts"] = std::move(forecasts);
+  }
+  return j;
 }
 
 }  // namespace
@@ -150,67 +195,54 @@ std::string forecast_table(const std::vector<ForecastRow>& rows, int trials) {
   return out;
 }
 
+io::Json report_json(const std::vector<sim::TrialResult>& trials, const RunStatistics& s,
+                     const RunInfo& info) {
+  io::Json j = io::Json::object();
+  j["scenario"] = info.scenario;
+  j["count"] = s.count;
+  j["seed"] = info.seed;
+  io::Json outcomes = io::Json::object();
+  for (std::size_t i = 0; i < 4; ++i) outcomes[sim::to_string(kOutcomes[i])] = s.outcomes[i];
+  j["outcomes"] = std::move(outcomes);
+  j["clean_rate"] = number(s.clean_rate);
+  j["error_cm"] = {{"mean", number(s.error_mean_cm)},
+                   {"std", number(s.error_std_cm)},
+                   {"p95", number(s.error_p95_cm)}};
+  j["replans_mean"] = number(s.replans_mean);
+  j["floor"] = {{"crashed", s.crashed},
+                {"crashed_after_clean", s.crashed_after_clean},
+                {"below_0_5_m", s.below_half_metre},
+                {"lowest_p5_m", number(s.lowest_p05_m)}};
+  j["solve_ms"] = {{"median", number(s.solve_median_ms)}, {"p99", number(s.solve_p99_ms)}};
+  j["realtime_factor"] = number(s.realtime_factor);
+  io::Json list = io::Json::array();
+  for (const sim::TrialResult& t : trials) list.push_back(trial_json(t));
+  j["trials"] = std::move(list);
+  return j;
+}
+
+// One member a line and one trial a line: a report of a thousand trials stays readable with
+// grep and a pager, and any JSON reader takes it whole.
 std::string to_json(const std::vector<sim::TrialResult>& trials, const RunStatistics& s,
                     const RunInfo& info) {
-  std::string out = "{\n";
-  out += fmt::format("  \"scenario\": {},\n  \"count\": {},\n  \"seed\": {},\n",
-                     json_string(info.scenario), s.count, info.seed);
-  out += "  \"outcomes\": {";
-  for (std::size_t i = 0; i < 4; ++i) {
-    out += fmt::format("{}\"{}\": {}", i ? ", " : "", sim::to_string(kOutcomes[i]), s.outcomes[i]);
-  }
-  out += "},\n";
-  out += fmt::format("  \"clean_rate\": {},\n", json_number(s.clean_rate));
-  out += fmt::format("  \"error_cm\": {{\"mean\": {}, \"std\": {}, \"p95\": {}}},\n",
-                     json_number(s.error_mean_cm), json_number(s.error_std_cm),
-                     json_number(s.error_p95_cm));
-  out += fmt::format("  \"replans_mean\": {},\n", json_number(s.replans_mean));
-  out += fmt::format(
-      "  \"floor\": {{\"crashed\": {}, \"crashed_after_clean\": {}, \"below_0_5_m\": {}, "
-      "\"lowest_p5_m\": {}}},\n",
-      s.crashed, s.crashed_after_clean, s.below_half_metre, json_number(s.lowest_p05_m));
-  out += fmt::format("  \"solve_ms\": {{\"median\": {}, \"p99\": {}}},\n",
-                     json_number(s.solve_median_ms), json_number(s.solve_p99_ms));
-  out += fmt::format("  \"realtime_factor\": {},\n", json_number(s.realtime_factor));
-  out += "  \"trials\": [";
-  for (std::size_t i = 0; i < trials.size(); ++i) {
-    const sim::TrialResult& t = trials[i];
-    const sim::HoopThrow& h = t.draw.hoop;
-    std::string solves;
-    for (int k = 0; k < std::min<int>(t.replans, flight::PipelineStats::kMaxSolves); ++k) {
-      solves += (k ? ", " : "") + json_number(t.solve_ms[static_cast<std::size_t>(k)]);
+  const io::Json report = report_json(trials, s, info);
+  std::string out = "{";
+  bool first = true;
+  for (const auto& [key, value] : report.items()) {
+    out += first ? "\n  " : ",\n  ";
+    first = false;
+    out += io::dump_json(key) + ": ";
+    if (key != "trials") {
+      out += io::dump_json(value);
+      continue;
     }
-    out += fmt::format(
-        "{}\n    {{\"index\": {}, \"throw\": {{\"position\": {}, \"velocity\": {}, "
-        "\"yaw_deg\": {}, \"spin_deg_s\": {}, \"apex_height\": {}}}, \"mocap_latency_s\": {}, "
-        "\"radio_latency_s\": {}, \"vehicle\": {}, \"outcome\": \"{}\", \"reason\": {}, "
-        "\"crossed\": {}, "
-        "\"crossing_point_m\": [{}, {}], \"error_cm\": {}, \"crossing_time_s\": {}, "
-        "\"replans\": {}, \"solve_ms\": [{}], \"crashed\": {}, \"lowest_m\": {}}}",
-        i ? "," : "", t.index, json_vec(h.position), json_vec(h.velocity),
-        json_number(h.yaw * 180 / M_PI), json_vec(h.spin * 180 / M_PI), json_number(h.apex_height),
-        json_number(t.draw.mocap_latency), json_number(t.draw.radio_latency),
-        json_vehicle(t.draw.vehicle), sim::to_string(t.score.outcome),
-        json_string(sim::to_string(t.score.reason)), t.score.crossed ? "true" : "false",
-        json_number(t.score.point[0]), json_number(t.score.point[1]),
-        t.score.crossed ? json_number(100 * t.score.error) : "null",
-        t.score.crossed ? json_number(t.score.time - t.release_time) : "null", t.replans, solves,
-        t.crashed ? "true" : "false", json_number(t.lowest_height));
-    if (t.dry) {
-      // The object's closing brace is the last character written: the forecasts go before it.
-      out.pop_back();
-      out += ", \"dry\": true, \"forecasts\": [";
-      for (int k = 0; k < (t.forecasts.passed() ? t.forecasts.count() : 0); ++k) {
-        const scoring::Forecast& f = t.forecasts.at(k);
-        out += fmt::format(
-            "{}{{\"before_passage_s\": {}, \"time_error_ms\": {}, \"position_error_cm\": {}}}",
-            k ? ", " : "", json_number(t.forecasts.passage_time() - f.asked_at),
-            json_number(f.time_error * 1e3), json_number(f.position_error * 100.0));
-      }
-      out += "]}";
+    out += "[";
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      out += (i ? ",\n    " : "\n    ") + io::dump_json(value[i]);
     }
+    out += value.empty() ? "]" : "\n  ]";
   }
-  out += "\n  ]\n}\n";
+  out += "\n}\n";
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/sim/trial_result.hpp"
+#include "io/wire/json.hpp"
 
 namespace hoop::tools {
 
@@ -49,6 +50,11 @@ double quantile(std::vector<double> values, double p);
 
 RunStatistics statistics(const std::vector<sim::TrialResult>& trials, const RunInfo& info);
 std::string summary_table(const RunStatistics& stats, const RunInfo& info);
+
+// The report as a JSON value: the run's statistics, then every trial.
+io::Json report_json(const std::vector<sim::TrialResult>& trials, const RunStatistics& stats,
+                     const RunInfo& info);
+
 std::string to_json(const std::vector<sim::TrialResult>& trials, const RunStatistics& stats,
                     const RunInfo& info);
 

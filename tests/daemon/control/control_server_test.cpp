@@ -49,7 +49,7 @@ TEST(ControlServer, AnswersRealClients) {
   ASSERT_TRUE(status);
   EXPECT_EQ(status->id, std::nullopt);
   ASSERT_TRUE(status->reply.data.is_object());
-  EXPECT_EQ(status->reply.data.find("state")->as_string(), "Hovering");
+  EXPECT_EQ(status->reply.data.at("state").get<std::string>(), "Hovering");
 
   EXPECT_EQ(handler.calls(), (std::vector{Command::kArm, Command::kTrigger, Command::kStatus}));
   const auto peer = handler.peers().front();

@@ -15,15 +15,15 @@ namespace hoop::control_socket::testing {
 
 inline io::Json example_task() {
   const auto stats = [](double min, double mean, double p50, double p99, double max) {
-    io::Json s = io::Json::object();
-    s.set("min", min).set("mean", mean).set("p50", p50).set("p99", p99).set("max", max);
-    return s;
+    return io::Json{{"min", min}, {"mean", mean}, {"p50", p50}, {"p99", p99}, {"max", max}};
   };
-  io::Json task = io::Json::object();
-  task.set("name", "control").set("period_ms", 10).set("runs", 1234).set("overruns", 0);
-  task.set("run_us", stats(1, 2, 2, 5, 9)).set("wake_us", stats(1, 2, 2, 5, 9));
-  task.set("interval_ms", stats(9.9, 10, 10, 10.1, 10.3));
-  return task;
+  return io::Json{{"name", "control"},
+                  {"period_ms", 10},
+                  {"runs", 1234},
+                  {"overruns", 0},
+                  {"run_us", stats(1, 2, 2, 5, 9)},
+                  {"wake_us", stats(1, 2, 2, 5, 9)},
+                  {"interval_ms", stats(9.9, 10, 10, 10.1, 10.3)}};
 }
 
 class FakeHandler : public CommandHandler {
@@ -54,25 +54,19 @@ class FakeHandler : public CommandHandler {
       case Command::kLand:
         throw std::runtime_error("the landing planner fell over");
       case Command::kStatus: {
-        io::Json data = io::Json::object();
-        io::Json position = io::Json::array();
-        position.push(0.5).push(-1).push(1.25);
-        io::Json quad = io::Json::object();
-        quad.set("tracked", true).set("age_ms", 3.1).set("position", position);
-        io::Json tasks = io::Json::array();
-        tasks.push(example_task());
-        data.set("state", "Hovering").set("uptime_s", 12.3).set("quad", quad);
-        data.set("tasks", tasks).set("last_trial", nullptr);
-        reply.data = data;
+        const io::Json quad{
+            {"tracked", true}, {"age_ms", 3.1}, {"position", io::Json::array({0.5, -1, 1.25})}};
+        reply.data = io::Json{{"state", "Hovering"},
+                              {"uptime_s", 12.3},
+                              {"quad", quad},
+                              {"tasks", io::Json::array({example_task()})},
+                              {"last_trial", nullptr}};
         break;
       }
       case Command::kStats: {
-        io::Json tasks = io::Json::array();
-        tasks.push(example_task());
-        io::Json data = io::Json::object();
-        data.set("tasks", tasks);
-        if (stats_padding_ > 0) data.set("padding", std::string(stats_padding_, 'p'));
-        reply.data = data;
+        io::Json data{{"tasks", io::Json::array({example_task()})}};
+        if (stats_padding_ > 0) data["padding"] = std::string(stats_padding_, 'p');
+        reply.data = std::move(data);
         break;
       }
       case Command::kKill:

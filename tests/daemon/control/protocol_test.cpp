@@ -63,9 +63,14 @@ TEST(Protocol, EveryRequestErrorSaysWhat) {
   const std::string commands = "commands: " + command_list();
   const Case cases[] = {
       {"{\"v\":1,", std::nullopt,
-       "malformed JSON at byte 7: expected a string key in an object, found end of input"},
-      {"arm", std::nullopt, "malformed JSON at byte 0: expected a JSON value, found 'a'"},
-      {"", std::nullopt, "malformed JSON at byte 0: expected a JSON value, found end of input"},
+       "malformed JSON at byte 7: syntax error while parsing object key - unexpected end of "
+       "input; expected string literal"},
+      {"arm", std::nullopt,
+       "malformed JSON at byte 0: syntax error while parsing value - invalid "
+       "literal; last read: 'a'"},
+      {"", std::nullopt,
+       "malformed JSON at byte 0: syntax error while parsing value - unexpected "
+       "end of input; expected '[', '{', or a literal"},
       {"[1]", std::nullopt,
        "a request must be a JSON object like {\"v\":1,\"cmd\":\"status\"}, found an array"},
       {R"({"v":1,"id":-1,"cmd":"arm"})", std::nullopt,
@@ -78,7 +83,7 @@ TEST(Protocol, EveryRequestErrorSaysWhat) {
        "\"id\" must be a non-negative integer below 2^53, found 9007199254740994"},
       // Issue 13: 2^53 + 1 reads as 2^53 in a double and came back altered; now refused.
       {R"({"v":1,"id":9007199254740993,"cmd":"arm"})", std::nullopt,
-       "\"id\" must be a non-negative integer below 2^53, found 9007199254740992"},
+       "\"id\" must be a non-negative integer below 2^53, found 9007199254740993"},
       // Issue 13: an unknown command's name forged log lines; it is escaped.
       {"{\"v\":1,\"id\":6,\"cmd\":\"x\\nstate Hovering\\u0000\"}", 6,
        "unknown command 'x\\nstate Hovering\\x00'; commands: status, arm, disarm, takeoff, "
@@ -131,7 +136,7 @@ TEST(Protocol, EncodesRepliesAsDocumented) {
   status.ok = true;
   status.state = "Hovering";
   status.data = io::Json::object();
-  status.data.set("uptime_s", 12.5);
+  status.data["uptime_s"] = 12.5;
   EXPECT_EQ(encode_reply(status, std::nullopt),
             R"({"v":1,"id":null,"ok":true,"state":"Hovering","data":{"uptime_s":12.5}})");
 }
@@ -142,7 +147,7 @@ TEST(Protocol, RepliesRoundTrip) {
   reply.state = "Hovering";
   reply.message = "line\nbreak \"quoted\"";
   reply.data = io::Json::object();
-  reply.data.set("tasks", io::Json::array());
+  reply.data["tasks"] = io::Json::array();
   for (const auto id : {std::optional<std::uint64_t>{}, std::optional<std::uint64_t>{42}}) {
     const std::string line = encode_reply(reply, id);
     EXPECT_EQ(line.find('\n'), std::string::npos);
@@ -163,7 +168,9 @@ TEST(Protocol, RepliesRoundTrip) {
 
 TEST(Protocol, RejectsMalformedReplies) {
   const std::pair<const char*, const char*> cases[] = {
-      {"{", "malformed reply: at byte 1: expected a string key in an object, found end of input"},
+      {"{",
+       "malformed reply: at byte 1: syntax error while parsing object key - "
+       "unexpected end of input; expected string literal"},
       {"[]", "malformed reply: not a JSON object"},
       {R"({"ok":true})", "unsupported protocol version (none) in the reply; this hoopctl speaks 1"},
       {R"({"v":2,"ok":true})",

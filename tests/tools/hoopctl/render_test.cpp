@@ -96,7 +96,8 @@ TEST(HoopctlRender, WrongTypesAreToleratedToo) {
 TEST(HoopctlRender, UptimeReadsInTheLargestSensibleUnits) {
   const auto head = [](double up) {
     io::Json data = io::Json::object();
-    data.set("state", "Disarmed").set("uptime_s", up);
+    data["state"] = "Disarmed";
+    data["uptime_s"] = up;
     return render_status(data);
   };
   EXPECT_EQ(head(0.04), "hoopd      Disarmed  up 0.0 s\n");
@@ -107,7 +108,7 @@ TEST(HoopctlRender, UptimeReadsInTheLargestSensibleUnits) {
 
 TEST(HoopctlRender, TheStatsTable) {
   const io::Json data = parse(kFullStatus);
-  const std::string table = render_tasks(*data.find("tasks"));
+  const std::string table = render_tasks(data.at("tasks"));
   EXPECT_EQ(table.substr(0, table.find('\n')),
             "task     period  runs  overruns         run µs      wake µs    interval ms");
   EXPECT_EQ(render_tasks(io::Json::array()), "no tasks\n");
@@ -152,8 +153,8 @@ TEST(HoopctlRender, TheAnswerToEachCommand) {
   EXPECT_EQ(render_answer(Command::kStats, reply), "no tasks\n");
   reply.data = parse(kFullStatus);
   EXPECT_EQ(render_answer(Command::kStatus, reply), render_status(reply.data));
-  EXPECT_EQ(render_answer(Command::kStats, reply), render_tasks(*reply.data.find("tasks")));
-  reply.data = *parse(kFullStatus).find("last_trial");
+  EXPECT_EQ(render_answer(Command::kStats, reply), render_tasks(reply.data.at("tasks")));
+  reply.data = parse(kFullStatus).at("last_trial");
   EXPECT_EQ(render_answer(Command::kTrial, reply),
             "clean, error 3.2 cm, crossed, no contact, 14 replans, at 20.5 s\n");
 }
