@@ -2,3 +2,4 @@
 # the YAML loaders (config/), the inputs that come from other processes and from operators.
 hoop_fuzzer(fuzz_control_request control_request_fuzz.cpp hoop_control)
 hoop_fuzzer(fuzz_config_loader config_loader_fuzz.cpp hoop_config)
+hoop_fuzzer(fuzz_scenario_loader scenario_loader_fuzz.cpp hoop_config)

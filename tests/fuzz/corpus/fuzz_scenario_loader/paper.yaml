@@ -1,0 +1,38 @@
+# The paper's task, as reconstructed from its text ("SLQ-MPC for dynamic hoop navigation"; the
+# figures are listed in docs/protocols/crazyflie.md, "The paper's task figures"): a 44 cm hoop
+# thrown roughly straight up in its own plane, peaking near 2.5 m; the quad crosses at 2.0 m on
+# the way down, with under a second from the moment the hoop rises past 1.5 m. OptiTrack at
+# 120 Hz, tracking that degrades above about 2.2 m, a Crazyradio link.
+#
+# This is also hoopd's built-in simulated world (compiled in; see config/CMakeLists.txt):
+# with sim:// transports and no sim.scenario, hoopd flies this file with the config's start,
+# goal and heights put in. The format: scenarios/README.md.
+name: paper
+quad:
+  start: [-1.0, 0.0, 2.0]
+  goal: [1.0, 0.0, 2.0]
+  radius: 0.065
+hoop:
+  radius: 0.44
+  tube_radius: 0.01
+  release:
+    position: [{mean: 0.0, std: 0.08}, {mean: 0.0, std: 0.15}, {mean: 1.1, std: 0.1}]
+    apex_height: {mean: 2.5, std: 0.12, min: 2.2, max: 2.8}
+    velocity_in_plane: {mean: 0.0, std: 0.25}
+    velocity_normal: {mean: 0.0, std: 0.12}
+    yaw_deg: {mean: 0.0, std: 4.0}
+    spin_deg_s: [{mean: 0.0, std: 10.0}, {mean: 0.0, std: 10.0}, {mean: 0.0, std: 20.0}]
+task:
+  start_threshold: 1.5
+  passage_height: 2.0
+mocap:
+  rate_hz: 120
+  latency_s: {min: 0.004, max: 0.008}
+  position_noise: 0.0005
+  attitude_noise_deg: 0.2
+  dropout_probability: 0.01
+  degraded_above: 2.2
+  degraded_dropout_probability: 0.3
+radio:
+  latency_s: {min: 0.003, max: 0.008}
+  loss_probability: 0.02
