@@ -64,6 +64,8 @@ flight::PipelineSettings pipeline_settings(const Config& c) {
   s.geofence_min = c.trial.geofence.min;
   s.geofence_max = c.trial.geofence.max;
   s.mocap_stale = c.failsafes.mocap_stale;
+  s.battery_arm_min = c.failsafes.battery.arm_min;
+  s.battery_land = c.failsafes.battery.land;
   s.takeoff_timeout = c.failsafes.takeoff_timeout;
   s.failsafe = c.failsafes.action;
   s.control_period = 1.0 / c.scheduler.control_rate_hz;

@@ -4,7 +4,9 @@ add_library(hoop_core STATIC
   control/position_controller.cpp
   estimation/hoop_predictor.cpp
   estimation/motion_window.cpp
+  flight/arming_checks.cpp
   flight/blind_descent.cpp
+  flight/fault.cpp
   flight/flight_pipeline.cpp
   flight/replanner.cpp
   flight/crossing_time.cpp

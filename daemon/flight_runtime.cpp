@@ -22,14 +22,19 @@ constexpr std::int64_t kAnswerPollNs = 200'000;
 
 }  // namespace
 
-AckReason arm_refusal_for_firmware(const io::FirmwareInfo& fw, firmware::PowerPath configured) {
-  if (fw.query == io::FirmwareQuery::kPending) {
-    return "the vehicle's firmware release is not known yet (the link is connecting)";
-  }
+flight::VehicleHealth vehicle_health(const io::LinkStatus& link) {
+  flight::VehicleHealth h;
+  h.link_alive = link.alive;
+  h.battery_v = link.battery_v;
+  h.firmware.pending = link.firmware.query == io::FirmwareQuery::kPending;
+  h.firmware.release = link.firmware.known_release();
+  return h;
+}
+
+AckReason power_path_refusal(const io::FirmwareInfo& fw, firmware::PowerPath configured) {
   const auto release = fw.known_release();
   if (!release) return {};
   const firmware::PowerPath runs = firmware::power_path_of(*release);
-  if (runs == configured) return {};
   // Made here, on the control thread: snprintf into a fixed buffer does not allocate.
   std::array<char, AckReason::kMax + 1> text{};
   const std::string_view found = firmware::power_path_name(runs);
@@ -165,16 +170,8 @@ void FlightRuntime::before_tick(double now) {
   }
   if (!started_) decide_startup(now);
 
-  // The link's and the battery's faults; the pipeline sees the mocap's and the plan's.
-  const io::LinkStatus link = link_status_.load();
-  const State s = pipeline_.state();
-  if (trial::is_flying(s) && !trial::is_descending(s)) {
-    if (!link.alive) {
-      (void)pipeline_.fault("the link to the vehicle is lost");
-    } else if (!std::isnan(link.battery_v) && link.battery_v < limits_.battery_land) {
-      (void)pipeline_.fault("the battery is below failsafes.battery.land");
-    }
-  }
+  // What the arming checks and the link and battery failsafes watch (in the pipeline).
+  pipeline_.on_vehicle(vehicle_health(link_status_.load()));
 }
 
 void FlightRuntime::decide_startup(double now) {
@@ -196,22 +193,20 @@ CommandAck FlightRuntime::apply(const CommandMsg& m, double now) {
   const State state = pipeline_.state();
   auto refuse = [&](std::string_view why) { return CommandAck{seq, false, state, why}; };
   if (event == Event::kArm) {
-    // Preflight (docs/design.md "The trial state machine"); the pipeline checks the quad.
-    if (!view_.hoop.tracked) return refuse("the hoop is not tracked by mocap");
-    const io::LinkStatus link = link_status_.load();
-    if (!link.alive) return refuse("the link to the vehicle is down");
-    if (!std::isnan(link.battery_v) && link.battery_v < limits_.battery_arm_min) {
-      return refuse("the battery is below failsafes.battery.arm_min");
-    }
-    if (AckReason why = arm_refusal_for_firmware(link.firmware, limits_.power_path); !why.empty()) {
-      return CommandAck{seq, false, state, why};
-    }
+    // The arming checks (core/flight/arming_checks.hpp) run on the link's newest report.
+    pipeline_.on_vehicle(vehicle_health(link_status_.load()));
   }
   if (event == Event::kTrigger && hooks_ && state == State::kHovering) {
     const std::string_view why = hooks_->trigger_refusal();
     if (!why.empty()) return refuse(why);
   }
   const auto next = pipeline_.command(event, m.dry);
+  if (!next && event == Event::kArm &&
+      pipeline_.last_arm_refusal() == flight::ArmCheck::kFirmwarePowerPath) {
+    return CommandAck{
+        seq, false, state,
+        power_path_refusal(link_status_.load().firmware, settings_.thrust_map.path())};
+  }
   if (!next) return refuse(next.error().reason);
   if (event == Event::kTrigger) {
     scorer_ = scoring::MocapTrialScorer(limits_.hoop_radius, limits_.tube_radius,
@@ -325,8 +320,8 @@ void FlightRuntime::after_tick(double now, const control::LegacySetpoint& setpoi
   if (changed) {
     if (view_.state == State::kDisarmed) ++view_.flight;  // armed, or taken over
     const bool faulted = pipeline_.stats().faults != view_.faults;
-    transitions_.push(
-        {now, view_.state, pipeline_.state(), faulted ? pipeline_.stats().last_fault : ""});
+    transitions_.push({now, view_.state, pipeline_.state(),
+                       faulted ? flight::describe(pipeline_.stats().last_fault) : ""});
   }
   view_.t = now;
   view_.state = pipeline_.state();

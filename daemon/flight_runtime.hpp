@@ -116,8 +116,6 @@ struct TelemetryRow {
 
 struct RuntimeLimits {
   double body_fresh = 0.1;  // s: a body is tracked when its last pose is younger
-  double battery_arm_min = 3.8;
-  double battery_land = 3.4;
   double hoop_radius = 0.44;
   double tube_radius = 0.01;
   double quad_radius = 0.065;
@@ -130,21 +128,17 @@ struct RuntimeLimits {
   // thrust-0 setpoint to a vehicle in the air drops it. Well inside the firmware's 500 ms
   // level-out, so that a vehicle whose daemon died is caught before it levels out.
   double startup_hold = 0.3;
-  // What a thrust command must mean on the vehicle (vehicle.power_path): arming is refused
-  // when the link found a release that runs another power path (arm_refusal_for_firmware).
-  firmware::PowerPath power_path = firmware::PowerPath::kLinear120;
   // The quad's mocap pose streamed to the vehicle's estimator (transports.pose_rate_hz).
   PoseStreamSettings pose_stream{};
 };
 
-// Why arming must be refused for the firmware the link found, or "" when it may arm. A release
-// that runs another power path than `configured` is refused (a thrust command would mean
-// another thrust: the controller's thrust map would be wrong), and so is arming while the
-// link is still asking. Unknown releases arm: a version that names no release (a development
-// build) and a query without an answer leave the operator's vehicle.power_path in charge
-// (docs/operating.md "Firmware release").
-AckReason arm_refusal_for_firmware(const io::FirmwareInfo& firmware,
-                                   firmware::PowerPath configured);
+// What the pipeline's arming checks and failsafes need of the link's status.
+flight::VehicleHealth vehicle_health(const io::LinkStatus& link);
+
+// The operator's words for ArmCheck::kFirmwarePowerPath, with the release found and what the
+// config says: "firmware 2025.02 runs battery_scaled; vehicle.power_path says linear_0.120".
+// Empty when the link found no release.
+AckReason power_path_refusal(const io::FirmwareInfo& firmware, firmware::PowerPath configured);
 
 // The last exception one thread of the runtime caught (ExceptionSink), for the log.
 struct ExceptionNote {

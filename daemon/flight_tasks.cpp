@@ -54,7 +54,7 @@ void ControlTask::contain(double now, const char* what) noexcept {
   if (!stop) {
     try {
       // In flight the failsafe lands; on the ground it is refused, and nothing flies.
-      (void)pipeline_.fault(kExceptionFault);
+      (void)pipeline_.fault(flight::Fault::kControlException);
     } catch (...) {
       stop = true;
     }

@@ -76,15 +76,12 @@ class ControlTask final : public Task {
   // A plan that is ready is flown from this tick; then the tick, its setpoint, and its
   // replan request, if any (with the hooks, if any, before and after). Never throws: an
   // exception from any of it (a violated check, a value taken from an error) is the
-  // pipeline's failsafe, kExceptionFault (Landing when flying), and a second in a row, or
+  // pipeline's failsafe, Fault::kControlException (Landing when flying), and a second in a row, or
   // one from the failsafe itself, is a kill (motors off): a loop that cannot tick cannot
   // fly a landing either.
   void run(double now) override;
   const std::atomic<std::uint32_t>* wake_word() const override { return wake_; }
   std::uint64_t exceptions() const { return exceptions_; }
-
-  static constexpr std::string_view kExceptionFault =
-      "an exception in the control loop (the daemon's log has its text)";
 
  private:
   void tick(double now);

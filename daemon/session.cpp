@@ -153,12 +153,9 @@ Result<bool> Session::open(const std::string& socket) {
 
   RuntimeLimits limits;
   limits.body_fresh = config_.failsafes.mocap_stale;
-  limits.battery_arm_min = config_.failsafes.battery.arm_min;
-  limits.battery_land = config_.failsafes.battery.land;
   limits.hoop_radius = config_.trial.hoop_radius;
   limits.quad_radius = config_.vehicle.radius;
   limits.tick_on_mocap = sc.tick_on_mocap;
-  limits.power_path = config_.vehicle.power_path;
   limits.pose_stream.rate_hz = config_.transports.pose_rate_hz;
   limits.pose_stream.enabled = config_.transports.stream_pose;
   const double log_rate = config_.logging.telemetry_rate_hz;

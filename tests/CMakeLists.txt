@@ -26,6 +26,7 @@ if(HOOP_BUILD_TESTS)
     core/estimation/outlier_gate_test.cpp
     core/estimation/thrust_scale_test.cpp
     core/flight/crossing_time_test.cpp
+    core/flight/arming_checks_test.cpp
     core/flight/failsafe_test.cpp
     core/flight/flight_pipeline_test.cpp
     core/flight/noisy_mocap_test.cpp

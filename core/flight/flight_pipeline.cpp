@@ -84,16 +84,14 @@ Result<State, trial::Refusal> FlightPipeline::command(Event e, bool dry) {
   if (dry && e != Event::kTrigger) {
     return trial::Refusal{state_, e, "only a trigger can be a dry run"};
   }
-  // Preflight: arming needs the quad tracked and on the ground (the daemon adds link and
-  // battery checks). A vehicle in the air is one a restarted hoopd found flying: it is taken
-  // over at start-up, never armed.
-  if (e == Event::kArm && !(quad_position_.valid() && quad_angles_.valid())) {
-    return trial::Refusal{state_, e, "the quad is not tracked by mocap"};
-  }
-  if (e == Event::kArm && !quad_on_ground()) {
-    return trial::Refusal{state_, e,
-                          "the quad is in the air (above 0.2 m): arm it on the ground; a "
-                          "vehicle found flying is taken over and landed at start-up"};
+  // Preflight (docs/failsafes.md "Arming"), checked only where an arm would be taken.
+  if (e == Event::kArm) {
+    last_arm_refusal_.reset();
+    if (trial::transition(state_, e, settings_.failsafe)) {
+      last_arm_refusal_ =
+          first_failed(arming_facts(), {settings_.battery_arm_min, settings_.thrust_map.path()});
+      if (last_arm_refusal_) return trial::Refusal{state_, e, describe(*last_arm_refusal_)};
+    }
   }
   if (e == Event::kTakeOver) return trial::Refusal{state_, e, "take-over is not a command"};
   const auto next = event(e);
@@ -113,9 +111,30 @@ Result<State, trial::Refusal> FlightPipeline::take_over(double t) {
   return event(Event::kTakeOver);
 }
 
-Result<State, trial::Refusal> FlightPipeline::fault(std::string_view why) {
+ArmingFacts FlightPipeline::arming_facts() const {
+  ArmingFacts f;
+  f.quad_tracked = quad_position_.valid() && quad_angles_.valid();
+  f.quad_on_ground = quad_on_ground();
+  f.hoop_tracked = hoop_position_.has_sample() &&
+                   last_tick_ - hoop_position_.last_time() <= settings_.mocap_stale;
+  f.vehicle = vehicle_;
+  return f;
+}
+
+Result<State, trial::Refusal> FlightPipeline::fault(Fault why) {
+  return raise(why);
+}
+
+Result<State, trial::Refusal> FlightPipeline::raise(Fault why) {
+  return raise(why, settings_.failsafe);
+}
+
+Result<State, trial::Refusal> FlightPipeline::raise(Fault why, trial::FailsafeAction failsafe) {
+  const Event e = why == Fault::kMocapStale          ? Event::kMocapLost
+                  : why == Fault::kBlindDescentEnded ? Event::kDescentEnded
+                                                     : Event::kFault;
   stats_.last_fault = why;
-  return event(Event::kFault);
+  return event(e, failsafe);
 }
 
 Result<State, trial::Refusal> FlightPipeline::event(Event e) {
@@ -304,8 +323,7 @@ void FlightPipeline::deliver(const PlanOutcome& o, const slq::Plan& plan) {
     // is not a fault: the next observation may say otherwise.
     ++stats_.failed_replans;
     if (o.status == PlanStatus::kRefused && !flying_.valid) {
-      stats_.last_fault = "the planner refused the trial's first plan";
-      (void)event(Event::kFault);
+      (void)raise(Fault::kPlanRefused);
       return;
     }
     apply_commit_rule(o.requested_at);
@@ -394,8 +412,7 @@ void FlightPipeline::check_failsafes(double t) {
     return;
   }
   if (!fresh) {
-    stats_.last_fault = "the quad's mocap is stale";
-    (void)event(Event::kMocapLost);
+    (void)raise(Fault::kMocapStale);
     return;
   }
   // The slack keeps a quad standing on the fence's floor (often z = 0) inside it despite
@@ -404,9 +421,17 @@ void FlightPipeline::check_failsafes(double t) {
   const Eigen::Array3d hi = settings_.geofence_max.array() + kFenceSlack;
   const Eigen::Array3d p = quad_position_.value().array();
   if ((p < lo).any() || (p > hi).any()) {
-    stats_.last_fault = "the quad left the geofence";
-    (void)event(Event::kFault,
+    (void)raise(Fault::kGeofence,
                 trial::is_descending(state_) ? trial::FailsafeAction::kStop : settings_.failsafe);
+    return;
+  }
+  // The link's and the battery's faults, as the vehicle's link reports them; a failsafe's
+  // way down already goes on without either.
+  if (trial::is_descending(state_)) return;
+  if (!vehicle_.link_alive) {
+    (void)raise(Fault::kLinkLost);
+  } else if (!std::isnan(vehicle_.battery_v) && vehicle_.battery_v < settings_.battery_land) {
+    (void)raise(Fault::kBatteryLow);
   }
 }
 
@@ -439,14 +464,10 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
       }
       if (state_ != State::kTakingOff) break;
       if (t - takeoff_started_ >= kRespondWithin && p[2] - takeoff_from_[2] < kRespondRise) {
-        stats_.last_fault =
-            "the vehicle does not respond: it has not risen in 3 s of take-off thrust (locked "
-            "by its firmware, a flat battery, or held down)";
-        (void)event(Event::kFault);
+        (void)raise(Fault::kNoResponse);
       } else if (t - takeoff_started_ > settings_.takeoff_timeout +
                                             (hover_point_ - takeoff_from_).norm() / kTakeoffSpeed) {
-        stats_.last_fault = "the take-off did not settle at the hover point in takeoff_timeout";
-        (void)event(Event::kFault);
+        (void)raise(Fault::kTakeoffTimeout);
       }
       break;
     case State::kWaitingForThrow:
@@ -477,9 +498,7 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
         // came down by itself (its link lost, its own watchdog, a crash), not by this landing.
         const double reference = landing_height_ - kLandingSpeed * (t - landing_started_);
         if (reference > kFellAbove) {
-          stats_.last_fault =
-              "it fell: it reached the floor ahead of the landing (the vehicle stopped its "
-              "motors: a lost link, its own watchdog, or a crash)";
+          stats_.last_fault = Fault::kFell;
           ++stats_.faults;
         }
         (void)event(Event::kLanded);
@@ -489,8 +508,7 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
       const BlindCommand blind =
           blind_descent(settings_.blind_descent, blind_, t - stats_.blind_since);
       if (blind.done) {
-        stats_.last_fault = "the blind descent ended without mocap: the motors are stopped";
-        (void)event(Event::kDescentEnded);
+        (void)raise(Fault::kBlindDescentEnded);
         break;
       }
       return send(blind.command);

@@ -21,9 +21,12 @@
 #include "core/estimation/outlier_gate.hpp"
 #include "core/estimation/thrust_scale.hpp"
 #include "core/estimation/velocity_observer.hpp"
+#include "core/flight/arming_checks.hpp"
+#include "core/flight/fault.hpp"
 #include "core/flight/mocap_frame.hpp"
 #include "core/flight/pipeline_settings.hpp"
 #include "core/flight/plan_request.hpp"
+#include "core/flight/vehicle_health.hpp"
 #include "core/slq/plan.hpp"
 #include "core/trial/state_machine.hpp"
 
@@ -37,7 +40,7 @@ struct PipelineStats {
   static constexpr int kMaxSolves = 16;
   std::array<double, kMaxSolves> solve_ms{};  // per replan of the current trial
   int faults = 0;
-  std::string_view last_fault;      // why the last fault was raised (static text)
+  Fault last_fault = Fault::kNone;  // why the last fault was raised
   std::uint64_t coasted_ticks = 0;  // ticks flown on the plan alone, no new sample for 50 ms
   double blind_since = -1.0;        // s the current blind descent began; -1 when not in one
   bool dry = false;                 // the trial under way is a dry run
@@ -52,8 +55,13 @@ class FlightPipeline {
 
   // An operator command (arm, disarm, takeoff, trigger, land, kill). `dry` (with trigger only):
   // a dry-run trial, in which the throw is tracked, predicted and replanned as in a real one
-  // while the vehicle holds its hover (nothing planned is flown).
+  // while the vehicle holds its hover (nothing planned is flown). An arm must pass every
+  // arming check (arming_checks.hpp); the one it failed is last_arm_refusal().
   Result<trial::State, trial::Refusal> command(trial::Event event, bool dry = false);
+  std::optional<ArmCheck> last_arm_refusal() const { return last_arm_refusal_; }
+  // The vehicle's link, battery and firmware, as its link last reported them: what arming
+  // checks and what the link and battery failsafes watch. Reported before every tick.
+  void on_vehicle(const VehicleHealth& health) { vehicle_ = health; }
   // At start-up, a vehicle found in the air (fresh mocap above the ground, its link up):
   // taken over and landed from where it is (Disarmed → Landing). Refused otherwise.
   Result<trial::State, trial::Refusal> take_over(double t);
@@ -62,9 +70,9 @@ class FlightPipeline {
   bool quad_on_ground() const;
   // Above this height (m) the quad is in the air: arming is refused, start-up takes it over.
   static constexpr double kGroundHeight = 0.2;
-  // A fault the caller found (the link, the battery): the failsafe, with `why` (static text)
-  // kept as stats().last_fault.
-  Result<trial::State, trial::Refusal> fault(std::string_view why);
+  // A fault the caller found (an exception in its tick): the failsafe, with `why` kept as
+  // stats().last_fault. The pipeline raises the others itself.
+  Result<trial::State, trial::Refusal> fault(Fault why);
   void on_mocap(const MocapFrame& frame);
   // One control tick at time t: the trial logic, a replan when one is due, and the setpoint.
   // Ticks come every control period, or sooner (the real-time daemon ticks on mocap frames).
@@ -91,6 +99,9 @@ class FlightPipeline {
   Result<trial::State, trial::Refusal> event(trial::Event e);
   Result<trial::State, trial::Refusal> event(trial::Event e, trial::FailsafeAction failsafe);
   void check_failsafes(double t);
+  ArmingFacts arming_facts() const;
+  Result<trial::State, trial::Refusal> raise(Fault why);
+  Result<trial::State, trial::Refusal> raise(Fault why, trial::FailsafeAction failsafe);
   bool believe(estimation::OutlierGate& gate, estimation::VelocityObserver& observer, double t,
                const Eigen::Vector3d& p, const Eigen::Vector3d& predicted);
   // The hover thrust the vehicle is really using: nominal plus the altitude loop's integral.
@@ -107,6 +118,8 @@ class FlightPipeline {
 
   PipelineSettings settings_;
   double thrust_limit_;
+  VehicleHealth vehicle_;
+  std::optional<ArmCheck> last_arm_refusal_;
   trial::State state_ = trial::State::kDisarmed;
 
   estimation::VelocityObserver quad_position_, quad_angles_, hoop_position_;

@@ -39,6 +39,8 @@ struct PipelineSettings {
   Eigen::Vector3d geofence_max{3, 3, 3.5};
   // s: the quad's position older than this is not flown on (docs/failsafes.md)
   double mocap_stale = 0.25;
+  double battery_arm_min = 3.8;   // V: arming needs at least this (failsafes.battery.arm_min)
+  double battery_land = 3.4;      // V: in flight, below this is the failsafe (…battery.land)
   double throw_timeout = 30.0;    // s: trial.throw_timeout's default (config/schema.hpp)
   double takeoff_timeout = 10.0;  // s in TakingOff without settling at the hover point
   BlindDescentProfile blind_descent;

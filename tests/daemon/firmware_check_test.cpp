@@ -1,4 +1,5 @@
-// The vehicle's firmware release at arming (daemon/flight_runtime.hpp arm_refusal_for_firmware)
+// The vehicle's firmware release at arming (core/flight/arming_checks.hpp, worded by
+// daemon/flight_runtime.hpp power_path_refusal)
 // against the packet-level Crazyflie, and the external-pose stream through the runtime's
 // ingest and radio threads (daemon/pose_stream.hpp).
 
@@ -27,18 +28,25 @@ io::LinkStatus connected_to(std::string_view version) {
   return link.status(1.0);
 }
 
+// Whether the firmware the link found passes the two firmware checks of arming.
+bool arms(const io::LinkStatus& link, firmware::PowerPath configured) {
+  flight::ArmingFacts facts{true, true, true, vehicle_health(link)};
+  return !flight::first_failed(facts, {3.8, configured});
+}
+
 TEST(FirmwareCheck, AReleaseOfAnotherPowerPathIsRefusedByName) {
   const io::LinkStatus old = connected_to("2025.02");
   ASSERT_EQ(old.firmware.query, io::FirmwareQuery::kAnswered);
   EXPECT_EQ(old.firmware.version(), "2025.02");
-  EXPECT_EQ(arm_refusal_for_firmware(old.firmware, firmware::PowerPath::kLinear120),
+  EXPECT_FALSE(arms(old, firmware::PowerPath::kLinear120));
+  EXPECT_EQ(power_path_refusal(old.firmware, firmware::PowerPath::kLinear120),
             "firmware 2025.02 runs battery_scaled; vehicle.power_path says linear_0.120");
   // The config that says what that release does arms.
-  EXPECT_TRUE(arm_refusal_for_firmware(old.firmware, firmware::PowerPath::kBatteryScaled).empty());
+  EXPECT_TRUE(arms(old, firmware::PowerPath::kBatteryScaled));
 
   const io::LinkStatus current = connected_to("2026.08");
   EXPECT_EQ(current.firmware.version(), "2026.08");
-  EXPECT_TRUE(arm_refusal_for_firmware(current.firmware, firmware::PowerPath::kLinear120).empty());
+  EXPECT_TRUE(arms(current, firmware::PowerPath::kLinear120));
 }
 
 TEST(FirmwareCheck, UnknownReleasesArmButAPendingQueryDoesNot) {
@@ -46,16 +54,20 @@ TEST(FirmwareCheck, UnknownReleasesArmButAPendingQueryDoesNot) {
   const io::LinkStatus dev = connected_to("dirty-3f2a1c");
   EXPECT_EQ(dev.firmware.query, io::FirmwareQuery::kAnswered);
   EXPECT_FALSE(dev.firmware.known_release());
-  EXPECT_TRUE(arm_refusal_for_firmware(dev.firmware, firmware::PowerPath::kLinear120).empty());
+  EXPECT_TRUE(arms(dev, firmware::PowerPath::kLinear120));
+  EXPECT_TRUE(power_path_refusal(dev.firmware, firmware::PowerPath::kLinear120).empty());
 
-  io::FirmwareInfo silent;
-  silent.query = io::FirmwareQuery::kNoAnswer;
-  EXPECT_TRUE(arm_refusal_for_firmware(silent, firmware::PowerPath::kLinear120).empty());
-  io::FirmwareInfo asking;
-  asking.query = io::FirmwareQuery::kPending;
-  EXPECT_FALSE(arm_refusal_for_firmware(asking, firmware::PowerPath::kLinear120).empty());
+  io::LinkStatus silent;
+  silent.alive = true;
+  silent.firmware.query = io::FirmwareQuery::kNoAnswer;
+  EXPECT_TRUE(arms(silent, firmware::PowerPath::kLinear120));
+  io::LinkStatus asking = silent;
+  asking.firmware.query = io::FirmwareQuery::kPending;
+  EXPECT_FALSE(arms(asking, firmware::PowerPath::kLinear120));
   // Links without firmware (sim://) are not checked.
-  EXPECT_TRUE(arm_refusal_for_firmware({}, firmware::PowerPath::kLinear120).empty());
+  io::LinkStatus none;
+  none.alive = true;
+  EXPECT_TRUE(arms(none, firmware::PowerPath::kLinear120));
 }
 
 TEST(FirmwareCheck, TheRuntimeRefusesToArmWithTheReleaseInTheReason) {

@@ -370,7 +370,8 @@ TEST(FlightRuntime, AnExceptionOnTheControlThreadInFlightIsALandingNotTheEnd) {
   Transition change;
   std::string faults;
   while (rig.runtime.take_transition(change)) faults += std::string(change.fault) + ";";
-  EXPECT_NE(faults.find(ControlTask::kExceptionFault), std::string::npos) << faults;
+  EXPECT_NE(faults.find(flight::describe(flight::Fault::kControlException)), std::string::npos)
+      << faults;
   const std::size_t before = link.sent.size();
   rig.steady(hover, 5, t);
   EXPECT_EQ(link.sent.size(), before + 5) << "the landing's setpoints go out";

@@ -19,7 +19,7 @@ using namespace testing;
 
 TEST(FlightRuntimeThreads, CommandsFromTwoThreadsAreEachAnsweredWithTheirOwnAnswer) {
   FakeLink link;
-  link.alive = false;  // arming is refused for the link; a disarm while disarmed for the state
+  link.alive = false;  // arming is refused (no mocap, no link); a landing on the ground too
   FlightRuntime runtime(settings(), RuntimeLimits{}, link, nullptr);
   std::atomic<bool> stop{false};
   std::thread control([&] {
@@ -42,7 +42,7 @@ TEST(FlightRuntimeThreads, CommandsFromTwoThreadsAreEachAnsweredWithTheirOwnAnsw
       }
     }
   };
-  std::thread a(caller, Event::kArm, "the hoop is not tracked", std::ref(wrong_a),
+  std::thread a(caller, Event::kArm, "the quad is not tracked", std::ref(wrong_a),
                 std::ref(first_wrong_a));
   std::thread b(caller, Event::kLand, "in flight, before Landing", std::ref(wrong_b),
                 std::ref(first_wrong_b));

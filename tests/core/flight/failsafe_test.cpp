@@ -1,6 +1,7 @@
 // The flight pipeline's failsafes in virtual time: what it flies when the quad's mocap stops
 // (in flight and while landing), when mocap stalls for less than the limit, when a take-off
-// does not happen, and when a landing leaves the geofence (docs/failsafes.md).
+// does not happen, when a landing leaves the geofence, and when the vehicle's link or battery
+// reports a fault (docs/failsafes.md).
 
 #include <gtest/gtest.h>
 
@@ -277,8 +278,7 @@ TEST(Failsafes, MocapLostWhileLandingIsABlindDescentThatStopsTheMotors) {
                                        vehicle.drag.z() / vehicle.mass, 0.04, -0.4, 0.0, push) +
                   profile.margin,
               0.05);
-  EXPECT_EQ(h.pipeline.stats().last_fault,
-            "the blind descent ended without mocap: the motors are stopped");
+  EXPECT_EQ(h.pipeline.stats().last_fault, flight::Fault::kBlindDescentEnded);
 }
 
 TEST(Failsafes, MocapBackDuringTheBlindDescentResumesAGuidedLandingFromWhereTheQuadIs) {
@@ -289,7 +289,7 @@ TEST(Failsafes, MocapBackDuringTheBlindDescentResumesAGuidedLandingFromWhereTheQ
     h.t += 0.01;
   }
   ASSERT_EQ(h.pipeline.state(), State::kBlindDescent);
-  EXPECT_EQ(h.pipeline.stats().last_fault, "the quad's mocap is stale");
+  EXPECT_EQ(h.pipeline.stats().last_fault, flight::Fault::kMocapStale);
   const Eigen::Vector3d lower = start - Eigen::Vector3d(0, 0, 0.1);
   h.steady(lower, 1);
   EXPECT_EQ(h.pipeline.state(), State::kLanding);
@@ -349,8 +349,7 @@ TEST(Failsafes, ATakeOffThatDoesNotRiseIsAFaultThatLandsAndDisarms) {
   ASSERT_GT(faulted_at, 0.0);
   EXPECT_NEAR(faulted_at - started, 3.0, 0.011);
   EXPECT_EQ(pipeline.state(), State::kDisarmed) << "landed: it was on the floor all along";
-  EXPECT_NE(pipeline.stats().last_fault.find("the vehicle does not respond"),
-            std::string_view::npos);
+  EXPECT_EQ(pipeline.stats().last_fault, flight::Fault::kNoResponse);
 }
 
 TEST(Failsafes, ATakeOffThatNeverSettlesTimesOut) {
@@ -381,7 +380,7 @@ TEST(Failsafes, ALandingThatLeavesTheGeofenceStopsTheMotors) {
   ASSERT_EQ(h.pipeline.state(), State::kLanding);
   h.steady({-1, 0, 3.6}, 3);  // above the fence's 3.5 m ceiling (believed from its third frame)
   EXPECT_EQ(h.pipeline.state(), State::kEmergency);
-  EXPECT_EQ(h.pipeline.stats().last_fault, "the quad left the geofence");
+  EXPECT_EQ(h.pipeline.stats().last_fault, flight::Fault::kGeofence);
 }
 
 // Issue 13: a fall after a link cut was recorded as an ordinary landing. A quad on the floor
@@ -394,7 +393,7 @@ TEST(Failsafes, AQuadThatReachesTheFloorAheadOfItsLandingFellAndTheRecordSaysSo)
   h.steady(floor, 30);  // it dropped
   EXPECT_EQ(h.pipeline.state(), State::kDisarmed);
   EXPECT_EQ(h.pipeline.stats().faults, 1);
-  EXPECT_NE(h.pipeline.stats().last_fault.find("it fell"), std::string_view::npos);
+  EXPECT_EQ(h.pipeline.stats().last_fault, flight::Fault::kFell);
 
   Hovering calm;
   ASSERT_TRUE(calm.pipeline.command(Event::kLand));
@@ -404,7 +403,7 @@ TEST(Failsafes, AQuadThatReachesTheFloorAheadOfItsLandingFellAndTheRecordSaysSo)
     calm.steady(p, 1);
   }
   EXPECT_EQ(calm.pipeline.state(), State::kDisarmed);
-  EXPECT_EQ(calm.pipeline.stats().faults, 0) << calm.pipeline.stats().last_fault;
+  EXPECT_EQ(calm.pipeline.stats().faults, 0) << flight::to_string(calm.pipeline.stats().last_fault);
 }
 
 // Issue 13: one frame 1 m off gave a one-tick 60° tilt command. It is not believed; a body
@@ -459,6 +458,57 @@ TEST(Failsafes, AGapInsideTheStaleLimitIsCoastedOnThePlanNotChased) {
   ASSERT_EQ(h.pipeline.state(), State::kLanding);
   EXPECT_GT(h.pipeline.stats().coasted_ticks, 10u);
   EXPECT_NEAR(end.thrust, hover_command(settings()), 1500) << "the landing's feed-forward";
+}
+
+// The link's health as the daemon reports it before each tick: lost in flight, the failsafe
+// lands (typed, so the log and the Monte Carlo name it); lost on the ground, nothing flies and
+// arming is refused.
+TEST(Failsafes, ALostLinkInFlightLandsAndOnTheGroundRefusesArming) {
+  Hovering h;
+  h.pipeline.on_vehicle({.link_alive = false});
+  h.steady(h.pipeline.settings().start, 1);
+  EXPECT_EQ(h.pipeline.state(), State::kLanding);
+  EXPECT_EQ(h.pipeline.stats().last_fault, Fault::kLinkLost);
+  EXPECT_EQ(h.pipeline.stats().faults, 1);
+  h.steady(h.pipeline.settings().start, 10);
+  EXPECT_EQ(h.pipeline.stats().faults, 1) << "the landing goes on: no fault again each tick";
+
+  FlightPipeline ground(settings());
+  for (double t = 0.0; t < 0.05; t += 0.01) ground.on_mocap(frame(t, {-1, 0, 0}));
+  ground.on_vehicle({.link_alive = false});
+  const auto refused = ground.command(Event::kArm);
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().reason, "the link to the vehicle is down");
+  EXPECT_EQ(ground.last_arm_refusal(), ArmCheck::kLinkUp);
+  ground.on_vehicle({.link_alive = true});
+  EXPECT_TRUE(ground.command(Event::kArm));
+  EXPECT_FALSE(ground.last_arm_refusal());
+}
+
+TEST(Failsafes, ABatteryBelowTheLandLimitInFlightLands) {
+  PipelineSettings s = settings();
+  s.battery_land = 3.4;
+  Hovering h(s);
+  h.pipeline.on_vehicle({.link_alive = true, .battery_v = 3.45});
+  h.steady(s.start, 5);
+  EXPECT_EQ(h.pipeline.state(), State::kHovering) << "above the limit";
+  h.pipeline.on_vehicle({.link_alive = true, .battery_v = 3.39});
+  h.steady(s.start, 1);
+  EXPECT_EQ(h.pipeline.state(), State::kLanding);
+  EXPECT_EQ(h.pipeline.stats().last_fault, Fault::kBatteryLow);
+  EXPECT_EQ(describe(Fault::kBatteryLow), "the battery is below failsafes.battery.land");
+}
+
+TEST(Failsafes, ArmingNeedsTheBatteryAtArmMin) {
+  PipelineSettings s = settings();
+  s.battery_arm_min = 3.8;
+  FlightPipeline pipeline(s);
+  for (double t = 0.0; t < 0.05; t += 0.01) pipeline.on_mocap(frame(t, {-1, 0, 0}));
+  pipeline.on_vehicle({.link_alive = true, .battery_v = 3.7});
+  EXPECT_FALSE(pipeline.command(Event::kArm));
+  EXPECT_EQ(pipeline.last_arm_refusal(), ArmCheck::kBatteryCharged);
+  pipeline.on_vehicle({.link_alive = true, .battery_v = 3.9});
+  EXPECT_TRUE(pipeline.command(Event::kArm));
 }
 
 }  // namespace

@@ -153,6 +153,8 @@ TEST(NoisyMocap, EachTakeOffStartsTheThrustScaleAfresh) {
       f.quad.valid = true;
       f.quad.position = plant.position();
       f.quad.attitude = plant.attitude();
+      f.hoop.valid = true;  // on its stand: arming needs it seen
+      f.hoop.position = {0, 0, 0.5};
       pipeline.on_mocap(f);
     }
     if (step % 10 != 0) continue;

@@ -1,0 +1,56 @@
+#pragma once
+// The preflight checks an arm command must pass (docs/failsafes.md "Arming"), one unit each,
+// in the order an operator would fix them: the quad seen, on the ground, the hoop seen, the
+// link up, the battery charged, the firmware's release known and running the power path the
+// config's thrust map is for. Pure functions of typed facts, so that the daemon and the
+// virtual-time trials refuse the same arm for the same reason.
+
+#include <array>
+#include <optional>
+#include <string_view>
+
+#include "core/firmware/release.hpp"
+#include "core/flight/vehicle_health.hpp"
+
+namespace hoop::flight {
+
+enum class ArmCheck {
+  kQuadTracked,
+  kQuadOnGround,
+  kHoopTracked,
+  kLinkUp,
+  kBatteryCharged,
+  kFirmwareKnown,
+  kFirmwarePowerPath,
+};
+inline constexpr std::array kArmChecks{ArmCheck::kQuadTracked,      ArmCheck::kQuadOnGround,
+                                       ArmCheck::kHoopTracked,      ArmCheck::kLinkUp,
+                                       ArmCheck::kBatteryCharged,   ArmCheck::kFirmwareKnown,
+                                       ArmCheck::kFirmwarePowerPath};
+
+struct ArmingFacts {
+  bool quad_tracked = false;    // the quad's observers have fresh samples
+  bool quad_on_ground = false;  // its last position below FlightPipeline::kGroundHeight
+  bool hoop_tracked = false;    // the hoop's last sample within failsafes.mocap_stale
+  VehicleHealth vehicle;
+};
+
+struct ArmingLimits {
+  double battery_arm_min = 3.8;  // V (failsafes.battery.arm_min)
+  // What a thrust command must mean on the vehicle (vehicle.power_path).
+  firmware::PowerPath power_path = firmware::PowerPath::kLinear120;
+};
+
+// Whether `facts` pass `check`. An unknown battery passes (a link that reports none, sim://);
+// so does a firmware that named no release (a development build) or never answered: the
+// config's vehicle.power_path is then trusted (docs/operating.md "Firmware release").
+bool passes(ArmCheck check, const ArmingFacts& facts, const ArmingLimits& limits);
+
+// The first check that fails, in kArmChecks' order; none when arming may go ahead.
+std::optional<ArmCheck> first_failed(const ArmingFacts& facts, const ArmingLimits& limits);
+
+// Why an arm is refused, for the operator: "the hoop is not tracked by mocap", ...
+// (the firmware's power path is worded with the versions by the daemon, which has them).
+std::string_view describe(ArmCheck check);
+
+}  // namespace hoop::flight

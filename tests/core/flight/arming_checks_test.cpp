@@ -1,0 +1,93 @@
+// The arming checks (core/flight/arming_checks.hpp), one test per check: each fails on its
+// own fact and passes when the fact is put right, and the order says which is reported first.
+
+#include "core/flight/arming_checks.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace hoop::flight {
+namespace {
+
+// Facts that pass every check.
+ArmingFacts ready() {
+  ArmingFacts f;
+  f.quad_tracked = true;
+  f.quad_on_ground = true;
+  f.hoop_tracked = true;
+  f.vehicle.link_alive = true;
+  f.vehicle.battery_v = 4.1;
+  f.vehicle.firmware.release = firmware::Release{2026, 8};
+  return f;
+}
+
+constexpr ArmingLimits kLimits{3.8, firmware::PowerPath::kLinear120};
+
+TEST(ArmingChecks, FactsThatAreAllRightArm) {
+  EXPECT_FALSE(first_failed(ready(), kLimits));
+  for (const ArmCheck c : kArmChecks) EXPECT_TRUE(passes(c, ready(), kLimits));
+}
+
+TEST(ArmingChecks, TheQuadMustBeTracked) {
+  ArmingFacts f = ready();
+  f.quad_tracked = false;
+  EXPECT_EQ(first_failed(f, kLimits), ArmCheck::kQuadTracked);
+  EXPECT_EQ(describe(ArmCheck::kQuadTracked), "the quad is not tracked by mocap");
+}
+
+TEST(ArmingChecks, TheQuadMustStandOnTheGround) {
+  ArmingFacts f = ready();
+  f.quad_on_ground = false;
+  EXPECT_EQ(first_failed(f, kLimits), ArmCheck::kQuadOnGround);
+  EXPECT_NE(describe(ArmCheck::kQuadOnGround).find("taken over and landed"), std::string::npos);
+}
+
+TEST(ArmingChecks, TheHoopMustBeTracked) {
+  ArmingFacts f = ready();
+  f.hoop_tracked = false;
+  EXPECT_EQ(first_failed(f, kLimits), ArmCheck::kHoopTracked);
+  EXPECT_EQ(describe(ArmCheck::kHoopTracked), "the hoop is not tracked by mocap");
+}
+
+TEST(ArmingChecks, TheLinkMustBeUp) {
+  ArmingFacts f = ready();
+  f.vehicle.link_alive = false;
+  EXPECT_EQ(first_failed(f, kLimits), ArmCheck::kLinkUp);
+}
+
+TEST(ArmingChecks, TheBatteryMustBeAtLeastArmMinWhenKnown) {
+  ArmingFacts f = ready();
+  f.vehicle.battery_v = 3.79;
+  EXPECT_EQ(first_failed(f, kLimits), ArmCheck::kBatteryCharged);
+  f.vehicle.battery_v = 3.8;
+  EXPECT_FALSE(first_failed(f, kLimits)) << "at the limit arms";
+  f.vehicle.battery_v = NAN;  // a link that reports none (sim://)
+  EXPECT_FALSE(first_failed(f, kLimits));
+}
+
+TEST(ArmingChecks, AFirmwareQueryStillUnderWayRefuses) {
+  ArmingFacts f = ready();
+  f.vehicle.firmware.pending = true;
+  EXPECT_EQ(first_failed(f, kLimits), ArmCheck::kFirmwareKnown);
+}
+
+TEST(ArmingChecks, AReleaseOfAnotherPowerPathRefusesAndNoReleaseTrustsTheConfig) {
+  ArmingFacts f = ready();
+  f.vehicle.firmware.release = firmware::Release{2025, 2};  // battery-scaled
+  EXPECT_EQ(first_failed(f, kLimits), ArmCheck::kFirmwarePowerPath);
+  EXPECT_FALSE(first_failed(f, {3.8, firmware::PowerPath::kBatteryScaled}));
+  f.vehicle.firmware.release.reset();  // a development build, or no answer
+  EXPECT_FALSE(first_failed(f, kLimits));
+}
+
+TEST(ArmingChecks, TheFirstFailedCheckIsReportedInOrder) {
+  ArmingFacts f = ready();
+  f.vehicle.link_alive = false;
+  f.hoop_tracked = false;
+  EXPECT_EQ(first_failed(f, kLimits), ArmCheck::kHoopTracked);
+  for (const ArmCheck c : kArmChecks) EXPECT_FALSE(describe(c).empty());
+}
+
+}  // namespace
+}  // namespace hoop::flight
