@@ -79,6 +79,21 @@ void visit(V& v, Scenario::Vehicle& c) {
   v.distribution("battery_charge", c.battery_charge, between(0, 1), "", kOptional);
 }
 
+inline constexpr config::ChoiceTable<InjectedFault, 4> kInjectedFaults{
+    {{"none", InjectedFault::kNone},
+     {"link_loss", InjectedFault::kLinkLoss},
+     {"low_battery", InjectedFault::kLowBattery},
+     {"mocap_stale", InjectedFault::kMocapStale}}};
+
+// Every key but the kind optional: at the release, for the rest of the trial, 3.3 V.
+template <class V>
+void visit(V& v, FaultSpec& c) {
+  v.choice("kind", c.kind, kInjectedFaults);
+  v.number("at_s", c.at_s, between(-0.5, 10), "s", kOptional);
+  v.number("duration_s", c.duration_s, positive_up_to(1000), "s", kOptional);
+  v.number("battery_v", c.battery_v, between(0, 5), "V", kOptional);
+}
+
 template <class V>
 void visit(V& v, Scenario& c) {
   v.text("name", c.name, kRequired);
@@ -88,6 +103,7 @@ void visit(V& v, Scenario& c) {
   v.section("mocap", c.mocap, kRequired);
   v.section("radio", c.radio, kRequired);
   v.section("vehicle", c.vehicle, kOptional);
+  v.section("fault", c.fault, kOptional);
 }
 
 }  // namespace hoop::sim

@@ -23,6 +23,7 @@ add_library(hoop_core STATIC
   firmware/crazyflie_firmware.cpp
   firmware/power_distribution.cpp
   firmware/release.cpp
+  sim/fault_injection.cpp
   sim/battery.cpp
   sim/crazyflie_plant.cpp
   scoring/forecast_scorer.cpp

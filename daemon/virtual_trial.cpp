@@ -15,6 +15,9 @@ constexpr double kArmAt = 0.1;              // s: mocap has been flowing for a w
 constexpr double kSettleBeforeThrow = 0.5;  // s of hovering before the hoop is thrown
 constexpr double kAfterCrossing = 1.0;      // s flown after the crossing
 constexpr double kMaxTrial = 20.0;          // s, whatever happens
+// s after an injected fault begins within which its failsafe must have ended the flight: a
+// landing from the geofence's top at 0.4 m/s takes under 10 s.
+constexpr double kFailsafeWindow = 15.0;
 
 // The first exception a task caught, kept for the trial to fail with.
 struct FirstException final : ExceptionSink {
@@ -54,10 +57,15 @@ void record(sim::TrialRecording& rec, const flight::FlightPipeline& pipeline, do
 class WorldRadio final : public SetpointSink {
  public:
   WorldRadio(sim::SimWorld& world, const flight::FlightPipeline& pipeline,
-             sim::TrialRecording* recording, scoring::ForecastScorer& forecasts)
-      : world_(world), pipeline_(pipeline), recording_(recording), forecasts_(forecasts) {}
+             sim::TrialRecording* recording, scoring::ForecastScorer& forecasts,
+             const sim::FaultInjection& fault)
+      : world_(world),
+        pipeline_(pipeline),
+        recording_(recording),
+        forecasts_(forecasts),
+        fault_(fault) {}
   void send(double t, const control::LegacySetpoint& setpoint) override {
-    world_.send(t, setpoint);
+    if (!fault_.link_cut(t)) world_.send(t, setpoint);
     const slq::Plan& plan = pipeline_.flying_plan();
     if (plan.valid && plan.t0 != forecast_t0_ && pipeline_.waypoint()) {
       forecast_t0_ = plan.t0;
@@ -73,6 +81,7 @@ class WorldRadio final : public SetpointSink {
   const flight::FlightPipeline& pipeline_;
   sim::TrialRecording* recording_;
   scoring::ForecastScorer& forecasts_;
+  const sim::FaultInjection& fault_;
   double plan_t0_ = -1.0, forecast_t0_ = -1.0;
 };
 
@@ -94,7 +103,8 @@ sim::TrialResult run_trial(const sim::Scenario& sc, const flight::PipelineSettin
   sim::TrialResult result;
   result.dry = options.dry;
   result.forecasts = scoring::ForecastScorer(s.passage_height);
-  WorldRadio radio(world, pipeline, options.recording, result.forecasts);
+  sim::FaultInjection fault(sc.fault, options.link_loss);
+  WorldRadio radio(world, pipeline, options.recording, result.forecasts, fault);
   // In simulation an exception is a bug to see, not a failsafe to fly: the tasks act on it as
   // in the daemon, and the trial then fails with its text (below).
   FirstException exceptions;
@@ -112,14 +122,25 @@ sim::TrialResult run_trial(const sim::Scenario& sc, const flight::PipelineSettin
   result.draw = world.draw();
   double end = kMaxTrial;
   bool armed = false, airborne = false;
+  double t = 0.0;
+  bool was_on_ground = true;
+  double falling = 0.0;          // m/s, the plant's vertical velocity a step before
+  double touchdown_speed = 0.0;  // m/s, the fastest touchdown once the fault began
   for (long step = 1;; ++step) {
-    const double t = static_cast<double>(step) * sim::CrazyfliePlant::kPhysicsDt;
+    t = static_cast<double>(step) * sim::CrazyfliePlant::kPhysicsDt;
     world.step(t);
     while (const auto frame = world.arrived_frame(t)) {
+      if (fault.mocap_blocked(t)) continue;  // as if the cameras had lost the quad and the hoop
       pipeline.on_mocap(*frame);
       poses.on_frame(*frame);
     }
-    if (const auto pose = poses.due(t)) world.send_pose(t, *pose);
+    if (const auto pose = poses.due(t); pose && !fault.link_cut(t)) world.send_pose(t, *pose);
+    // What the daemon's link would report: the simulated link knows no battery (as sim://)
+    // unless the scenario makes it report a low one.
+    flight::VehicleHealth health;
+    health.link_alive = !fault.link_reported_down(t);
+    if (fault.battery_low(t)) health.battery_v = fault.battery_v();
+    pipeline.on_vehicle(health);
 
     // The operator: arm and take off once (a trial that lands on a failsafe stays down),
     // trigger once hovering, and throw the hoop a little later.
@@ -131,6 +152,7 @@ sim::TrialResult run_trial(const sim::Scenario& sc, const flight::PipelineSettin
     if (pipeline.state() == trial::State::kHovering && !world.thrown()) {
       (void)pipeline.command(trial::Event::kTrigger, options.dry);
       world.throw_hoop_at(t + kSettleBeforeThrow);
+      fault.schedule(t + kSettleBeforeThrow);
     }
     world.finish_step(t);
     if (world.hoop()) result.forecasts.hoop(t, world.hoop()->centre(t));
@@ -143,13 +165,24 @@ sim::TrialResult run_trial(const sim::Scenario& sc, const flight::PipelineSettin
     if (scorer.crossed() && end == kMaxTrial) end = scorer.score().time + kAfterCrossing;
     if (world.hoop() && t > world.hoop_down() + 0.2 && end == kMaxTrial) end = t;
     // Touching the floor in flight once it has left it, other than by landing, is a crash.
+    if (fault.begun(t) && !was_on_ground && world.plant().on_ground()) {
+      touchdown_speed = std::max(touchdown_speed, -falling);
+    }
+    was_on_ground = world.plant().on_ground();
+    falling = world.plant().velocity().z();
     airborne = airborne || !world.plant().on_ground();
     if (airborne && trial::is_flying(pipeline.state()) && !trial::is_descending(pipeline.state()) &&
         world.plant().on_ground()) {
       result.crashed = true;
       end = std::min(end, t);
     }
-    if (t >= end) break;
+    // A trial with a fault goes on until its failsafe has brought the vehicle down and it is
+    // on the floor (or the window closes on a flight that went on).
+    const bool failsafe_pending =
+        fault.begun(t) && !result.crashed &&
+        (trial::is_flying(pipeline.state()) || !world.plant().on_ground()) &&
+        t < fault.begins() + kFailsafeWindow;
+    if (t >= end && !failsafe_pending) break;
   }
   if (exceptions.seen) {
     throw std::runtime_error("trial " + std::to_string(index) + ": an exception in the " +
@@ -162,8 +195,15 @@ sim::TrialResult run_trial(const sim::Scenario& sc, const flight::PipelineSettin
   result.t_wp = stats.t_wp;
   result.solve_ms = stats.solve_ms;
   result.release_time = world.thrown() && world.hoop() ? world.release_time() : 0.0;
-  result.simulated_seconds = end;
+  result.simulated_seconds = t;
   result.final_state = pipeline.state();
+  result.failsafe.injected = sc.fault.kind;
+  result.failsafe.raised = stats.last_fault;
+  if (fault.begun(t)) {
+    result.failsafe.at = fault.begins();
+    result.failsafe.outcome =
+        sim::classify(pipeline.state(), result.crashed, touchdown_speed, stats.last_fault);
+  }
   return result;
 }
 

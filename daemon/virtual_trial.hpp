@@ -27,6 +27,9 @@ struct TrialOptions {
   // The quad's mocap poses streamed to the vehicle's estimator, by the daemon's rule
   // (daemon/pose_stream.hpp; transports.pose_rate_hz).
   PoseStreamSettings pose_stream{};
+  // s of silence after which the daemon's link reports itself down (failsafes.link_loss): when
+  // a scenario's injected link loss reaches the link-lost failsafe.
+  double link_loss = 0.25;
 };
 
 sim::TrialResult run_trial(const sim::Scenario& scenario, const flight::PipelineSettings& settings,

@@ -35,6 +35,7 @@ if(HOOP_BUILD_TESTS)
     core/model/quad_model_test.cpp
     core/sim/crazyflie_plant_test.cpp
     core/sim/battery_test.cpp
+    core/sim/fault_injection_test.cpp
     core/firmware/attitude_test.cpp
     core/firmware/commander_test.cpp
     core/firmware/power_distribution_test.cpp
@@ -73,6 +74,7 @@ if(HOOP_BUILD_TESTS)
 
   # Whole simulated trials with the shipped config and the public scenario (scenarios/).
   hoop_test(hoop_integration_tests
+    integration/failsafe_trials_test.cpp
     integration/trials_test.cpp
     LABELS scenario
   )

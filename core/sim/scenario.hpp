@@ -10,6 +10,7 @@
 
 #include "core/firmware/release.hpp"
 #include "core/sim/distribution.hpp"
+#include "core/sim/fault_injection.hpp"
 
 namespace hoop::sim {
 
@@ -62,6 +63,8 @@ struct Scenario {
     std::string firmware{firmware::kModelledReleaseName};    // as firmware::parse_release reads it
     Distribution battery_charge = Distribution::fixed(1.0);  // state of charge at the start, 0..1
   } vehicle;
+  // One fault injected into every trial (none by default): what the failsafes must handle.
+  FaultSpec fault;
 };
 
 }  // namespace hoop::sim

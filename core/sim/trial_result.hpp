@@ -9,6 +9,7 @@
 #include "core/flight/flight_pipeline.hpp"
 #include "core/scoring/forecast_scorer.hpp"
 #include "core/sim/crossing_scorer.hpp"
+#include "core/sim/fault_injection.hpp"
 #include "core/sim/hoop.hpp"
 #include "core/sim/scenario.hpp"
 #include "core/sim/vehicle_truth.hpp"
@@ -43,6 +44,14 @@ struct TrialResult {
   // through the passage height, scored against the world's true hoop.
   bool dry = false;
   scoring::ForecastScorer forecasts{0.0};
+  // The scenario's injected fault, when it began (trial time), the last fault the flight
+  // software raised, and how the flight ended; outcome kNone when the trial ended first.
+  struct Failsafe {
+    InjectedFault injected = InjectedFault::kNone;
+    double at = 0.0;
+    flight::Fault raised = flight::Fault::kNone;
+    FailsafeOutcome outcome = FailsafeOutcome::kNone;
+  } failsafe;
 };
 
 // The generator of trial `index` of a run seeded with `seed`: independent streams per trial.

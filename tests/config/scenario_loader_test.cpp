@@ -148,6 +148,16 @@ const BrokenScenario kBroken[] = {
     {"UnknownVehicleKey",
      kValid + "vehicle: {thrust_scael: 0.9}\n",
      {"s.yaml:23:11: vehicle.thrust_scael: unknown key; did you mean 'thrust_scale'?"}},
+    {"UnknownFaultKind",
+     kValid + "fault: {kind: engine_fire}\n",
+     {"s.yaml:23:15: fault.kind: expected one of none, link_loss, low_battery, mocap_stale, "
+      "found 'engine_fire'"}},
+    {"FaultTooEarly",
+     kValid + "fault: {kind: link_loss, at_s: -1}\n",
+     {"s.yaml:23:32: fault.at_s: expected a number in [-0.5, 10] s, found -1"}},
+    {"FaultOfNoDuration",
+     kValid + "fault: {kind: mocap_stale, duration_s: 0}\n",
+     {"s.yaml:23:40: fault.duration_s: expected a number in (0, 1000] s, found 0"}},
 };
 
 INSTANTIATE_TEST_SUITE_P(Table, BrokenScenarioTest, ::testing::ValuesIn(kBroken),
@@ -186,6 +196,27 @@ TEST(ScenarioLoader, TheVehicleSectionReadsEveryKey) {
   EXPECT_EQ(r->vehicle.marker_offset[2], Distribution::normal(0.01, 0.002));
   EXPECT_EQ(r->vehicle.firmware, "2025.02");
   EXPECT_EQ(r->vehicle.battery_charge, Distribution::uniform(0.6, 1.0));
+}
+
+TEST(ScenarioLoader, WithoutAFaultSectionNothingIsInjected) {
+  const ScenarioResult r = load_scenario_text(kValid, "s.yaml");
+  ASSERT_TRUE(r) << r.error().front().to_string();
+  EXPECT_EQ(r->fault, sim::FaultSpec{});
+  EXPECT_EQ(r->fault.kind, sim::InjectedFault::kNone);
+}
+
+TEST(ScenarioLoader, TheFaultSectionReadsEveryKey) {
+  const ScenarioResult r = load_scenario_text(
+      kValid + "fault: {kind: low_battery, at_s: -0.2, duration_s: 3, battery_v: 3.1}\n", "s.yaml");
+  ASSERT_TRUE(r) << r.error().front().to_string();
+  EXPECT_EQ(r->fault.kind, sim::InjectedFault::kLowBattery);
+  EXPECT_EQ(r->fault.at_s, -0.2);
+  EXPECT_EQ(r->fault.duration_s, 3.0);
+  EXPECT_EQ(r->fault.battery_v, 3.1);
+  const ScenarioResult defaults = load_scenario_text(kValid + "fault: {kind: link_loss}\n", "s");
+  ASSERT_TRUE(defaults);
+  EXPECT_EQ(defaults->fault.at_s, 0.0) << "at the release";
+  EXPECT_EQ(defaults->fault.duration_s, 1000.0) << "for the rest of the trial";
 }
 
 // The sweep's way of setting one value: a distribution becomes that constant, an absent

@@ -71,6 +71,14 @@ io::Json trial_json(const sim::TrialResult& t) {
   j["solve_ms"] = std::move(solves);
   j["crashed"] = t.crashed;
   j["lowest_m"] = number(t.lowest_height);
+  if (t.failsafe.injected != sim::InjectedFault::kNone) {
+    j["failsafe"] = {{"injected", sim::to_string(t.failsafe.injected)},
+                     {"at_s", t.failsafe.outcome == sim::FailsafeOutcome::kNone
+                                  ? io::Json()
+                                  : number(t.failsafe.at - t.release_time)},
+                     {"raised", flight::to_string(t.failsafe.raised)},
+                     {"outcome", sim::to_string(t.failsafe.outcome)}};
+  }
   if (t.dry) {
     j["dry"] = true;
     io::Json forecasts = io::Json::array();
@@ -119,6 +127,11 @@ RunStatistics statistics(const std::vector<sim::TrialResult>& trials, const RunI
       solves.push_back(t.solve_ms[static_cast<std::size_t>(i)]);
     }
     s.simulated_seconds += t.simulated_seconds;
+    if (t.failsafe.injected != sim::InjectedFault::kNone) s.injected = t.failsafe.injected;
+    ++s.failsafes[static_cast<std::size_t>(t.failsafe.outcome)];
+    if (t.failsafe.outcome != sim::FailsafeOutcome::kNone) {
+      ++s.raised[static_cast<std::size_t>(t.failsafe.raised)];
+    }
   }
   s.clean_rate = s.count ? static_cast<double>(s.outcomes[0]) / s.count : 0.0;
   s.crossed = static_cast<int>(errors.size());
@@ -159,6 +172,22 @@ std::string summary_table(const RunStatistics& s, const RunInfo& info) {
                                  : fmt::format("{:.2f} m", s.lowest_p05_m));
   out += fmt::format("  planner solve (ms): median {:.3f}, p99 {:.3f}\n", s.solve_median_ms,
                      s.solve_p99_ms);
+  if (s.injected != sim::InjectedFault::kNone) {
+    const int reached = s.count - s.failsafes[0];
+    out += fmt::format("  injected {}: reached {} of {} flights; after it:",
+                       sim::to_string(s.injected), reached, s.count);
+    for (std::size_t i = 1; i < s.failsafes.size(); ++i) {
+      out += fmt::format(" {} {}{}", sim::to_string(static_cast<sim::FailsafeOutcome>(i)),
+                         s.failsafes[i], i + 1 < s.failsafes.size() ? "," : "\n");
+    }
+    std::string raised;
+    for (std::size_t i = 0; i < s.raised.size(); ++i) {
+      if (s.raised[i] == 0) continue;
+      raised += fmt::format("{}{} {}", raised.empty() ? "" : ", ",
+                            flight::to_string(static_cast<flight::Fault>(i)), s.raised[i]);
+    }
+    out += "  last fault raised: " + (raised.empty() ? std::string("none") : raised) + "\n";
+  }
   out += fmt::format("  {:.0f} s simulated in {:.2f} s of wall time: {:.0f}x real time per core\n",
                      s.simulated_seconds, info.wall_seconds, s.realtime_factor);
   return out;
@@ -215,6 +244,13 @@ io::Json report_json(const std::vector<sim::TrialResult>& trials, const RunStati
                 {"lowest_p5_m", number(s.lowest_p05_m)}};
   j["solve_ms"] = {{"median", number(s.solve_median_ms)}, {"p99", number(s.solve_p99_ms)}};
   j["realtime_factor"] = number(s.realtime_factor);
+  if (s.injected != sim::InjectedFault::kNone) {
+    io::Json outcomes = io::Json::object();
+    for (std::size_t i = 0; i < s.failsafes.size(); ++i) {
+      outcomes[std::string(sim::to_string(static_cast<sim::FailsafeOutcome>(i)))] = s.failsafes[i];
+    }
+    j["failsafes"] = {{"injected", sim::to_string(s.injected)}, {"outcomes", std::move(outcomes)}};
+  }
   io::Json list = io::Json::array();
   for (const sim::TrialResult& t : trials) list.push_back(trial_json(t));
   j["trials"] = std::move(list);

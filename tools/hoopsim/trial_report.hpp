@@ -31,6 +31,11 @@ struct RunStatistics {
   double solve_median_ms = 0.0, solve_p99_ms = 0.0;
   double simulated_seconds = 0.0;
   double realtime_factor = 0.0;  // simulated seconds per CPU second
+  // With an injected fault (the scenario's `fault`): how many flights it reached, and how each
+  // ended, indexed by sim::FailsafeOutcome (kNone: the trial ended before the fault began).
+  sim::InjectedFault injected = sim::InjectedFault::kNone;
+  std::array<int, 5> failsafes{};
+  std::array<int, flight::kFaultCount> raised{};  // the last fault raised, by flight::Fault
 };
 
 // Dry runs: the forecasts of the hoop's passage by replan number (the first replan of each
