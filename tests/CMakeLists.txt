@@ -98,13 +98,12 @@ if(HOOP_BUILD_TESTS)
 
   hoop_test(hoop_tools_tests
     tools/plot/axes_test.cpp
-    tools/plot/canvas_test.cpp
-    tools/plot/checksums_test.cpp
+    tools/plot/cairo_canvas_test.cpp
+    tools/plot/figure_files_test.cpp
+    tools/plot/figure_test.cpp
     tools/plot/figures_test.cpp
-    tools/plot/font_test.cpp
-    tools/plot/png_files_test.cpp
-    tools/plot/png_reader.cpp
-    tools/plot/png_test.cpp
+    tools/plot/raster.cpp
+    tools/plot/text_test.cpp
     tools/sweep_test.cpp
     tools/trial_report_test.cpp
     LABELS scenario

@@ -26,23 +26,25 @@ add_library(hoop_tools_serve STATIC
 target_link_libraries(hoop_tools_serve PUBLIC hoop_core hoop_io hoop_daemon hoop_dds)
 target_link_libraries(hoopsim PRIVATE hoop_tools_serve)
 
-# The paper's figures as PNG files: a raster canvas with a built-in font and a store-only PNG
-# encoder, so that plotting needs no library beyond what hoopsim already links.
+# The paper's figures, drawn with cairo and written as PNG or SVG (tools/hoopsim/plot/).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_library(hoop_tools_plot STATIC
   hoopsim/plot/axes.cpp
-  hoopsim/plot/canvas.cpp
-  hoopsim/plot/checksums.cpp
+  hoopsim/plot/cairo_canvas.cpp
   hoopsim/plot/crossings_figure.cpp
-  hoopsim/plot/font.cpp
+  hoopsim/plot/figure.cpp
+  hoopsim/plot/figure_files.cpp
   hoopsim/plot/legend.cpp
-  hoopsim/plot/png.cpp
-  hoopsim/plot/png_files.cpp
   hoopsim/plot/replans_figure.cpp
   hoopsim/plot/side_view.cpp
   hoopsim/plot/sweep_figure.cpp
+  hoopsim/plot/text.cpp
   hoopsim/plot/titles.cpp
 )
-target_link_libraries(hoop_tools_plot PUBLIC hoop_core hoop_tools_report PRIVATE fmt::fmt)
+# PUBLIC: the plotting headers speak cairo's types (a figure is a cairo recording surface).
+target_link_libraries(hoop_tools_plot PUBLIC hoop_core hoop_tools_report PkgConfig::CAIRO
+                      PRIVATE fmt::fmt)
 target_link_libraries(hoopsim PRIVATE hoop_tools_plot)
 
 # The operator CLI for a running hoopd (the control socket).

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # `hoopsim trials --plots` end to end: exit status, messages and files, for one case each.
 #   hoopsim_plots_test.sh CASE HOOPSIM SCENARIO WORKDIR
-# CASE: writes (a fresh nested DIR is created and both PNGs written, the summary printed),
-# bad-trial (--plot-trial out of range: exit 2 and the message, before any trial runs),
-# unwritable (a DIR that cannot be created: exit 1 naming it, the summary and JSON still out).
+# CASE: writes (a fresh nested DIR is created and both PNGs written, each under 300 KB, the
+# summary printed), bad-trial (--plot-trial out of range: exit 2 and the message, before any
+# trial runs), unwritable (a DIR that cannot be created: exit 1 naming it, the summary and JSON still out).
 set -u
 case_name=${1:?usage: hoopsim_plots_test.sh CASE HOOPSIM SCENARIO WORKDIR}
 hoopsim=${2:?} scenario=${3:?} work=${4:?}
@@ -19,6 +19,7 @@ expect_in() {  # expect_in PATTERN: the output contains the fixed string PATTERN
 is_png() {  # the 8-byte PNG signature
   [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]
 }
+max_png_bytes=$((300 * 1024))
 
 rm -rf "$work"
 mkdir -p "$work"
@@ -33,6 +34,8 @@ case $case_name in
     for f in fig9_crossings.png fig10_replans.png; do
       expect_in "wrote $dir/$f"
       is_png "$dir/$f" || fail "$dir/$f is not a PNG file"
+      size=$(stat -c %s "$dir/$f" 2>/dev/null || echo 0)
+      [ "$size" -lt $max_png_bytes ] || fail "$dir/$f is $size bytes, not under $max_png_bytes"
     done
     ;;
   bad-trial)

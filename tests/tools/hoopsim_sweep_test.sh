@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `hoopsim trials --sweep` end to end, one case each:
 #   hoopsim_sweep_test.sh CASE HOOPSIM SCENARIO WORKDIR
-# CASE: runs (3 values x 4 trials: the table with a row per value and sweep.png written),
+# CASE: runs (3 values x 4 trials: the table with a row per value and sweep.png written, under
+# 300 KB),
 # bad-spec (a malformed spec: exit 2 quoting it, no trial run), bad-value (a value outside the
 # key's range: exit 2 with the loader's message, before any trial runs).
 set -u
@@ -32,6 +33,8 @@ case $case_name in
     expect_in "wrote $work/plots/sweep.png"
     [ "$(head -c 8 "$work/plots/sweep.png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] ||
       fail "sweep.png is not a PNG file"
+    [ "$(stat -c %s "$work/plots/sweep.png")" -lt $((300 * 1024)) ] ||
+      fail "sweep.png is 300 KB or more"
     ;;
   bad-spec)
     out=$("$hoopsim" trials --scenario "$scenario" --count 4 --sweep radio.loss_probability=0:0.1 2>&1)

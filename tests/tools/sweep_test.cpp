@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "tests/tools/plot/raster.hpp"
 #include "tools/hoopsim/plot/figures.hpp"
 
 namespace hoop::tools {
@@ -90,14 +93,30 @@ TEST(Sweep, TheFigureSpansTheRangeAndTheErrors) {
   const auto [clean, error] = plot::sweep_axes(spec, rows());
   EXPECT_LT(clean.x().lo, 0.0);
   EXPECT_GT(clean.x().hi, 0.1);
-  EXPECT_DOUBLE_EQ(clean.y().lo, 0.0);
-  EXPECT_DOUBLE_EQ(clean.y().hi, 100.0);
+  EXPECT_LT(clean.y().lo, 0.0) << "a rate of 0 % clear of the frame";
+  EXPECT_GT(clean.y().hi, 100.0) << "and one of 100 %";
+  EXPECT_LT(clean.y().hi, 110.0);
+  EXPECT_EQ(plot::ticks(clean.y(), 20.0).front(), 0.0) << "ticks from 0";
+  EXPECT_EQ(plot::ticks(clean.y(), 20.0).back(), 100.0) << "to 100";
   EXPECT_DOUBLE_EQ(error.y().lo, 0.0);
   EXPECT_GE(error.y().hi, 5.0) << "the largest error of a row that crossed";
   EXPECT_LT(error.y().hi, 8.0) << "not the stale error of the row that did not";
   EXPECT_LT(clean.area().bottom(), error.area().y) << "clean rate above, error below";
-  const plot::Image image = plot::sweep_figure("paper", spec, rows());
+  const auto image = plot::testing::pixels(plot::sweep_figure("paper", spec, rows()));
+  ASSERT_TRUE(image.ok()) << image.error();
   EXPECT_GE(image.height(), error.area().bottom());
+  // Each value's markers where its numbers are: green clean rates, blue errors, and no error
+  // for the value that did not cross.
+  constexpr plot::Rgb kGreen{44, 160, 44}, kBlue{31, 119, 180};
+  EXPECT_EQ(image.at(clean.pixel(0.05, 75.0)), kGreen);
+  EXPECT_EQ(image.at(clean.pixel(0.1, 50.0)), kGreen);
+  EXPECT_EQ(image.at(error.pixel(0.0, 2.0)), kBlue);
+  EXPECT_EQ(image.at(error.pixel(0.05, 5.0)), kBlue);
+  const int x = static_cast<int>(std::lround(error.pixel(0.1, 0).x));
+  for (int y = error.area().y; y < error.area().bottom(); ++y) {
+    const plot::Rgb c = image.at(x, y);
+    ASSERT_FALSE(c.b > c.r + 60) << "blue at (" << x << ", " << y << ")";
+  }
 }
 
 }  // namespace

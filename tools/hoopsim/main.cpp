@@ -1,7 +1,8 @@
 // hoopsim: the simulated world as a tool. `hoopsim trials` runs Monte Carlo trials of a
 // scenario file in virtual time and reports them, optionally with the paper's Fig. 9 and 10 as
-// PNG files; `hoopsim serve` runs the world in real time over the real protocols (NatNet and
-// CRTP over UDP: tools/hoopsim/serve/serve.hpp), for hoopd with config/hoopsim.yaml.
+// PNG files drawn with cairo (tools/hoopsim/plot/); `hoopsim serve` runs the world in
+// real time over the real protocols (NatNet and CRTP over UDP: tools/hoopsim/serve/serve.hpp),
+// for hoopd with config/hoopsim.yaml.
 
 #include <unistd.h>
 #include <mutex>
@@ -20,8 +21,8 @@
 #include "config/planner_settings.hpp"
 #include "config/scenario_loader.hpp"
 #include "daemon/virtual_trial.hpp"
+#include "tools/hoopsim/plot/figure_files.hpp"
 #include "tools/hoopsim/plot/figures.hpp"
-#include "tools/hoopsim/plot/png_files.hpp"
 #include "tools/hoopsim/serve/serve.hpp"
 #include "tools/hoopsim/sweep.hpp"
 #include "tools/hoopsim/trial_report.hpp"
@@ -68,12 +69,12 @@ int write_plots(const Options& o, const hoop::sim::Scenario& scenario,
     const hoop::sim::TrialResult trial = hoop::daemon::run_trial(
         scenario, settings, rotors, o.seed, o.plot_trial,
         {delay.measured ? &steady_ns : nullptr, delay, &recording, false, poses});
-    std::vector<hoop::plot::NamedImage> images;
-    images.push_back(
-        {hoop::plot::kCrossingsFile, hoop::plot::crossings_figure(scenario, results, stats)});
-    images.push_back(
-        {hoop::plot::kReplansFile, hoop::plot::replans_figure(scenario, trial, recording)});
-    const auto written = hoop::plot::write_pngs(o.plots, images);
+    std::vector<hoop::plot::NamedFigure> figures;
+    figures.push_back(
+        {hoop::plot::kCrossingsStem, hoop::plot::crossings_figure(scenario, results, stats)});
+    figures.push_back(
+        {hoop::plot::kReplansStem, hoop::plot::replans_figure(scenario, trial, recording)});
+    const auto written = hoop::plot::write_figures(o.plots, figures, hoop::plot::Format::kPng);
     if (!written) {
       std::cerr << "hoopsim: --plots: " << written.error().message << "\n";
       return 1;
@@ -176,8 +177,9 @@ int run_sweep(const Options& o, const hoop::flight::PipelineSettings& settings,
   std::cout << hoop::tools::sweep_table(*spec, rows, name);
   if (o.plots.empty()) return 0;
   try {
-    const auto written = hoop::plot::write_pngs(
-        o.plots, {{hoop::plot::kSweepFile, hoop::plot::sweep_figure(name, *spec, rows)}});
+    const auto written = hoop::plot::write_figures(
+        o.plots, {{hoop::plot::kSweepStem, hoop::plot::sweep_figure(name, *spec, rows)}},
+        hoop::plot::Format::kPng);
     if (!written) {
       std::cerr << "hoopsim: --plots: " << written.error().message << "\n";
       return 1;

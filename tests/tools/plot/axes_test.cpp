@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "tests/tools/plot/raster.hpp"
 #include "tools/hoopsim/plot/titles.hpp"
 
 namespace hoop::plot {
@@ -62,15 +63,38 @@ TEST(Axes, ExtentPadsAndSurvivesASinglePoint) {
   EXPECT_DOUBLE_EQ(e.padded(0.1).hi, 4.2);
 }
 
-TEST(Axes, FrameDrawsTickNumbersOutsideTheArea) {
+TEST(Axes, XTickNumbersAreFarEnoughApartForTheirWidth) {
+  // 0..1000 over 300 px: 45 px would allow a step of 200, but "1000" and its gap need more.
+  const Axes a({0, 0, 300, 100}, {0, 1000}, {0, 1});
+  const double step = a.pixel(ticks(a.x(), 200)[1], 0).x - a.pixel(0, 0).x;
+  const double widest = text_width("1000", Axes::kTickFont) + Axes::kLabelGap;
+  EXPECT_LT(step, widest) << "the test needs numbers wider than 200's spacing";
+  Canvas c(300, 100);
+  a.grid(c);  // draws at the chosen ticks: at 0, and nothing at 200 when the step is larger
+  const auto img = testing::pixels(c.finish());
+  EXPECT_NE(img.at(a.pixel(0, 0.25)), (Rgb{255, 255, 255}));
+  EXPECT_EQ(img.at(a.pixel(200, 0.25)), (Rgb{255, 255, 255}));
+}
+
+TEST(Axes, FrameDrawsTickNumbersAndLabelsOutsideTheArea) {
   Canvas c(400, 300);
   const Axes a({80, 20, 300, 200}, {0, 10}, {0, 5});
   a.frame(c, "x", "y");
-  // Inside the area nothing is drawn; below it, under the tick at 0, the number is.
-  bool below = false;
-  for (int y = 225; y < 260; ++y) below |= c.image().at(80, y) != Rgb{255, 255, 255};
-  EXPECT_TRUE(below);
-  EXPECT_EQ(c.image().at(200, 100), (Rgb{255, 255, 255}));
+  const auto img = testing::pixels(c.finish());
+  ASSERT_TRUE(img.ok()) << img.error();
+  auto ink = [&](int x0, int y0, int x1, int y1) {
+    int n = 0;
+    for (int y = y0; y < y1; ++y) {
+      for (int x = x0; x < x1; ++x) n += img.at(x, y).r < 128;
+    }
+    return n;
+  };
+  EXPECT_EQ(ink(85, 25, 375, 215), 0) << "inside the area nothing is drawn";
+  EXPECT_GT(ink(72, 226, 88, 250), 0) << "below it, under the tick at 0, its number";
+  EXPECT_GT(ink(40, 50, 72, 70), 0) << "left of it, beside the tick at 4, its number";
+  EXPECT_GT(ink(215, 250, 245, 290), 0) << "the x label, centred below the numbers";
+  EXPECT_GT(ink(0, 100, 45, 140), 0) << "the y label, left of the numbers";
+  EXPECT_EQ(ink(300, 250, 400, 300), 0) << "the x label is short and centred";
 }
 
 TEST(Titles, LongNamesLoseTheirMiddle) {

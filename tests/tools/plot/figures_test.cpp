@@ -8,7 +8,9 @@
 #include "config/planner_settings.hpp"
 #include "config/scenario_loader.hpp"
 #include "daemon/virtual_trial.hpp"
+#include "tests/tools/plot/raster.hpp"
 #include "tools/hoopsim/plot/side_view.hpp"
+#include "tools/hoopsim/plot/titles.hpp"
 
 namespace hoop::plot {
 namespace {
@@ -25,14 +27,34 @@ sim::TrialResult crossing(int index, sim::Outcome outcome, double across, double
   return t;
 }
 
-Rgb at(const Image& img, Point p) {
-  return img.at(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+using testing::pixels;
+using testing::Raster;
+
+Rgb at(const Raster& img, Point p) {
+  return img.at(p);
 }
 
-// Within a few levels per channel: a stroke's nearest pixel centre may be a little off its
-// centre line, and anti-aliasing then mixes in some background.
-bool near(Rgb a, Rgb b) {
-  return std::abs(a.r - b.r) <= 12 && std::abs(a.g - b.g) <= 12 && std::abs(a.b - b.b) <= 12;
+// A thin stroke of colour c passes through p: of the pixels at and beside p across a
+// horizontal stroke, one is c mixed with at most a third of white (a 1.5 px line covers at
+// least 0.75 of one pixel wherever its centre line falls); mixed, not another colour: every
+// channel far from white has the same share of it.
+bool stroked(const Raster& img, Point p, Rgb c) {
+  for (int dy = -1; dy <= 1; ++dy) {
+    const Rgb got = img.at({p.x, p.y + dy});
+    double lo = 1.0, hi = -1.0;
+    for (const auto& [g, want] : {std::pair{got.r, c.r}, {got.g, c.g}, {got.b, c.b}}) {
+      // A channel near white's says little about the share (one level is a large part of it).
+      if (255 - want < 40) {
+        if (g + 2 < want) lo = -1.0;
+        continue;
+      }
+      const double white = (g - want) / (255.0 - want);
+      lo = std::min(lo, white);
+      hi = std::max(hi, white);
+    }
+    if (lo >= -0.05 && hi <= 1.0 / 3 && hi - lo <= 0.15) return true;
+  }
+  return false;
 }
 
 // White or the light grey of the grid: nothing drawn there.
@@ -56,7 +78,8 @@ TEST(CrossingsFigure, MarksEachCrossingPointInItsOutcomesColour) {
   const std::vector<sim::TrialResult> trials{crossing(0, sim::Outcome::kClean, 0.10, -0.05),
                                              crossing(1, sim::Outcome::kMiss, -0.55, 0.30), never};
   const auto stats = tools::statistics(trials, {});
-  const Image img = crossings_figure(sc, trials, stats);
+  const Raster img = pixels(crossings_figure(sc, trials, stats));
+  ASSERT_TRUE(img.ok()) << img.error();
   EXPECT_EQ(img.width(), 1160);
   EXPECT_EQ(img.height(), 810);
 
@@ -67,6 +90,30 @@ TEST(CrossingsFigure, MarksEachCrossingPointInItsOutcomesColour) {
   EXPECT_EQ(dominant(at(img, axes.pixel(-55, 30))), 'b');
   EXPECT_EQ(at(img, axes.pixel(0, 44)), (Rgb{70, 70, 70}));  // on the ring
   EXPECT_EQ(at(img, axes.pixel(15, 25)), kWhite);            // inside it, no crossing there
+}
+
+// Dark pixels in [x0, x1) x [y0, y1).
+int ink(const Raster& img, int x0, int y0, int x1, int y1) {
+  int n = 0;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) n += img.at(x, y).r < 100 && img.at(x, y).g < 100;
+  }
+  return n;
+}
+
+TEST(CrossingsFigure, TitlesAndLegendAreWrittenAndALongNameFits) {
+  sim::Scenario sc;
+  sc.name = std::string(300, 'n');  // far wider than the figure at any size
+  const std::vector<sim::TrialResult> trials{crossing(0, sim::Outcome::kClean, 0.1, 0.0)};
+  const Raster img = pixels(crossings_figure(sc, trials, tools::statistics(trials, {})));
+  const Axes axes = crossings_axes(sc, trials);
+  const int x0 = axes.area().x, right = img.width() - 24;
+  EXPECT_GT(ink(img, x0, kTitleY - 20, x0 + 100, kTitleY + 6), 100) << "the title";
+  EXPECT_GT(ink(img, right - 200, kTitleY - 20, right, kTitleY + 6), 100) << "the cut name";
+  EXPECT_EQ(ink(img, right, 0, img.width(), kTitleY + 6), 0) << "nothing past the margin";
+  EXPECT_GT(ink(img, x0, kSubtitleY - 14, x0 + 100, kSubtitleY + 4), 50) << "the subtitle";
+  EXPECT_GT(ink(img, axes.area().right() + 30, axes.area().y, img.width(), axes.area().y + 30), 50)
+      << "the legend's heading";
 }
 
 TEST(CrossingsFigure, FarMissesDoNotShrinkTheHoopBeyondTwoAndAHalfRadii) {
@@ -104,18 +151,19 @@ TEST(ReplansFigure, DrawsPlansPredictionsAndTruePathsWhereTheyAre) {
   sim::TrialResult trial = crossing(4, sim::Outcome::kClean, 0.02, 0.0);
   trial.score.time = 1.0;
   const sim::TrialRecording rec = recording();
-  const Image img = replans_figure(sc, trial, rec);
+  const Raster img = pixels(replans_figure(sc, trial, rec));
+  ASSERT_TRUE(img.ok()) << img.error();
   EXPECT_EQ(img.width(), 1240);
   EXPECT_EQ(img.height(), 780);
 
   const Axes axes = replans_axes(sc, trial, rec);
-  EXPECT_EQ(at(img, axes.pixel(-0.5, 2.0)), (Rgb{0, 0, 0}));           // quad, over the passage
-  EXPECT_EQ(at(img, axes.pixel(0.0, 1.5)), SideView::kHoop);           // hoop on its way up
-  EXPECT_TRUE(near(at(img, axes.pixel(-0.45, 1.9)), plan_ramp(0.0)));  // first plan
-  EXPECT_TRUE(near(at(img, axes.pixel(-0.45, 1.8)), plan_ramp(1.0)));  // last plan
-  EXPECT_EQ(at(img, axes.pixel(0.0, 2.0)), plan_ramp(1.0));            // its prediction
-  EXPECT_FALSE(empty(at(img, axes.pixel(0.1, 2.0))));                  // the first one's
-  EXPECT_TRUE(empty(at(img, axes.pixel(-0.45, 2.15))));                // above it all
+  EXPECT_EQ(at(img, axes.pixel(-0.5, 2.0)), (Rgb{0, 0, 0}));          // quad, over the passage
+  EXPECT_EQ(at(img, axes.pixel(0.0, 1.5)), SideView::kHoop);          // hoop on its way up
+  EXPECT_TRUE(stroked(img, axes.pixel(-0.45, 1.9), plan_ramp(0.0)));  // first plan
+  EXPECT_TRUE(stroked(img, axes.pixel(-0.45, 1.8), plan_ramp(1.0)));  // last plan
+  EXPECT_EQ(at(img, axes.pixel(0.0, 2.0)), plan_ramp(1.0));           // its prediction
+  EXPECT_FALSE(empty(at(img, axes.pixel(0.1, 2.0))));                 // the first one's
+  EXPECT_TRUE(empty(at(img, axes.pixel(-0.45, 2.15))));               // above it all
 }
 
 TEST(ReplansFigure, SideViewFollowsStartToGoal) {
@@ -160,7 +208,7 @@ TEST(ReplansFigure, ARecordedReRunIsTheSameTrial) {
   EXPECT_FALSE(rec.quad.empty());
   EXPECT_FALSE(rec.hoop.empty());
 
-  const Image img = replans_figure(*sc, again, rec);
+  const Raster img = pixels(replans_figure(*sc, again, rec));
   const Axes axes = replans_axes(*sc, again, rec);
   const Point last =
       axes.pixel(rec.replans.back().predicted_hoop.x(), rec.replans.back().predicted_hoop.z());

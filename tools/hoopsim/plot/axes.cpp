@@ -5,7 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "tools/hoopsim/plot/font.hpp"
+#include "core/util/check.hpp"
+#include "tools/hoopsim/plot/text.hpp"
 
 namespace hoop::plot {
 
@@ -83,9 +84,9 @@ Axes::Axes(Rect area, Range x, Range y)
                      << y.lo << ", " << y.hi << "]");
   // Numbers side by side along x need their width apart, which depends on the step.
   for (;;) {
-    int widest = 0;
+    double widest = 0;
     for (const double t : ticks(x_, x_step_)) {
-      widest = std::max(widest, font::text_width(tick_label(t, x_step_), kTextScale));
+      widest = std::max(widest, text_width(tick_label(t, x_step_), kTickFont));
     }
     if (x_step_ * x_scale() >= widest + kLabelGap) break;
     x_step_ = next_step(x_step_);
@@ -114,30 +115,29 @@ void Axes::grid(Canvas& canvas) const {
 }
 
 void Axes::frame(Canvas& canvas, std::string_view x_label, std::string_view y_label) const {
-  constexpr int s = kTextScale;
-  constexpr int cap = font::kCapHeight * s;
+  constexpr Font f = kTickFont;
+  const double cap = cap_height(f);
   canvas.stroke_rect({area_.x - 1, area_.y - 1, area_.w + 2, area_.h + 2}, kInk, 1);
   const double bottom = area_.bottom();
+  const double numbers_top = bottom + kTickLength + 6;
   for (const double t : ticks(x_, x_step_)) {
     const double px = std::round(pixel(t, 0).x);
     canvas.line({px, bottom}, {px, bottom + kTickLength}, kInk);
-    canvas.text(static_cast<int>(px), area_.bottom() + kTickLength + 4, tick_label(t, x_step_),
-                kInk, s, Align::kCentre);
+    canvas.text(px, numbers_top, tick_label(t, x_step_), kInk, f, Align::kCentre, VAlign::kTop);
   }
-  int widest = 0;
+  double widest = 0;
   const double left = area_.x - 1;
   for (const double t : ticks(y_, y_step_)) {
     const double py = std::round(pixel(0, t).y);
     canvas.line({left - kTickLength, py}, {left, py}, kInk);
     const std::string label = tick_label(t, y_step_);
-    widest = std::max(widest, font::text_width(label, s));
-    canvas.text(area_.x - kTickLength - 6, static_cast<int>(py) - cap / 2, label, kInk, s,
-                Align::kRight);
+    widest = std::max(widest, text_width(label, f));
+    canvas.text(left - kTickLength - 5, py, label, kInk, f, Align::kRight, VAlign::kMiddle);
   }
-  canvas.text(area_.x + area_.w / 2, area_.bottom() + kTickLength + 4 + cap + 14, x_label, kInk, s,
-              Align::kCentre);
-  canvas.text_up(area_.x - kTickLength - 6 - widest - 14 - font::kHeight * s, area_.y + area_.h / 2,
-                 y_label, kInk, s);
+  canvas.text(area_.x + area_.w / 2.0, numbers_top + cap + 12, x_label, kInk, f, Align::kCentre,
+              VAlign::kTop);
+  canvas.text_up(left - kTickLength - 5 - widest - 12 - cap, area_.y + area_.h / 2.0, y_label, kInk,
+                 f);
 }
 
 }  // namespace hoop::plot

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "tools/hoopsim/plot/canvas.hpp"
+#include "tools/hoopsim/plot/cairo_canvas.hpp"
 
 namespace hoop::plot {
 
@@ -53,9 +53,9 @@ class Axes {
   // Frame, ticks, tick numbers and the axis labels, drawn after the data (outside the area).
   void frame(Canvas& canvas, std::string_view x_label, std::string_view y_label) const;
 
-  static constexpr int kTextScale = 2;
-  static constexpr int kMinTickSpacing = 45;  // pixels between ticks, at least
-  static constexpr int kLabelGap = 24;        // pixels between x tick numbers, at least
+  static constexpr Font kTickFont = kBodyFont;  // tick numbers and axis labels
+  static constexpr int kMinTickSpacing = 45;    // pixels between ticks, at least
+  static constexpr int kLabelGap = 24;          // pixels between x tick numbers, at least
 
  private:
   Rect area_;

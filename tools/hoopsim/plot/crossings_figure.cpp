@@ -64,8 +64,8 @@ Axes crossings_axes(const sim::Scenario& sc, const std::vector<sim::TrialResult>
   return Axes(area, x, y);
 }
 
-Image crossings_figure(const sim::Scenario& sc, const std::vector<sim::TrialResult>& trials,
-                       const tools::RunStatistics& stats) {
+Figure crossings_figure(const sim::Scenario& sc, const std::vector<sim::TrialResult>& trials,
+                        const tools::RunStatistics& stats) {
   Canvas canvas(1160, 810);
   const double radius_cm = 100 * sc.hoop.radius, tube_cm = 100 * sc.hoop.tube_radius;
   // The quad's centre must stay this far inside the ring's centre line not to touch the tube
@@ -130,7 +130,7 @@ Image crossings_figure(const sim::Scenario& sc, const std::vector<sim::TrialResu
     legend.note(fmt::format("r {:.1f} cm: ring", clean_cm));
     legend.note("- tube - quad");
   }
-  return canvas.image();
+  return canvas.finish();
 }
 
 }  // namespace hoop::plot

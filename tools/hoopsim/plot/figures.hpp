@@ -13,30 +13,32 @@
 #include "core/sim/trial_recording.hpp"
 #include "core/sim/trial_result.hpp"
 #include "tools/hoopsim/plot/axes.hpp"
-#include "tools/hoopsim/plot/image.hpp"
+#include "tools/hoopsim/plot/cairo_canvas.hpp"
+#include "tools/hoopsim/plot/figure.hpp"
 #include "tools/hoopsim/sweep.hpp"
 #include "tools/hoopsim/trial_report.hpp"
 
 namespace hoop::plot {
 
-inline constexpr const char* kCrossingsFile = "fig9_crossings.png";
-inline constexpr const char* kReplansFile = "fig10_replans.png";
-inline constexpr const char* kSweepFile = "sweep.png";
+// The figures' file names without the extension (.png or .svg: figure_files.hpp).
+inline constexpr const char* kCrossingsStem = "fig9_crossings";
+inline constexpr const char* kReplansStem = "fig10_replans";
+inline constexpr const char* kSweepStem = "sweep";
 
 // Fig. 9: crossing points in the hoop's plane (across, up) in cm, with the ring and the circle
 // inside which the quad's centre passes without touching it.
-Image crossings_figure(const sim::Scenario& scenario, const std::vector<sim::TrialResult>& trials,
-                       const tools::RunStatistics& stats);
+Figure crossings_figure(const sim::Scenario& scenario, const std::vector<sim::TrialResult>& trials,
+                        const tools::RunStatistics& stats);
 
 // Fig. 10: trial `trial` seen from the side, its horizontal axis along start -> goal.
-Image replans_figure(const sim::Scenario& scenario, const sim::TrialResult& trial,
-                     const sim::TrialRecording& recording);
+Figure replans_figure(const sim::Scenario& scenario, const sim::TrialResult& trial,
+                      const sim::TrialRecording& recording);
 
 // A sweep (hoopsim trials --sweep): the clean rate (%) above, the mean crossing error (cm) of
 // the trials that crossed below, both against the swept value; a value with no crossing has no
 // error point.
-Image sweep_figure(const std::string& scenario, const tools::SweepSpec& spec,
-                   const std::vector<tools::SweepRow>& rows);
+Figure sweep_figure(const std::string& scenario, const tools::SweepSpec& spec,
+                    const std::vector<tools::SweepRow>& rows);
 
 // Where each figure puts its (main) axes and which ranges they show: the figures' layout, for
 // the tests to find what should be drawn where. Fig. 9's are in cm; Fig. 10's whole side view
@@ -45,7 +47,8 @@ Axes crossings_axes(const sim::Scenario& scenario, const std::vector<sim::TrialR
 Axes replans_axes(const sim::Scenario& scenario, const sim::TrialResult& trial,
                   const sim::TrialRecording& recording);
 
-// The sweep's axes: the clean rate's (0..100 %) and the error's (0 to the largest, padded).
+// The sweep's axes: the clean rate's (0..100 %, and a margin) and the error's (0 to the largest,
+// padded).
 std::array<Axes, 2> sweep_axes(const tools::SweepSpec& spec,
                                const std::vector<tools::SweepRow>& rows);
 

@@ -5,7 +5,7 @@
 #include <functional>
 #include <string_view>
 
-#include "tools/hoopsim/plot/canvas.hpp"
+#include "tools/hoopsim/plot/cairo_canvas.hpp"
 
 namespace hoop::plot {
 
@@ -13,7 +13,7 @@ class Legend {
  public:
   static constexpr int kRow = 30;     // pixels from one row to the next
   static constexpr int kSwatch = 36;  // width of the swatch column
-  static constexpr int kTextScale = 2;
+  static constexpr Font kFont = kBodyFont;
 
   Legend(Canvas& canvas, int x, int y) : canvas_(canvas), x_(x), y_(y) {}
 

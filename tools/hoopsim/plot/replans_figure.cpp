@@ -94,8 +94,8 @@ Axes replans_axes(const sim::Scenario& sc, const sim::TrialResult& trial,
   return whole_view(SideView(sc, rec), trial, kWholeView);
 }
 
-Image replans_figure(const sim::Scenario& sc, const sim::TrialResult& trial,
-                     const sim::TrialRecording& rec) {
+Figure replans_figure(const sim::Scenario& sc, const sim::TrialResult& trial,
+                      const sim::TrialRecording& rec) {
   Canvas canvas(1240, 780);
   SideView view(sc, rec);
   if (trial.score.crossed) {
@@ -112,7 +112,8 @@ Image replans_figure(const sim::Scenario& sc, const sim::TrialResult& trial,
     view.draw(canvas, *zoom);
     zoom->frame(canvas, view.horizontal_label(), "z (m)");
     canvas.text(zoom_area.x, kFirstAxesY,
-                view.quad_at_crossing ? "near the crossing" : "near the predictions", V::kInk, 2);
+                view.quad_at_crossing ? "near the crossing" : "near the predictions", V::kInk,
+                kBodyFont, Align::kLeft, VAlign::kTop);
     // Where the zoom sits in the whole view.
     const Point a = axes.pixel(zoom->x().lo, zoom->y().hi);
     const Point b = axes.pixel(zoom->x().hi, zoom->y().lo);
@@ -135,7 +136,7 @@ Image replans_figure(const sim::Scenario& sc, const sim::TrialResult& trial,
 
   Legend legend(canvas, zoom_area.x - 60, zoom_area.bottom() + 80);
   legend_entries(legend, view);
-  return canvas.image();
+  return canvas.finish();
 }
 
 }  // namespace hoop::plot

@@ -59,11 +59,13 @@ std::array<Axes, 2> sweep_axes(const tools::SweepSpec& spec,
   e.lo = 0.0;
   const Rect top{kLeft, kFirstAxesY, kWidth, kHeight};
   const Rect bottom{kLeft, kFirstAxesY + kHeight + kGap, kWidth, kHeight};
-  return {Axes(top, swept(spec), Range{0.0, 100.0}), Axes(bottom, swept(spec), e)};
+  // A little beyond 0 and 100 %, so that a rate of 100 % (the usual one) is not cut in half
+  // by the frame.
+  return {Axes(top, swept(spec), Range{-4.0, 104.0}), Axes(bottom, swept(spec), e)};
 }
 
-Image sweep_figure(const std::string& scenario, const tools::SweepSpec& spec,
-                   const std::vector<tools::SweepRow>& rows) {
+Figure sweep_figure(const std::string& scenario, const tools::SweepSpec& spec,
+                    const std::vector<tools::SweepRow>& rows) {
   Canvas canvas(kLeft + kWidth + 40, kFirstAxesY + 2 * kHeight + kGap + 80);
   const auto [clean, error] = sweep_axes(spec, rows);
   clean.grid(canvas);
@@ -77,7 +79,7 @@ Image sweep_figure(const std::string& scenario, const tools::SweepSpec& spec,
   subtitle(canvas, kLeft,
            fmt::format("{} values from {:g} to {:g}, the same {} trials at each", spec.steps,
                        spec.from, spec.to, trials));
-  return canvas.image();
+  return canvas.finish();
 }
 
 }  // namespace hoop::plot

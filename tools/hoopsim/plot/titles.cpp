@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "tools/hoopsim/plot/font.hpp"
-
 namespace hoop::plot {
 
 namespace {
@@ -22,22 +20,26 @@ std::string shortened(std::string_view name, int max_chars) {
 
 void title(Canvas& canvas, int x, std::string_view before, std::string_view name,
            std::string_view after) {
-  const int room = canvas.width() - x - kRightMargin;
+  const double room = canvas.width() - x - kRightMargin;
   const std::string whole = std::string(before) + std::string(name) + std::string(after);
-  for (const int scale : {3, 2}) {
-    if (font::text_width(whole, scale) <= room) {
-      canvas.text(x, kTitleY + (3 - scale) * 4, whole, kInk, scale);
+  for (const Font font : {kTitleFont, kSmallTitleFont}) {
+    if (text_width(whole, font) <= room) {
+      canvas.text(x, kTitleY, whole, kInk, font);
       return;
     }
   }
-  const int fixed = static_cast<int>(before.size() + after.size());
-  const int chars = (room / 2 + 1) / font::kAdvance;  // the most that fit at scale 2
-  canvas.text(x, kTitleY + 4,
-              std::string(before) + shortened(name, chars - fixed) + std::string(after), kInk, 2);
+  // The longest cut of the name that fits, in the smaller size (no more characters than a
+  // figure's width could hold in any case).
+  std::string cut;
+  for (int chars = std::min(static_cast<int>(name.size()) - 1, 300); chars >= 0; --chars) {
+    cut = std::string(before) + shortened(name, chars) + std::string(after);
+    if (text_width(cut, kSmallTitleFont) <= room) break;
+  }
+  canvas.text(x, kTitleY, cut, kInk, kSmallTitleFont);
 }
 
 void subtitle(Canvas& canvas, int x, std::string_view text) {
-  canvas.text(x, kSubtitleY, text, kInk, 2);
+  canvas.text(x, kSubtitleY, text, kInk, kBodyFont);
 }
 
 }  // namespace hoop::plot

@@ -4,12 +4,12 @@
 #include <string>
 #include <string_view>
 
-#include "tools/hoopsim/plot/canvas.hpp"
+#include "tools/hoopsim/plot/cairo_canvas.hpp"
 
 namespace hoop::plot {
 
-constexpr int kTitleY = 18;      // top of the title's glyphs
-constexpr int kSubtitleY = 56;   // top of the subtitle's
+constexpr int kTitleY = 40;      // the title's baseline
+constexpr int kSubtitleY = 70;   // the subtitle's
 constexpr int kFirstAxesY = 92;  // where the axes can start below them
 
 // The title `before + name + after` from x: large when it fits before the right margin, else

@@ -1,10 +1,8 @@
-#include "tools/hoopsim/plot/png_files.hpp"
+#include "tools/hoopsim/plot/figure_files.hpp"
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-
-#include "tools/hoopsim/plot/png.hpp"
 
 namespace hoop::plot {
 
@@ -29,8 +27,9 @@ Result<bool> write_file(const std::filesystem::path& path, const std::vector<std
 
 }  // namespace
 
-Result<std::vector<std::filesystem::path>> write_pngs(const std::filesystem::path& dir,
-                                                      const std::vector<NamedImage>& images) {
+Result<std::vector<std::filesystem::path>> write_figures(const std::filesystem::path& dir,
+                                                         const std::vector<NamedFigure>& figures,
+                                                         Format format) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return failure("create directory", dir, ec.message());
@@ -38,9 +37,11 @@ Result<std::vector<std::filesystem::path>> write_pngs(const std::filesystem::pat
     return failure("create directory", dir, "it exists and is not a directory");
   }
   std::vector<std::filesystem::path> written;
-  for (const NamedImage& named : images) {
-    const std::filesystem::path path = dir / named.file;
-    const auto ok = write_file(path, encode_png(named.image));
+  for (const NamedFigure& named : figures) {
+    const std::filesystem::path path = dir / (named.stem + "." + std::string(format_name(format)));
+    const auto bytes = encode(named.figure, format);
+    if (!bytes) return failure("write", path, bytes.error().message);
+    const auto ok = write_file(path, *bytes);
     if (!ok) return ok.error();
     written.push_back(path);
   }
