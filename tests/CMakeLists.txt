@@ -170,7 +170,7 @@ if(HOOP_BUILD_TESTS)
            ${PROJECT_SOURCE_DIR}/config/sim.yaml --count 1)
   set_tests_properties(hoopsim.bad_scenario PROPERTIES
                        PASS_REGULAR_EXPRESSION "missing required key 'quad'")
-  foreach(case writes bad-trial unwritable)
+  foreach(case writes svg bad-format bad-trial unwritable)
     add_test(NAME hoopsim.plots_${case}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/hoopsim_plots_test.sh ${case}
                      $<TARGET_FILE:hoopsim> ${PROJECT_SOURCE_DIR}/scenarios/paper.yaml
@@ -187,6 +187,9 @@ if(HOOP_BUILD_TESTS)
   add_test(NAME hoopsim.help_plots COMMAND hoopsim trials --help)
   set_tests_properties(hoopsim.help_plots PROPERTIES
                        PASS_REGULAR_EXPRESSION "--plots DIR.*fig10_replans.png.*--plot-trial K")
+  add_test(NAME hoopsim.help_plot_format COMMAND hoopsim trials --help)
+  set_tests_properties(hoopsim.help_plot_format PROPERTIES
+                       PASS_REGULAR_EXPRESSION "--plot-format FORMAT:{png,svg}.*svg \\(vector")
   add_test(NAME hoopd.help COMMAND hoopd --help)
   set_tests_properties(hoopd.help PROPERTIES PASS_REGULAR_EXPRESSION "--check-config")
 endif()

@@ -1,6 +1,6 @@
 // hoopsim: the simulated world as a tool. `hoopsim trials` runs Monte Carlo trials of a
 // scenario file in virtual time and reports them, optionally with the paper's Fig. 9 and 10 as
-// PNG files drawn with cairo (tools/hoopsim/plot/); `hoopsim serve` runs the world in
+// PNG or SVG files drawn with cairo (tools/hoopsim/plot/); `hoopsim serve` runs the world in
 // real time over the real protocols (NatNet and CRTP over UDP: tools/hoopsim/serve/serve.hpp),
 // for hoopd with config/hoopsim.yaml.
 
@@ -49,6 +49,7 @@ void progress(int done, int total) {
 
 struct Options {
   std::string scenario, config, json, plots, sweep;
+  hoop::plot::Format plot_format = hoop::plot::Format::kPng;
   int count = 100, jobs = 1, plot_trial = 0;
   std::uint64_t seed = 1;
   bool measured_delay = false;
@@ -74,7 +75,7 @@ int write_plots(const Options& o, const hoop::sim::Scenario& scenario,
         {hoop::plot::kCrossingsStem, hoop::plot::crossings_figure(scenario, results, stats)});
     figures.push_back(
         {hoop::plot::kReplansStem, hoop::plot::replans_figure(scenario, trial, recording)});
-    const auto written = hoop::plot::write_figures(o.plots, figures, hoop::plot::Format::kPng);
+    const auto written = hoop::plot::write_figures(o.plots, figures, o.plot_format);
     if (!written) {
       std::cerr << "hoopsim: --plots: " << written.error().message << "\n";
       return 1;
@@ -179,7 +180,7 @@ int run_sweep(const Options& o, const hoop::flight::PipelineSettings& settings,
   try {
     const auto written = hoop::plot::write_figures(
         o.plots, {{hoop::plot::kSweepStem, hoop::plot::sweep_figure(name, *spec, rows)}},
-        hoop::plot::Format::kPng);
+        o.plot_format);
     if (!written) {
       std::cerr << "hoopsim: --plots: " << written.error().message << "\n";
       return 1;
@@ -329,16 +330,24 @@ int main(int argc, char** argv) {
       trials
           ->add_option(
               "--plots", o.plots,
-              "Write the paper's figures as PNG files into this directory (created if missing): "
-              "fig9_crossings.png, every crossed trial's crossing point in the hoop's plane by "
-              "outcome, and fig10_replans.png, the plans one trial flew (see --plot-trial) from "
-              "the side; with --sweep instead sweep.png, the clean rate and the mean error "
-              "against the swept value")
+              "Write the paper's figures as PNG files (SVG with --plot-format svg) into this "
+              "directory (created if missing): fig9_crossings.png, every crossed trial's "
+              "crossing point in the hoop's plane by outcome, and fig10_replans.png, the plans "
+              "one trial flew (see --plot-trial) from the side; with --sweep instead sweep.png, "
+              "the clean rate and the mean error against the swept value")
           ->type_name("DIR");
+  std::string plot_format = "png";
+  trials
+      ->add_option("--plot-format", plot_format,
+                   "The files --plots writes: png (pixels, default) or svg (vector: lines, "
+                   "markers and text as outlines; the same figures with .svg names)")
+      ->type_name("FORMAT")
+      ->check(CLI::IsMember({"png", "svg"}))
+      ->needs(plots);
   trials
       ->add_option("--plot-trial", o.plot_trial,
-                   "The trial fig10_replans.png shows, 0 to --count minus 1 (default 0); flown "
-                   "again with a recording after the run")
+                   "The trial fig10_replans.png (or .svg) shows, 0 to --count minus 1 (default "
+                   "0); flown again with a recording after the run")
       ->type_name("K")
       ->needs(plots);
   trials->add_flag("--measured-delay", o.measured_delay,
@@ -365,6 +374,7 @@ int main(int argc, char** argv) {
   sweep->excludes(trials->get_option("--plot-trial"));
   CLI11_PARSE(app, argc, argv);
   if (serve->parsed()) return hoop::tools::run_serve(serve_options);
+  o.plot_format = *hoop::plot::parse_format(plot_format);  // one of the two, checked above
   if (plots->count() > 0 && o.plots.empty()) {
     std::cerr << "hoopsim: --plots needs a directory name\n";
     return 2;
