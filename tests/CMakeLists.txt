@@ -101,13 +101,12 @@ if(HOOP_BUILD_TESTS)
 
   hoop_test(hoop_tools_tests
     tools/plot/axes_test.cpp
-    tools/plot/canvas_test.cpp
-    tools/plot/checksums_test.cpp
+    tools/plot/cairo_canvas_test.cpp
+    tools/plot/figure_files_test.cpp
+    tools/plot/figure_test.cpp
     tools/plot/figures_test.cpp
-    tools/plot/font_test.cpp
-    tools/plot/png_files_test.cpp
-    tools/plot/png_reader.cpp
-    tools/plot/png_test.cpp
+    tools/plot/raster.cpp
+    tools/plot/text_test.cpp
     tools/sweep_test.cpp
     tools/trial_report_test.cpp
     LABELS scenario
@@ -174,7 +173,7 @@ if(HOOP_BUILD_TESTS)
            ${PROJECT_SOURCE_DIR}/config/sim.yaml --count 1)
   set_tests_properties(hoopsim.bad_scenario PROPERTIES
                        PASS_REGULAR_EXPRESSION "missing required key 'quad'")
-  foreach(case writes bad-trial unwritable)
+  foreach(case writes svg bad-format bad-trial unwritable)
     add_test(NAME hoopsim.plots_${case}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/hoopsim_plots_test.sh ${case}
                      $<TARGET_FILE:hoopsim> ${PROJECT_SOURCE_DIR}/scenarios/paper.yaml
@@ -191,6 +190,9 @@ if(HOOP_BUILD_TESTS)
   add_test(NAME hoopsim.help_plots COMMAND hoopsim trials --help)
   set_tests_properties(hoopsim.help_plots PROPERTIES
                        PASS_REGULAR_EXPRESSION "--plots DIR.*fig10_replans.png.*--plot-trial K")
+  add_test(NAME hoopsim.help_plot_format COMMAND hoopsim trials --help)
+  set_tests_properties(hoopsim.help_plot_format PROPERTIES
+                       PASS_REGULAR_EXPRESSION "--plot-format FORMAT:{png,svg}.*svg \\(vector")
   add_test(NAME hoopd.help COMMAND hoopd --help)
   set_tests_properties(hoopd.help PROPERTIES PASS_REGULAR_EXPRESSION "--check-config")
 endif()

@@ -1,7 +1,8 @@
 // hoopsim: the simulated world as a tool. `hoopsim trials` runs Monte Carlo trials of a
 // scenario file in virtual time and reports them, optionally with the paper's Fig. 9 and 10 as
-// PNG files; `hoopsim serve` runs the world in real time over the real protocols (NatNet and
-// CRTP over UDP: tools/hoopsim/serve/serve.hpp), for hoopd with config/hoopsim.yaml.
+// PNG or SVG files drawn with cairo (tools/hoopsim/plot/); `hoopsim serve` runs the world in
+// real time over the real protocols (NatNet and CRTP over UDP: tools/hoopsim/serve/serve.hpp),
+// for hoopd with config/hoopsim.yaml.
 
 #include <unistd.h>
 #include <mutex>
@@ -20,8 +21,8 @@
 #include "config/planner_settings.hpp"
 #include "config/scenario_loader.hpp"
 #include "daemon/virtual_trial.hpp"
+#include "tools/hoopsim/plot/figure_files.hpp"
 #include "tools/hoopsim/plot/figures.hpp"
-#include "tools/hoopsim/plot/png_files.hpp"
 #include "tools/hoopsim/serve/serve.hpp"
 #include "tools/hoopsim/sweep.hpp"
 #include "tools/hoopsim/trial_report.hpp"
@@ -48,6 +49,7 @@ void progress(int done, int total) {
 
 struct Options {
   std::string scenario, config, json, plots, sweep;
+  hoop::plot::Format plot_format = hoop::plot::Format::kPng;
   int count = 100, jobs = 1, plot_trial = 0;
   std::uint64_t seed = 1;
   bool measured_delay = false;
@@ -68,12 +70,12 @@ int write_plots(const Options& o, const hoop::sim::Scenario& scenario,
     const hoop::sim::TrialResult trial = hoop::daemon::run_trial(
         scenario, settings, rotors, o.seed, o.plot_trial,
         {delay.measured ? &steady_ns : nullptr, delay, &recording, false, poses});
-    std::vector<hoop::plot::NamedImage> images;
-    images.push_back(
-        {hoop::plot::kCrossingsFile, hoop::plot::crossings_figure(scenario, results, stats)});
-    images.push_back(
-        {hoop::plot::kReplansFile, hoop::plot::replans_figure(scenario, trial, recording)});
-    const auto written = hoop::plot::write_pngs(o.plots, images);
+    std::vector<hoop::plot::NamedFigure> figures;
+    figures.push_back(
+        {hoop::plot::kCrossingsStem, hoop::plot::crossings_figure(scenario, results, stats)});
+    figures.push_back(
+        {hoop::plot::kReplansStem, hoop::plot::replans_figure(scenario, trial, recording)});
+    const auto written = hoop::plot::write_figures(o.plots, figures, o.plot_format);
     if (!written) {
       std::cerr << "hoopsim: --plots: " << written.error().message << "\n";
       return 1;
@@ -176,8 +178,9 @@ int run_sweep(const Options& o, const hoop::flight::PipelineSettings& settings,
   std::cout << hoop::tools::sweep_table(*spec, rows, name);
   if (o.plots.empty()) return 0;
   try {
-    const auto written = hoop::plot::write_pngs(
-        o.plots, {{hoop::plot::kSweepFile, hoop::plot::sweep_figure(name, *spec, rows)}});
+    const auto written = hoop::plot::write_figures(
+        o.plots, {{hoop::plot::kSweepStem, hoop::plot::sweep_figure(name, *spec, rows)}},
+        o.plot_format);
     if (!written) {
       std::cerr << "hoopsim: --plots: " << written.error().message << "\n";
       return 1;
@@ -327,16 +330,24 @@ int main(int argc, char** argv) {
       trials
           ->add_option(
               "--plots", o.plots,
-              "Write the paper's figures as PNG files into this directory (created if missing): "
-              "fig9_crossings.png, every crossed trial's crossing point in the hoop's plane by "
-              "outcome, and fig10_replans.png, the plans one trial flew (see --plot-trial) from "
-              "the side; with --sweep instead sweep.png, the clean rate and the mean error "
-              "against the swept value")
+              "Write the paper's figures as PNG files (SVG with --plot-format svg) into this "
+              "directory (created if missing): fig9_crossings.png, every crossed trial's "
+              "crossing point in the hoop's plane by outcome, and fig10_replans.png, the plans "
+              "one trial flew (see --plot-trial) from the side; with --sweep instead sweep.png, "
+              "the clean rate and the mean error against the swept value")
           ->type_name("DIR");
+  std::string plot_format = "png";
+  trials
+      ->add_option("--plot-format", plot_format,
+                   "The files --plots writes: png (pixels, default) or svg (vector: lines, "
+                   "markers and text as outlines; the same figures with .svg names)")
+      ->type_name("FORMAT")
+      ->check(CLI::IsMember({"png", "svg"}))
+      ->needs(plots);
   trials
       ->add_option("--plot-trial", o.plot_trial,
-                   "The trial fig10_replans.png shows, 0 to --count minus 1 (default 0); flown "
-                   "again with a recording after the run")
+                   "The trial fig10_replans.png (or .svg) shows, 0 to --count minus 1 (default "
+                   "0); flown again with a recording after the run")
       ->type_name("K")
       ->needs(plots);
   trials->add_flag("--measured-delay", o.measured_delay,
@@ -363,6 +374,7 @@ int main(int argc, char** argv) {
   sweep->excludes(trials->get_option("--plot-trial"));
   CLI11_PARSE(app, argc, argv);
   if (serve->parsed()) return hoop::tools::run_serve(serve_options);
+  o.plot_format = *hoop::plot::parse_format(plot_format);  // one of the two, checked above
   if (plots->count() > 0 && o.plots.empty()) {
     std::cerr << "hoopsim: --plots needs a directory name\n";
     return 2;
