@@ -14,6 +14,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# Install destinations (CMAKE_INSTALL_BINDIR, _DATADIR, _FULL_SYSCONFDIR, ...): the default
+# prefix /usr/local for `cmake --install`, /usr for the Debian package (cmake/packaging.cmake).
+include(GNUInstallDirs)
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
@@ -78,6 +82,7 @@ add_subdirectory(config)
 add_subdirectory(daemon)
 add_subdirectory(tools)
 add_subdirectory(systemd)
+add_subdirectory(scenarios)
 
 if(HOOP_BUILD_TESTS OR HOOP_BUILD_BENCH)
   enable_testing()

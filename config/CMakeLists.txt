@@ -26,3 +26,8 @@ add_library(hoop_config STATIC
 )
 target_link_libraries(hoop_config PUBLIC hoop_core PRIVATE yaml-cpp fmt::fmt)
 find_package(fmt REQUIRED)
+
+# The hardware config is the installed one: /etc/hoopd/hoopd.yaml under the prefix /usr (the
+# package's, where it is a conffile), <prefix>/etc/hoopd otherwise; the unit reads it from
+# there (systemd/hoopd.service.in).
+install(FILES hoopd.yaml DESTINATION ${CMAKE_INSTALL_FULL_SYSCONFDIR}/hoopd)

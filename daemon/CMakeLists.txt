@@ -31,4 +31,4 @@ target_link_libraries(hoop_daemon PUBLIC hoop_core hoop_io hoop_config hoop_rt h
 add_executable(hoopd main.cpp)
 target_link_libraries(hoopd PRIVATE hoop_daemon CLI11::CLI11)
 target_compile_definitions(hoopd PRIVATE HOOP_VERSION="${PROJECT_VERSION}")
-install(TARGETS hoopd DESTINATION bin)
+install(TARGETS hoopd DESTINATION ${CMAKE_INSTALL_BINDIR})

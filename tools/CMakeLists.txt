@@ -44,6 +44,7 @@ add_library(hoop_tools_plot STATIC
 )
 target_link_libraries(hoop_tools_plot PUBLIC hoop_core hoop_tools_report PRIVATE fmt::fmt)
 target_link_libraries(hoopsim PRIVATE hoop_tools_plot)
+install(TARGETS hoopsim DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The operator CLI for a running hoopd (the control socket).
 add_subdirectory(hoopctl)

@@ -9,4 +9,4 @@ target_link_libraries(hoop_tools_hoopctl PUBLIC hoop_control PRIVATE fmt::fmt)
 
 add_executable(hoopctl main.cpp)
 target_link_libraries(hoopctl PRIVATE hoop_tools_hoopctl CLI11::CLI11 fmt::fmt)
-install(TARGETS hoopctl DESTINATION bin)
+install(TARGETS hoopctl DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -2,7 +2,9 @@
 # Checks of the files in systemd/, one mode per ctest:
 #   settings DIR          hoopd.service keeps what real-time flight needs (no tool needed)
 #   verify DIR WORK HOOPD systemd-analyze verify on the unit, ExecStart pointed at HOOPD
-#   sysusers DIR WORK     systemd-sysusers and systemd-tmpfiles apply the snippets to WORK/root
+#   sysusers DIR WORK CONFIG_DIR
+#                         systemd-sysusers and systemd-tmpfiles apply the snippets to WORK/root;
+#                         CONFIG_DIR (/etc/hoopd under the prefix /usr) must come out 2775 root:hoop
 #   udev DIR              the Crazyradio rule covers both USB IDs (udevadm verify when present)
 # Exit 0 pass, 1 fail, 77 skip (the tool is not installed), 2 bad usage.
 set -u
@@ -10,7 +12,7 @@ set -u
 mode=${1:-}
 dir=${2:-}
 if [ -z "$mode" ] || [ ! -d "$dir" ]; then
-  echo "usage: $0 MODE SYSTEMD_DIR [WORK_DIR] [HOOPD]" >&2
+  echo "usage: $0 MODE SYSTEMD_DIR [WORK_DIR] [HOOPD or CONFIG_DIR]" >&2
   exit 2
 fi
 unit=$dir/hoopd.service
@@ -100,7 +102,7 @@ check_verify() {
 }
 
 check_sysusers() {
-  local work=${3:?work directory}
+  local work=${3:?work directory} config_dir=${4:?the config directory tmpfiles creates}
   if ! command -v systemd-sysusers > /dev/null || ! command -v systemd-tmpfiles > /dev/null; then
     echo "systemd-sysusers or systemd-tmpfiles not installed: skipped"
     exit 77
@@ -134,12 +136,12 @@ check_sysusers() {
     hoopd_uid=$(awk -F: '$1 == "hoopd" { print $3 }' "$root/etc/passwd" 2>/dev/null)
     got=$(stat -c '%a %u:%g' "$root/run/hoopd" 2>&1)
     [ "$got" = "770 $hoopd_uid:$hoop_gid" ] || fail "/run/hoopd is '$got', want 770 hoopd:hoop"
-    got=$(stat -c '%a %u:%g' "$root/etc/hoopd" 2>&1)
-    [ "$got" = "2775 0:$hoop_gid" ] || fail "/etc/hoopd is '$got', want 2775 root:hoop"
+    got=$(stat -c '%a %u:%g' "$root$config_dir" 2>&1)
+    [ "$got" = "2775 0:$hoop_gid" ] || fail "$config_dir is '$got', want 2775 root:hoop"
   else
     echo "not root: ownership of the created directories not checked"
   fi
-  [ $status -eq 0 ] && echo "sysusers: hoopd in hoop and plugdev; tmpfiles: /run/hoopd, /etc/hoopd"
+  [ $status -eq 0 ] && echo "sysusers: hoopd in hoop and plugdev; tmpfiles: /run/hoopd, $config_dir"
 }
 
 check_udev() {
