@@ -88,3 +88,6 @@ if(HOOP_BUILD_TESTS OR HOOP_BUILD_BENCH)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# `tools/dev package`: the Debian package of everything installed above (CPack, DEB).
+include(cmake/packaging.cmake)
