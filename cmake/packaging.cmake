@@ -48,6 +48,9 @@ hoopctl talks to it, and hoopsim flies virtual-time trials of the scenarios
 in /usr/share/hoopd/scenarios.")
 # The libraries' packages, from dpkg-shlibdeps (dpkg-dev) on the installed executables.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# hoopsim's figures name DejaVu Sans (tools/hoopsim/plot/text.hpp); without it fontconfig
+# substitutes another font, so the figures still draw: a recommendation, not a dependency.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "fonts-dejavu-core")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA
     ${deb_out}/conffiles ${deb_out}/postinst ${deb_out}/prerm ${deb_out}/postrm)
 # Scripts 0755, control files 0644, as dpkg and lintian expect, whatever the umask.

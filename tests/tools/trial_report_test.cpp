@@ -149,6 +149,44 @@ TEST(TrialReport, JsonHasOneTrialALine) {
   EXPECT_TRUE(io::parse_json(to_json({}, statistics({}, empty_info), empty_info)));
 }
 
+// With an injected fault the run counts how each flight ended and the last fault raised; a
+// trial that ended before the fault began is not counted as reached.
+TEST(TrialReport, InjectedFaultsAreCountedByHowTheFlightEnded) {
+  std::vector<sim::TrialResult> trials{trial(0, sim::Outcome::kClean, 0.1),
+                                       trial(1, sim::Outcome::kMiss, 0.0, false),
+                                       trial(2, sim::Outcome::kClean, 0.1)};
+  for (auto& t : trials) t.failsafe.injected = sim::InjectedFault::kLinkLoss;
+  trials[0].failsafe = {sim::InjectedFault::kLinkLoss, 2.3, flight::Fault::kLinkLost,
+                        sim::FailsafeOutcome::kLanded};
+  trials[0].release_time = 2.0;
+  trials[1].failsafe = {sim::InjectedFault::kLinkLoss, 2.3, flight::Fault::kGeofence,
+                        sim::FailsafeOutcome::kFell};
+  RunInfo info;
+  const RunStatistics s = statistics(trials, info);
+  EXPECT_EQ(s.injected, sim::InjectedFault::kLinkLoss);
+  EXPECT_EQ(s.failsafes[static_cast<std::size_t>(sim::FailsafeOutcome::kNone)], 1);
+  EXPECT_EQ(s.failsafes[static_cast<std::size_t>(sim::FailsafeOutcome::kLanded)], 1);
+  EXPECT_EQ(s.failsafes[static_cast<std::size_t>(sim::FailsafeOutcome::kFell)], 1);
+  const std::string table = summary_table(s, info);
+  EXPECT_NE(table.find("injected link_loss: reached 2 of 3 flights; after it: landed 1, "
+                       "stopped 0, fell 1, kept_flying 0\n"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(table.find("last fault raised: geofence 1, link_lost 1\n"), std::string::npos) << table;
+  const io::Json json = report(trials, s, info);
+  EXPECT_EQ(json["failsafes"]["injected"], "link_loss");
+  EXPECT_EQ(json["failsafes"]["outcomes"]["fell"], 1);
+  const io::Json& first = json["trials"][0]["failsafe"];
+  EXPECT_EQ(first["outcome"], "landed");
+  EXPECT_EQ(first["raised"], "link_lost");
+  EXPECT_NEAR(first["at_s"].get<double>(), 0.3, 1e-12) << "after the release";
+  EXPECT_TRUE(json["trials"][2]["failsafe"]["at_s"].is_null()) << "the fault never began";
+  // Without a fault nothing of it is written.
+  const std::vector<sim::TrialResult> plain{trial(0, sim::Outcome::kClean, 0.1)};
+  EXPECT_FALSE(report(plain, statistics(plain, info), info).contains("failsafes"));
+  EXPECT_EQ(summary_table(statistics(plain, info), info).find("injected"), std::string::npos);
+}
+
 // Issue 13: a scenario's name is free text; invalid UTF-8 in it made the report invalid JSON.
 TEST(TrialReport, AScenarioNameThatIsNotUtf8StillGivesValidJson) {
   const std::vector<sim::TrialResult> trials{trial(0, sim::Outcome::kClean, 0.1)};

@@ -62,14 +62,17 @@ struct Options {
 int write_plots(const Options& o, const hoop::sim::Scenario& scenario,
                 const hoop::flight::PipelineSettings& settings,
                 const hoop::sim::RotorParams& rotors, const hoop::daemon::ComputeDelay& delay,
-                const hoop::daemon::PoseStreamSettings& poses,
+                const hoop::daemon::TrialOptions& from_config,
                 const std::vector<hoop::sim::TrialResult>& results,
                 const hoop::tools::RunStatistics& stats) {
   try {
     hoop::sim::TrialRecording recording;
-    const hoop::sim::TrialResult trial = hoop::daemon::run_trial(
-        scenario, settings, rotors, o.seed, o.plot_trial,
-        {delay.measured ? &steady_ns : nullptr, delay, &recording, false, poses});
+    hoop::daemon::TrialOptions options = from_config;
+    options.clock = delay.measured ? &steady_ns : nullptr;
+    options.compute_delay = delay;
+    options.recording = &recording;
+    const hoop::sim::TrialResult trial =
+        hoop::daemon::run_trial(scenario, settings, rotors, o.seed, o.plot_trial, options);
     std::vector<hoop::plot::NamedFigure> figures;
     figures.push_back(
         {hoop::plot::kCrossingsStem, hoop::plot::crossings_figure(scenario, results, stats)});
@@ -98,8 +101,12 @@ struct Batch {
 Batch run_batch(const Options& o, const hoop::sim::Scenario& scenario,
                 const hoop::flight::PipelineSettings& settings,
                 const hoop::sim::RotorParams& rotors, const hoop::daemon::ComputeDelay& delay,
-                const hoop::daemon::PoseStreamSettings& pose_stream) {
+                const hoop::daemon::TrialOptions& from_config) {
   const int count = o.count, jobs = o.jobs;
+  hoop::daemon::TrialOptions options = from_config;
+  options.clock = &steady_ns;
+  options.compute_delay = delay;
+  options.dry = o.dry;
   Batch batch;
   batch.results.resize(static_cast<std::size_t>(count));
   std::vector<double> cpu(static_cast<std::size_t>(count), 0.0);
@@ -115,8 +122,7 @@ Batch run_batch(const Options& o, const hoop::sim::Scenario& scenario,
       const auto t0 = std::chrono::steady_clock::now();
       try {
         batch.results[static_cast<std::size_t>(i)] =
-            hoop::daemon::run_trial(scenario, settings, rotors, o.seed, i,
-                                    {&steady_ns, delay, nullptr, o.dry, pose_stream});
+            hoop::daemon::run_trial(scenario, settings, rotors, o.seed, i, options);
       } catch (const std::exception& e) {
         const std::lock_guard<std::mutex> lock(failed_mutex);
         if (failed.empty()) failed = e.what();
@@ -153,7 +159,7 @@ Batch run_batch(const Options& o, const hoop::sim::Scenario& scenario,
 // The sweep: every value's scenario is loaded (and so checked) before any trial runs.
 int run_sweep(const Options& o, const hoop::flight::PipelineSettings& settings,
               const hoop::sim::RotorParams& rotors, const hoop::daemon::ComputeDelay& delay,
-              const hoop::daemon::PoseStreamSettings& pose_stream) {
+              const hoop::daemon::TrialOptions& from_config) {
   const auto spec = hoop::tools::parse_sweep(o.sweep);
   if (!spec) {
     std::cerr << "hoopsim: " << spec.error().message << "\n";
@@ -171,7 +177,7 @@ int run_sweep(const Options& o, const hoop::flight::PipelineSettings& settings,
   std::vector<hoop::tools::SweepRow> rows;
   for (int i = 0; i < spec->steps; ++i) {
     const Batch batch =
-        run_batch(o, scenarios[static_cast<std::size_t>(i)], settings, rotors, delay, pose_stream);
+        run_batch(o, scenarios[static_cast<std::size_t>(i)], settings, rotors, delay, from_config);
     rows.push_back({spec->value(i), hoop::tools::statistics(batch.results, batch.info)});
   }
   const std::string name = scenarios.front().name;
@@ -203,17 +209,19 @@ int run_trials(const Options& o) {
   const auto settings = hoop::config::pipeline_settings(*config);
   const auto rotors = hoop::config::rotor_params(config->vehicle);
   const hoop::daemon::ComputeDelay delay{config->planner.compute_delay, o.measured_delay};
-  hoop::daemon::PoseStreamSettings pose_stream;
-  pose_stream.rate_hz = config->transports.pose_rate_hz;
-  pose_stream.enabled = config->transports.stream_pose;
-  if (!o.sweep.empty()) return run_sweep(o, settings, rotors, delay, pose_stream);
+  // What the daemon's radio thread and link would do with this config.
+  hoop::daemon::TrialOptions from_config;
+  from_config.pose_stream.rate_hz = config->transports.pose_rate_hz;
+  from_config.pose_stream.enabled = config->transports.stream_pose;
+  from_config.link_loss = config->failsafes.link_loss;
+  if (!o.sweep.empty()) return run_sweep(o, settings, rotors, delay, from_config);
   const auto scenario = hoop::config::load_scenario_file(o.scenario);
   if (!scenario) {
     print_errors(scenario.error());
     return 2;
   }
 
-  const Batch batch = run_batch(o, *scenario, settings, rotors, delay, pose_stream);
+  const Batch batch = run_batch(o, *scenario, settings, rotors, delay, from_config);
   const auto& results = batch.results;
   const auto& info = batch.info;
   const auto stats = hoop::tools::statistics(results, info);
@@ -233,7 +241,7 @@ int run_trials(const Options& o) {
     }
   }
   if (!o.plots.empty() &&
-      write_plots(o, *scenario, settings, rotors, delay, pose_stream, results, stats) != 0) {
+      write_plots(o, *scenario, settings, rotors, delay, from_config, results, stats) != 0) {
     status = 1;
   }
   return status;
