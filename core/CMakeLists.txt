@@ -8,6 +8,7 @@ add_library(hoop_core STATIC
   flight/blind_descent.cpp
   flight/fault.cpp
   flight/flight_pipeline.cpp
+  flight/mocap_estimator.cpp
   flight/replanner.cpp
   flight/crossing_time.cpp
   estimation/outlier_gate.cpp

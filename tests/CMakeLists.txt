@@ -28,6 +28,7 @@ if(HOOP_BUILD_TESTS)
     core/flight/crossing_time_test.cpp
     core/flight/arming_checks_test.cpp
     core/flight/failsafe_test.cpp
+    core/flight/mocap_estimator_test.cpp
     core/flight/flight_pipeline_test.cpp
     core/flight/noisy_mocap_test.cpp
     core/estimation/velocity_observer_test.cpp

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/math/euler_zyx.hpp"
 #include "core/model/thrust_map.hpp"
 
 namespace hoop::flight {
@@ -20,13 +19,6 @@ using trial::State;
 constexpr double kSettledDistance = 0.05;  // m
 constexpr double kSettledSpeed = 0.1;      // m/s
 constexpr double kSettledFor = 0.3;        // s
-// The quad's fit spans 0.25 s (30 frames at 120 Hz, at least 8); the hoop's 0.1 s with gravity
-// taken out (12 frames, at least 5: 0.03 m/s of speed noise at 3 mm, and the rising throw is
-// seen within 40 ms).
-constexpr double kQuadWindow = 0.25;  // s
-constexpr int kQuadWindowMin = 8;
-constexpr double kHoopWindow = 0.1;  // s
-constexpr int kHoopWindowMin = 5;
 // The thrust scale (estimation/thrust_scale.hpp): a 0.4 s filter, slower than the loop's
 // response but settled within the second of hover before a throw; a ratio outside 0.7-1.4 is
 // not a battery or a payload but a fault the scale must not hide.
@@ -49,14 +41,7 @@ constexpr double kCoastAfter = 0.05;  // s
 constexpr double kTakeoffSpeed = 0.6;   // m/s
 constexpr double kLandedHeight = 0.06;  // m
 constexpr double kFellAbove = 0.3;      // m of landing still to go: on the floor, it fell
-// The outlier gate (core/estimation/outlier_gate.hpp): a sample more than 10 cm plus 2 m/s
-// times its age from where the body's velocity said it would be is not believed; three in a
-// row and it is. 2 m/s per second of age covers 20 m/s² of manoeuvre over a 0.2 s gap; mocap
-// noise (0.2-3 mm) is far inside the 10 cm.
-constexpr double kGateBase = 0.10;   // m
-constexpr double kGateGrowth = 2.0;  // m/s
-constexpr int kGateGiveUpAfter = 3;
-constexpr double kFenceSlack = 0.02;  // m beyond the geofence before it is a fault
+constexpr double kFenceSlack = 0.02;    // m beyond the geofence before it is a fault
 // Take-off: after this long, a vehicle that has not risen this far does not respond to thrust
 // (locked by its firmware, a flat battery, held down).
 constexpr double kRespondWithin = 3.0;  // s
@@ -67,14 +52,7 @@ constexpr double kRespondRise = 0.05;   // m
 FlightPipeline::FlightPipeline(const PipelineSettings& s)
     : settings_(s),
       thrust_limit_(s.thrust_map.collective_max()),
-      quad_position_(s.observer_cutoff_hz, s.observer_max_gap),
-      quad_angles_(s.observer_cutoff_hz, s.observer_max_gap,
-                   estimation::VelocityObserver::Kind::kAngles),
-      hoop_position_(s.observer_cutoff_hz, s.observer_max_gap),
-      quad_gate_(kGateBase, kGateGrowth, kGateGiveUpAfter),
-      hoop_gate_(kGateBase, kGateGrowth, kGateGiveUpAfter),
-      quad_motion_(kQuadWindow, s.observer_max_gap, kQuadWindowMin),
-      hoop_motion_(kHoopWindow, s.observer_max_gap, kHoopWindowMin, {0, 0, -s.vehicle.gravity}),
+      estimator_({s.observer_cutoff_hz, s.observer_max_gap, s.mocap_stale, s.vehicle.gravity}),
       thrust_scale_(kScaleTimeConstant, kScaleLowest, kScaleHighest),
       controller_(s.tracking, thrust_limit_, s.vehicle.thrust_min),
       flying_(s.planner.knots),
@@ -100,11 +78,12 @@ Result<State, trial::Refusal> FlightPipeline::command(Event e, bool dry) {
 }
 
 bool FlightPipeline::quad_on_ground() const {
-  return quad_position_.has_sample() && quad_position_.value()[2] < kGroundHeight;
+  return estimator_.quad_position().has_sample() &&
+         estimator_.quad_position().value()[2] < kGroundHeight;
 }
 
 Result<State, trial::Refusal> FlightPipeline::take_over(double t) {
-  if (!quad_fresh(t) || quad_on_ground()) {
+  if (!estimator_.quad_fresh(t) || quad_on_ground()) {
     return trial::Refusal{state_, Event::kTakeOver, "the quad is not known to be in the air"};
   }
   controller_.reset();
@@ -113,10 +92,9 @@ Result<State, trial::Refusal> FlightPipeline::take_over(double t) {
 
 ArmingFacts FlightPipeline::arming_facts() const {
   ArmingFacts f;
-  f.quad_tracked = quad_position_.valid() && quad_angles_.valid();
+  f.quad_tracked = estimator_.quad_tracked();
   f.quad_on_ground = quad_on_ground();
-  f.hoop_tracked = hoop_position_.has_sample() &&
-                   last_tick_ - hoop_position_.last_time() <= settings_.mocap_stale;
+  f.hoop_tracked = estimator_.hoop_seen(last_tick_);
   f.vehicle = vehicle_;
   return f;
 }
@@ -156,7 +134,7 @@ Result<State, trial::Refusal> FlightPipeline::event(Event e, trial::FailsafeActi
       stats_.thrust_scale = thrust_scale_.scale();
       controller_.set_thrust_limit(thrust_limit_);
       takeoff_started_ = -1.0;  // the next tick stamps it
-      takeoff_from_ = quad_position_.value();
+      takeoff_from_ = estimator_.quad_position().value();
       break;
     case State::kTracking:
       stats_.replans = 0;
@@ -182,18 +160,21 @@ Result<State, trial::Refusal> FlightPipeline::event(Event e, trial::FailsafeActi
     case State::kLanding:
       stats_.dry = false;
       landing_started_ = -1.0;  // the next tick stamps it
-      landing_height_ = quad_position_.has_sample() ? quad_position_.value()[2] : hover_point_[2];
-      hover_point_ = quad_position_.has_sample() ? quad_position_.value() : hover_point_;
+      landing_height_ = estimator_.quad_position().has_sample()
+                            ? estimator_.quad_position().value()[2]
+                            : hover_point_[2];
+      hover_point_ = estimator_.quad_position().has_sample() ? estimator_.quad_position().value()
+                                                             : hover_point_;
       break;
     case State::kBlindDescent:
       stats_.blind_since = -1.0;  // the next tick stamps it
       blind_ = plan_blind_descent(
           settings_.blind_descent,
-          {quad_position_.value()[2], coast_.velocity,
-           quad_angles_.valid() ? quad_angles_.value()[2] : 0.0,
-           quad_angles_.valid() ? quad_angles_.value()[0] : 0.0,
-           quad_angles_.valid() ? quad_angles_.value()[1] : 0.0, used_hover_thrust(),
-           settings_.vehicle.hover_thrust(), settings_.vehicle.gravity,
+          {estimator_.quad_position().value()[2], coast_.velocity,
+           estimator_.quad_angles().valid() ? estimator_.quad_angles().value()[2] : 0.0,
+           estimator_.quad_angles().valid() ? estimator_.quad_angles().value()[0] : 0.0,
+           estimator_.quad_angles().valid() ? estimator_.quad_angles().value()[1] : 0.0,
+           used_hover_thrust(), settings_.vehicle.hover_thrust(), settings_.vehicle.gravity,
            settings_.vehicle.drag.z() / settings_.vehicle.mass});
       break;
     default:
@@ -214,71 +195,9 @@ double FlightPipeline::used_hover_thrust() const {
                     controller_.thrust_limit());
 }
 
-// Whether a body's sample is believed: `predicted` is where its observer says it is at t.
-bool FlightPipeline::believe(estimation::OutlierGate& gate, estimation::VelocityObserver& observer,
-                             double t, const Eigen::Vector3d& p, const Eigen::Vector3d& predicted) {
-  if (!observer.valid() || t <= observer.last_time()) return true;  // nothing to doubt it by
-  switch (gate.check(t - observer.last_time(), (p - predicted).norm())) {
-    case estimation::OutlierGate::Verdict::kAccept:
-      return true;
-    case estimation::OutlierGate::Verdict::kReject:
-      ++stats_.outliers;
-      return false;
-    case estimation::OutlierGate::Verdict::kReanchor:
-      observer.reset();  // it did move: start again from here
-      return true;
-  }
-  return true;
-}
-
 void FlightPipeline::on_mocap(const MocapFrame& f) {
-  const double t = f.capture_time;
-  if (f.quad.valid) {
-    const double dt = t - quad_position_.last_time();
-    const Eigen::Vector3d predicted = quad_position_.value() + quad_position_.velocity() * dt;
-    const bool was_valid = quad_position_.valid();
-    if (believe(quad_gate_, quad_position_, t, f.quad.position, predicted)) {
-      if (was_valid && !quad_position_.valid()) {  // re-anchored
-        quad_angles_.reset();
-        quad_motion_.reset();
-      }
-      quad_position_.update(t, f.quad.position);
-      quad_motion_.update(t, f.quad.position);
-      quad_angles_.update(t, math::euler_zyx(f.quad.attitude.toRotationMatrix()));
-    }
-  }
-  if (f.hoop.valid) {
-    const double dt = t - hoop_position_.last_time();
-    Eigen::Vector3d predicted = hoop_position_.value() + hoop_position_.velocity() * dt;
-    predicted.z() -= 0.5 * settings_.vehicle.gravity * dt * dt;  // a thrown hoop falls
-    const bool was_valid = hoop_position_.valid();
-    if (believe(hoop_gate_, hoop_position_, t, f.hoop.position, predicted)) {
-      if (was_valid && !hoop_position_.valid()) hoop_motion_.reset();  // re-anchored
-      hoop_position_.update(t, f.hoop.position);
-      hoop_motion_.update(t, f.hoop.position);
-      hoop_normal_ = f.hoop.attitude * Eigen::Vector3d::UnitX();
-    }
-  }
-}
-
-// A position to fly on: one that is not older than the limit. The velocity may be unknown for a
-// frame after a gap resets the observer; the position is what must be fresh.
-bool FlightPipeline::quad_fresh(double t) const {
-  return quad_position_.has_sample() && quad_angles_.has_sample() &&
-         t - quad_position_.last_time() <= settings_.mocap_stale;
-}
-
-// The observers' state carried forward from the last capture to t: mocap arrives late, and
-// the plan must start from where the quad is now. Never further than the stale limit: past it
-// nothing is flown on the position at all.
-model::State FlightPipeline::quad_state(double t) const {
-  const double ahead = std::clamp(t - quad_position_.last_time(), 0.0, settings_.mocap_stale);
-  model::State x;
-  x.segment<3>(model::kPos) = quad_position_.value() + ahead * quad_position_.velocity();
-  x.segment<3>(model::kEuler) = quad_angles_.value() + ahead * quad_angles_.velocity();
-  x.segment<3>(model::kVel) = quad_position_.velocity();
-  x.segment<3>(model::kEulerRate) = quad_angles_.velocity();
-  return x;
+  estimator_.on_mocap(f);
+  stats_.outliers = estimator_.outliers();
 }
 
 void FlightPipeline::request_replan(double t) {
@@ -288,22 +207,21 @@ void FlightPipeline::request_replan(double t) {
   }
   // A reset or stale observer knows no velocity: better the last plan than one for a hoop
   // that seems to hang in the air.
-  const bool hoop_fresh = hoop_position_.valid() && hoop_motion_.valid() &&
-                          t - hoop_position_.last_time() <= settings_.observer_max_gap;
-  if (!hoop_fresh) {
+  if (!estimator_.hoop_fresh(t)) {
     ++stats_.failed_replans;
     apply_commit_rule(t);
     return;
   }
-  request_ = PlanRequest{
-      t,
-      quad_state(t),
-      {hoop_motion_.last_time(), hoop_motion_.position(), hoop_motion_.velocity(), hoop_normal_},
-      stats_.replans == 0,
-      // A weak vehicle (scale above 1) reaches the power path's cap at a lower nominal thrust:
-      // the plan must not count on thrust it does not have, and keeps the loop the same share
-      // of headroom below the cap as on the nominal vehicle.
-      settings_.vehicle.thrust_max / std::max(1.0, thrust_scale_.scale())};
+  request_ =
+      PlanRequest{t,
+                  estimator_.quad_state(t),
+                  {estimator_.hoop_motion().last_time(), estimator_.hoop_motion().position(),
+                   estimator_.hoop_motion().velocity(), estimator_.hoop_normal()},
+                  stats_.replans == 0,
+                  // A weak vehicle (scale above 1) reaches the power path's cap at a lower nominal
+                  // thrust: the plan must not count on thrust it does not have, and keeps the loop
+                  // the same share of headroom below the cap as on the nominal vehicle.
+                  settings_.vehicle.thrust_max / std::max(1.0, thrust_scale_.scale())};
 }
 
 std::optional<PlanRequest> FlightPipeline::take_plan_request() {
@@ -406,7 +324,7 @@ control::Reference FlightPipeline::reference(double t) {
 // the blind descent, fresh mocap hands the vehicle back to a guided landing.
 void FlightPipeline::check_failsafes(double t) {
   if (!trial::is_flying(state_)) return;
-  const bool fresh = quad_fresh(t);
+  const bool fresh = estimator_.quad_fresh(t);
   if (state_ == State::kBlindDescent) {
     if (fresh) (void)event(Event::kMocapRegained);
     return;
@@ -419,7 +337,7 @@ void FlightPipeline::check_failsafes(double t) {
   // mocap noise.
   const Eigen::Array3d lo = settings_.geofence_min.array() - kFenceSlack;
   const Eigen::Array3d hi = settings_.geofence_max.array() + kFenceSlack;
-  const Eigen::Array3d p = quad_position_.value().array();
+  const Eigen::Array3d p = estimator_.quad_position().value().array();
   if ((p < lo).any() || (p > hi).any()) {
     (void)raise(Fault::kGeofence,
                 trial::is_descending(state_) ? trial::FailsafeAction::kStop : settings_.failsafe);
@@ -442,8 +360,8 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
   tick_dt_ =
       since > 0.0 && since <= 2.0 * settings_.control_period ? since : settings_.control_period;
   last_tick_ = t;
-  if (quad_position_.last_time() != coast_.sample_time) {
-    coast_.sample_time = quad_position_.last_time();
+  if (estimator_.quad_position().last_time() != coast_.sample_time) {
+    coast_.sample_time = estimator_.quad_position().last_time();
     coast_.seen_at = t;
   }
   check_failsafes(t);
@@ -452,8 +370,10 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
   if (state_ == State::kBlindDescent && stats_.blind_since < 0.0) stats_.blind_since = t;
 
   // Still or not by the fit; an empty fit (just after a gap) is not still.
-  const Eigen::Vector3d p = quad_motion_.valid() ? quad_motion_.position() : quad_position_.value();
-  const double speed = quad_motion_.valid() ? quad_motion_.velocity().norm() : 1e9;
+  const Eigen::Vector3d p = estimator_.quad_motion().valid() ? estimator_.quad_motion().position()
+                                                             : estimator_.quad_position().value();
+  const double speed =
+      estimator_.quad_motion().valid() ? estimator_.quad_motion().velocity().norm() : 1e9;
   switch (state_) {
     case State::kTakingOff:
       if ((p - hover_point_).norm() < kSettledDistance && speed < kSettledSpeed) {
@@ -472,8 +392,9 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
       break;
     case State::kWaitingForThrow:
       if (waiting_since_ < 0.0) waiting_since_ = t;
-      if (hoop_motion_.valid() && hoop_motion_.position()[2] > settings_.start_threshold &&
-          hoop_motion_.velocity()[2] > 0.0) {
+      if (estimator_.hoop_motion().valid() &&
+          estimator_.hoop_motion().position()[2] > settings_.start_threshold &&
+          estimator_.hoop_motion().velocity()[2] > 0.0) {
         (void)event(Event::kThrowDetected);
         track(t);  // the first request now, not a tick later
       } else if (t - waiting_since_ > settings_.throw_timeout) {
@@ -522,7 +443,7 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
     return control::LegacySetpoint{};  // zero thrust: motors off, and the thrust lock released
   }
   control::Measurement m;
-  const model::State x = quad_state(t);
+  const model::State x = estimator_.quad_state(t);
   const control::Reference r = reference(t);
   m.euler = x.segment<3>(model::kEuler);
   if (coasting(t)) {

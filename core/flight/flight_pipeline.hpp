@@ -17,12 +17,10 @@
 #include "core/control/legacy_setpoint.hpp"
 #include "core/control/position_controller.hpp"
 #include "core/estimation/hoop_predictor.hpp"
-#include "core/estimation/motion_window.hpp"
-#include "core/estimation/outlier_gate.hpp"
 #include "core/estimation/thrust_scale.hpp"
-#include "core/estimation/velocity_observer.hpp"
 #include "core/flight/arming_checks.hpp"
 #include "core/flight/fault.hpp"
+#include "core/flight/mocap_estimator.hpp"
 #include "core/flight/mocap_frame.hpp"
 #include "core/flight/pipeline_settings.hpp"
 #include "core/flight/plan_request.hpp"
@@ -102,12 +100,8 @@ class FlightPipeline {
   ArmingFacts arming_facts() const;
   Result<trial::State, trial::Refusal> raise(Fault why);
   Result<trial::State, trial::Refusal> raise(Fault why, trial::FailsafeAction failsafe);
-  bool believe(estimation::OutlierGate& gate, estimation::VelocityObserver& observer, double t,
-               const Eigen::Vector3d& p, const Eigen::Vector3d& predicted);
   // The hover thrust the vehicle is really using: nominal plus the altitude loop's integral.
   double used_hover_thrust() const;
-  bool quad_fresh(double t) const;
-  model::State quad_state(double t) const;
   void request_replan(double t);
   void apply_commit_rule(double t);
   void track(double t);
@@ -122,13 +116,8 @@ class FlightPipeline {
   std::optional<ArmCheck> last_arm_refusal_;
   trial::State state_ = trial::State::kDisarmed;
 
-  estimation::VelocityObserver quad_position_, quad_angles_, hoop_position_;
-  estimation::OutlierGate quad_gate_, hoop_gate_;
-  // What the state changes ask (settled, landed, rising): fits over a window, not the
-  // observers' noisy finite differences; the hoop's also feeds the predictor.
-  estimation::MotionWindow quad_motion_, hoop_motion_;
+  MocapEstimator estimator_;
   estimation::ThrustScale thrust_scale_;
-  Eigen::Vector3d hoop_normal_ = Eigen::Vector3d::UnitX();
   std::optional<slq::ProjectileWaypoint> waypoint_;
   control::PositionController controller_;
 

@@ -1,0 +1,76 @@
+// The pipeline's estimation unit (core/flight/mocap_estimator.hpp): what it believes of the
+// quad and the hoop from frames, and when a body counts as fresh, seen or plannable.
+
+#include "core/flight/mocap_estimator.hpp"
+
+#include <gtest/gtest.h>
+
+namespace hoop::flight {
+namespace {
+
+MocapFrame frame(double t, const Eigen::Vector3d& quad, bool hoop = true,
+                 const Eigen::Vector3d& hoop_at = {0, 0, 1}) {
+  MocapFrame f;
+  f.capture_time = t;
+  f.quad.valid = true;
+  f.quad.position = quad;
+  f.hoop.valid = hoop;
+  f.hoop.position = hoop_at;
+  return f;
+}
+
+constexpr MocapEstimatorSettings kSettings{10.0, 0.1, 0.25, 9.81};
+
+TEST(MocapEstimator, AOneFrameMarkerSwapIsNotBelieved) {
+  MocapEstimator e(kSettings);
+  double t = 0.0;
+  for (; t < 0.5; t += 1.0 / 120) e.on_mocap(frame(t, {0.01 * t, 0, 1}));
+  e.on_mocap(frame(t, {0.4, 0.3, 1}));  // another marker, 50 cm away, for one frame
+  EXPECT_EQ(e.outliers(), 1);
+  EXPECT_LT(e.quad_position().value().norm() - 1.0, 0.02);
+  t += 1.0 / 120;
+  e.on_mocap(frame(t, {0.01 * t, 0, 1}));
+  EXPECT_EQ(e.outliers(), 1);
+  EXPECT_NEAR(e.quad_position().value().x(), 0.01 * t, 0.01);
+}
+
+TEST(MocapEstimator, ThreeSamplesInARowAreBelievedAsAMove) {
+  MocapEstimator e(kSettings);
+  double t = 0.0;
+  for (; t < 0.5; t += 1.0 / 120) e.on_mocap(frame(t, {0, 0, 1}));
+  for (int i = 0; i < 4; ++i, t += 1.0 / 120) e.on_mocap(frame(t, {0.5, 0, 1}));
+  EXPECT_NEAR(e.quad_position().value().x(), 0.5, 0.05) << "re-anchored where it now is";
+}
+
+TEST(MocapEstimator, TheQuadIsFreshUntilMocapStaleAndItsStateIsCarriedThatFarAtMost) {
+  MocapEstimator e(kSettings);
+  double t = 0.0;
+  for (; t <= 0.5 + 1e-9; t += 0.01) e.on_mocap(frame(t, {t, 0, 1}));  // 1 m/s along x
+  const double last = t - 0.01;
+  EXPECT_TRUE(e.quad_tracked());
+  EXPECT_TRUE(e.quad_fresh(last + 0.25));
+  EXPECT_FALSE(e.quad_fresh(last + 0.26));
+  const model::State ahead = e.quad_state(last + 0.1);
+  EXPECT_NEAR(ahead[model::kPos], last + 0.1, 0.03) << "carried forward on its velocity";
+  const model::State far = e.quad_state(last + 5.0);
+  EXPECT_NEAR(far[model::kPos], last + 0.25, 0.03) << "never further than the stale limit";
+}
+
+TEST(MocapEstimator, AHoopIsSeenLongerThanItCanBePlannedOn) {
+  MocapEstimator e(kSettings);
+  EXPECT_FALSE(e.hoop_seen(0.0));
+  EXPECT_FALSE(e.hoop_fresh(0.0));
+  double t = 0.0;
+  for (; t <= 0.3; t += 0.01) e.on_mocap(frame(t, {0, 0, 0}));
+  const double last = t - 0.01;
+  EXPECT_TRUE(e.hoop_fresh(last + 0.05));
+  EXPECT_FALSE(e.hoop_fresh(last + 0.15)) << "beyond the observer's max gap";
+  EXPECT_TRUE(e.hoop_seen(last + 0.15)) << "still seen for arming";
+  EXPECT_FALSE(e.hoop_seen(last + 0.3));
+  // Frames without the hoop leave it as it was.
+  e.on_mocap(frame(last + 0.01, {0, 0, 0}, false));
+  EXPECT_FALSE(e.hoop_seen(last + 0.3));
+}
+
+}  // namespace
+}  // namespace hoop::flight
