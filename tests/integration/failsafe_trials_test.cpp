@@ -55,7 +55,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"low_battery", sim::FailsafeOutcome::kLanded, flight::Fault::kBatteryLow},
         Case{"mocap_stale", sim::FailsafeOutcome::kStopped, flight::Fault::kBlindDescentEnded},
         Case{"mocap_blip", sim::FailsafeOutcome::kLanded, flight::Fault::kMocapStale}),
-    [](const auto& info) { return std::string(info.param.file); });
+    [](const auto& case_info) { return std::string(case_info.param.file); });
 
 }  // namespace
 }  // namespace hoop

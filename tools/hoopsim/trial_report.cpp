@@ -245,11 +245,11 @@ io::Json report_json(const std::vector<sim::TrialResult>& trials, const RunStati
   j["solve_ms"] = {{"median", number(s.solve_median_ms)}, {"p99", number(s.solve_p99_ms)}};
   j["realtime_factor"] = number(s.realtime_factor);
   if (s.injected != sim::InjectedFault::kNone) {
-    io::Json outcomes = io::Json::object();
+    io::Json ends = io::Json::object();
     for (std::size_t i = 0; i < s.failsafes.size(); ++i) {
-      outcomes[std::string(sim::to_string(static_cast<sim::FailsafeOutcome>(i)))] = s.failsafes[i];
+      ends[std::string(sim::to_string(static_cast<sim::FailsafeOutcome>(i)))] = s.failsafes[i];
     }
-    j["failsafes"] = {{"injected", sim::to_string(s.injected)}, {"outcomes", std::move(outcomes)}};
+    j["failsafes"] = {{"injected", sim::to_string(s.injected)}, {"outcomes", std::move(ends)}};
   }
   io::Json list = io::Json::array();
   for (const sim::TrialResult& t : trials) list.push_back(trial_json(t));

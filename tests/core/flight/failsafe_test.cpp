@@ -460,12 +460,19 @@ TEST(Failsafes, AGapInsideTheStaleLimitIsCoastedOnThePlanNotChased) {
   EXPECT_NEAR(end.thrust, hover_command(settings()), 1500) << "the landing's feed-forward";
 }
 
+VehicleHealth health(bool link_alive, double battery_v = NAN) {
+  VehicleHealth h;
+  h.link_alive = link_alive;
+  h.battery_v = battery_v;
+  return h;
+}
+
 // The link's health as the daemon reports it before each tick: lost in flight, the failsafe
 // lands (typed, so the log and the Monte Carlo name it); lost on the ground, nothing flies and
 // arming is refused.
 TEST(Failsafes, ALostLinkInFlightLandsAndOnTheGroundRefusesArming) {
   Hovering h;
-  h.pipeline.on_vehicle({.link_alive = false});
+  h.pipeline.on_vehicle(health(false));
   h.steady(h.pipeline.settings().start, 1);
   EXPECT_EQ(h.pipeline.state(), State::kLanding);
   EXPECT_EQ(h.pipeline.stats().last_fault, Fault::kLinkLost);
@@ -475,12 +482,12 @@ TEST(Failsafes, ALostLinkInFlightLandsAndOnTheGroundRefusesArming) {
 
   FlightPipeline ground(settings());
   for (double t = 0.0; t < 0.05; t += 0.01) ground.on_mocap(frame(t, {-1, 0, 0}));
-  ground.on_vehicle({.link_alive = false});
+  ground.on_vehicle(health(false));
   const auto refused = ground.command(Event::kArm);
   ASSERT_FALSE(refused);
   EXPECT_EQ(refused.error().reason, "the link to the vehicle is down");
   EXPECT_EQ(ground.last_arm_refusal(), ArmCheck::kLinkUp);
-  ground.on_vehicle({.link_alive = true});
+  ground.on_vehicle(health(true));
   EXPECT_TRUE(ground.command(Event::kArm));
   EXPECT_FALSE(ground.last_arm_refusal());
 }
@@ -489,10 +496,10 @@ TEST(Failsafes, ABatteryBelowTheLandLimitInFlightLands) {
   PipelineSettings s = settings();
   s.battery_land = 3.4;
   Hovering h(s);
-  h.pipeline.on_vehicle({.link_alive = true, .battery_v = 3.45});
+  h.pipeline.on_vehicle(health(true, 3.45));
   h.steady(s.start, 5);
   EXPECT_EQ(h.pipeline.state(), State::kHovering) << "above the limit";
-  h.pipeline.on_vehicle({.link_alive = true, .battery_v = 3.39});
+  h.pipeline.on_vehicle(health(true, 3.39));
   h.steady(s.start, 1);
   EXPECT_EQ(h.pipeline.state(), State::kLanding);
   EXPECT_EQ(h.pipeline.stats().last_fault, Fault::kBatteryLow);
@@ -504,10 +511,10 @@ TEST(Failsafes, ArmingNeedsTheBatteryAtArmMin) {
   s.battery_arm_min = 3.8;
   FlightPipeline pipeline(s);
   for (double t = 0.0; t < 0.05; t += 0.01) pipeline.on_mocap(frame(t, {-1, 0, 0}));
-  pipeline.on_vehicle({.link_alive = true, .battery_v = 3.7});
+  pipeline.on_vehicle(health(true, 3.7));
   EXPECT_FALSE(pipeline.command(Event::kArm));
   EXPECT_EQ(pipeline.last_arm_refusal(), ArmCheck::kBatteryCharged);
-  pipeline.on_vehicle({.link_alive = true, .battery_v = 3.9});
+  pipeline.on_vehicle(health(true, 3.9));
   EXPECT_TRUE(pipeline.command(Event::kArm));
 }
 
