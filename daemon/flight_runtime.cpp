@@ -192,10 +192,10 @@ CommandAck FlightRuntime::apply(const CommandMsg& m, double now) {
   const Event event = m.event;
   const State state = pipeline_.state();
   auto refuse = [&](std::string_view why) { return CommandAck{seq, false, state, why}; };
-  if (event == Event::kArm) {
-    // The arming checks (core/flight/arming_checks.hpp) run on the link's newest report.
-    pipeline_.on_vehicle(vehicle_health(link_status_.load()));
-  }
+  // The arming checks (core/flight/arming_checks.hpp) run on the link's newest report, and a
+  // refusal is worded from the same one.
+  const io::LinkStatus link = link_status_.load();
+  if (event == Event::kArm) pipeline_.on_vehicle(vehicle_health(link));
   if (event == Event::kTrigger && hooks_ && state == State::kHovering) {
     const std::string_view why = hooks_->trigger_refusal();
     if (!why.empty()) return refuse(why);
@@ -203,9 +203,8 @@ CommandAck FlightRuntime::apply(const CommandMsg& m, double now) {
   const auto next = pipeline_.command(event, m.dry);
   if (!next && event == Event::kArm &&
       pipeline_.last_arm_refusal() == flight::ArmCheck::kFirmwarePowerPath) {
-    return CommandAck{
-        seq, false, state,
-        power_path_refusal(link_status_.load().firmware, settings_.thrust_map.path())};
+    return CommandAck{seq, false, state,
+                      power_path_refusal(link.firmware, settings_.thrust_map.path())};
   }
   if (!next) return refuse(next.error().reason);
   if (event == Event::kTrigger) {

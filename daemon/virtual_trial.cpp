@@ -14,7 +14,7 @@ namespace {
 constexpr double kArmAt = 0.1;              // s: mocap has been flowing for a while
 constexpr double kSettleBeforeThrow = 0.5;  // s of hovering before the hoop is thrown
 constexpr double kAfterCrossing = 1.0;      // s flown after the crossing
-constexpr double kMaxTrial = 20.0;          // s, whatever happens
+constexpr double kMaxTrial = 20.0;          // s, unless an injected fault's window is open
 // s after an injected fault begins within which its failsafe must have ended the flight: a
 // landing from the geofence's top at 0.4 m/s takes under 10 s.
 constexpr double kFailsafeWindow = 15.0;

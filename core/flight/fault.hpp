@@ -1,8 +1,8 @@
 #pragma once
 // Why the pipeline took a failsafe: one typed fault per cause (docs/failsafes.md), raised by
 // the checks in FlightPipeline and by its callers (the control task's exception containment).
-// The sentence an operator reads is describe()'s, made at the edge; the log, the status and
-// the tests compare the type.
+// The sentence an operator reads is describe()'s, made at the edge (the transition log); the
+// Monte Carlo's report and the tests compare the type.
 
 #include <string_view>
 

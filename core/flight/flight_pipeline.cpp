@@ -94,7 +94,10 @@ ArmingFacts FlightPipeline::arming_facts() const {
   ArmingFacts f;
   f.quad_tracked = estimator_.quad_tracked();
   f.quad_on_ground = quad_on_ground();
-  f.hoop_tracked = estimator_.hoop_seen(last_tick_);
+  // Now is the last tick or the newest quad sample, whichever is later: before the first tick
+  // the frames are all the time there is.
+  f.hoop_tracked =
+      estimator_.hoop_seen(std::max(last_tick_, estimator_.quad_position().last_time()));
   f.vehicle = vehicle_;
   return f;
 }
@@ -318,12 +321,21 @@ control::Reference FlightPipeline::reference(double t) {
   }
 }
 
-// In flight: position older than the limit is lost (nothing is flown on it, the guided landing
-// included: the blind descent, or the stop); a quad outside the geofence takes the failsafe,
-// and one that leaves it while already descending is stopped, since that is no landing. In
-// the blind descent, fresh mocap hands the vehicle back to a guided landing.
+// In flight: the link's and the battery's faults first, as the link reports them (a failsafe's
+// way down already goes on without either); then position older than the limit is lost
+// (nothing is flown on it, the guided landing included: the blind descent, or the stop); a
+// quad outside the geofence takes the failsafe, and one that leaves it while already
+// descending is stopped, since that is no landing. In the blind descent, fresh mocap hands the
+// vehicle back to a guided landing.
 void FlightPipeline::check_failsafes(double t) {
   if (!trial::is_flying(state_)) return;
+  if (!trial::is_descending(state_)) {
+    if (!vehicle_.link_alive) {
+      (void)raise(Fault::kLinkLost);
+    } else if (!std::isnan(vehicle_.battery_v) && vehicle_.battery_v < settings_.battery_land) {
+      (void)raise(Fault::kBatteryLow);
+    }
+  }
   const bool fresh = estimator_.quad_fresh(t);
   if (state_ == State::kBlindDescent) {
     if (fresh) (void)event(Event::kMocapRegained);
@@ -341,15 +353,6 @@ void FlightPipeline::check_failsafes(double t) {
   if ((p < lo).any() || (p > hi).any()) {
     (void)raise(Fault::kGeofence,
                 trial::is_descending(state_) ? trial::FailsafeAction::kStop : settings_.failsafe);
-    return;
-  }
-  // The link's and the battery's faults, as the vehicle's link reports them; a failsafe's
-  // way down already goes on without either.
-  if (trial::is_descending(state_)) return;
-  if (!vehicle_.link_alive) {
-    (void)raise(Fault::kLinkLost);
-  } else if (!std::isnan(vehicle_.battery_v) && vehicle_.battery_v < settings_.battery_land) {
-    (void)raise(Fault::kBatteryLow);
   }
 }
 

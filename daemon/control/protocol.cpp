@@ -26,29 +26,6 @@ std::string with_article(const io::Json& value) {
   return std::string("a ") + value.type_name();
 }
 
-// Client text as a message (and so the log) may carry it: printable ASCII as it is, anything
-// else escaped (\n, \xHH), so that a request cannot forge log lines; cut short.
-std::string printable(std::string_view s) {
-  std::string out;
-  for (const char c : s.substr(0, s.size() > 40 ? 37 : 40)) {
-    const auto b = static_cast<unsigned char>(c);
-    if (c == '\n') {
-      out += "\\n";
-    } else if (c == '\\') {
-      out += "\\\\";
-    } else if (b < 0x20 || b >= 0x7f) {
-      static constexpr char kHex[] = "0123456789abcdef";
-      out += "\\x";
-      out += kHex[b >> 4];
-      out += kHex[b & 0xf];
-    } else {
-      out += c;
-    }
-  }
-  if (s.size() > 40) out += "...";
-  return out;
-}
-
 // An integer in [0, 2^53 - 1]: every such integer survives a trip through a double, so a
 // client that keeps its numbers as doubles gets its id back intact.
 std::optional<std::uint64_t> as_id(const io::Json& value) {
@@ -116,7 +93,7 @@ Result<Request, RequestError> parse_request(std::string_view line) {
   const auto command = parse_command(cmd->get_ref<const std::string&>());
   if (!command) {
     return RequestError{request.id, "unknown command '" +
-                                        printable(cmd->get_ref<const std::string&>()) +
+                                        io::printable(cmd->get_ref<const std::string&>()) +
                                         "'; commands: " + command_list()};
   }
   request.command = *command;

@@ -74,7 +74,7 @@ class StrictReader final : public nlohmann::json_sax<Json> {
   }
   bool key(string_t& key) override {
     if (keys_.back().insert(key).second) return true;
-    return refuse("duplicate key '" + key + "' in an object", key_start());
+    return refuse("duplicate key '" + printable(key) + "' in an object", key_start());
   }
   bool end_object() override {
     keys_.pop_back();
@@ -136,7 +136,16 @@ class StrictReader final : public nlohmann::json_sax<Json> {
         what.remove_prefix(colon + 2);
       }
     }
-    return std::string(what);
+    // "...; last read: '<the token so far>'; expected ..." would carry up to a request's worth
+    // of the client's bytes into the log: the offset says where instead.
+    std::string message(what);
+    if (const auto read = message.find("; last read: '"); read != std::string::npos) {
+      const auto expected = message.rfind("'; expected ");
+      message = message.substr(0, read) + (expected != std::string::npos && expected > read
+                                               ? message.substr(expected + 1)
+                                               : std::string());
+    }
+    return printable(message, 200);
   }
 
   std::string_view text_;
@@ -176,6 +185,33 @@ Result<Json, JsonError> parse_json(std::string_view text, JsonLimits limits) {
 
 std::string dump_json(const Json& value) {
   return value.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
+std::string valid_utf8(std::string_view text) {
+  // dump_json writes valid UTF-8 (U+FFFD for what is not); reading its text back cannot fail.
+  return Json::parse(dump_json(std::string(text))).get<std::string>();
+}
+
+std::string printable(std::string_view s, std::size_t max) {
+  const bool cut = s.size() > max;
+  std::string out;
+  for (const char c : s.substr(0, cut ? max - std::min<std::size_t>(max, 3) : max)) {
+    const auto b = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\\') {
+      out += "\\\\";
+    } else if (b < 0x20 || b >= 0x7f) {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[b >> 4];
+      out += kHex[b & 0xf];
+    } else {
+      out += c;
+    }
+  }
+  if (cut) out += "...";
+  return out;
 }
 
 const Json* find_member(const Json& value, std::string_view key) {

@@ -42,6 +42,14 @@ Result<Json, JsonError> parse_json(std::string_view text, JsonLimits limits = {}
 // them); invalid UTF-8 in strings prints as U+FFFD, so the output is always valid JSON.
 std::string dump_json(const Json& value);
 
+// `text` with every byte that is not well-formed UTF-8 replaced by U+FFFD, by the same rule
+// as dump_json: for text that goes where only UTF-8 may (a figure's title, cairo).
+std::string valid_utf8(std::string_view text);
+
+// Text from another process as a log line may carry it: printable ASCII as it is, anything
+// else escaped (\n, \xHH), so that it cannot forge log lines; cut to `max` characters.
+std::string printable(std::string_view text, std::size_t max = 40);
+
 // The member named `key`, or nullptr when `value` is not an object or has no such member.
 const Json* find_member(const Json& value, std::string_view key);
 

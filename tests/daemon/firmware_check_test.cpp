@@ -28,10 +28,17 @@ io::LinkStatus connected_to(std::string_view version) {
   return link.status(1.0);
 }
 
-// Whether the firmware the link found passes the two firmware checks of arming.
+// Whether the firmware the link found passes arming, every other fact being right; a refusal
+// must be a firmware check's.
 bool arms(const io::LinkStatus& link, firmware::PowerPath configured) {
-  flight::ArmingFacts facts{true, true, true, vehicle_health(link)};
-  return !flight::first_failed(facts, {3.8, configured});
+  io::LinkStatus up = link;
+  up.alive = true;
+  const flight::ArmingFacts facts{true, true, true, vehicle_health(up)};
+  const auto failed = flight::first_failed(facts, {3.8, configured});
+  EXPECT_TRUE(!failed || *failed == flight::ArmCheck::kFirmwareKnown ||
+              *failed == flight::ArmCheck::kFirmwarePowerPath)
+      << "refused by " << flight::describe(*failed);
+  return !failed;
 }
 
 TEST(FirmwareCheck, AReleaseOfAnotherPowerPathIsRefusedByName) {
@@ -58,7 +65,6 @@ TEST(FirmwareCheck, UnknownReleasesArmButAPendingQueryDoesNot) {
   EXPECT_TRUE(power_path_refusal(dev.firmware, firmware::PowerPath::kLinear120).empty());
 
   io::LinkStatus silent;
-  silent.alive = true;
   silent.firmware.query = io::FirmwareQuery::kNoAnswer;
   EXPECT_TRUE(arms(silent, firmware::PowerPath::kLinear120));
   io::LinkStatus asking = silent;
@@ -66,7 +72,6 @@ TEST(FirmwareCheck, UnknownReleasesArmButAPendingQueryDoesNot) {
   EXPECT_FALSE(arms(asking, firmware::PowerPath::kLinear120));
   // Links without firmware (sim://) are not checked.
   io::LinkStatus none;
-  none.alive = true;
   EXPECT_TRUE(arms(none, firmware::PowerPath::kLinear120));
 }
 

@@ -89,6 +89,15 @@ TEST(Json, NumbersRoundTrip) {
   EXPECT_TRUE(std::signbit(parse_ok(dump_json(-0.0)).get<double>()));
 }
 
+// Where the library reads or writes otherwise than the hand-written code it replaced, and that
+// is accepted: an underflow reads as 0 (the old parser refused it), and a whole double keeps
+// its ".0" (integers are written as integers).
+TEST(Json, TheLibrarysOwnChoicesOnNumbers) {
+  EXPECT_EQ(parse_ok("1e-400").get<double>(), 0.0);
+  EXPECT_EQ(dump_json(12.0), "12.0");
+  EXPECT_EQ(dump_json(12), "12");
+}
+
 TEST(Json, NonFiniteNumbersWriteAsNull) {
   EXPECT_EQ(dump_json(std::nan("")), "null");
   EXPECT_EQ(dump_json(std::numeric_limits<double>::infinity()), "null");
@@ -145,6 +154,12 @@ TEST(Json, RefusesWhatTheLibraryWouldAccept) {
     EXPECT_EQ(e.message, c.message) << c.text;
     EXPECT_EQ(e.offset, c.offset) << c.text;
   }
+  // The key of a duplicate is quoted as the log may carry it.
+  EXPECT_EQ(parse_error("{\"a\\nb\":1,\"a\\nb\":2}").message, "duplicate key 'a\\nb' in an object");
+  // The library's words never carry the client's token into the log.
+  const JsonError token = parse_error("[tru\x7f\x01]");
+  EXPECT_EQ(token.message.find("last read"), std::string::npos) << token.message;
+  EXPECT_EQ(token.message.find('\x7f'), std::string::npos) << token.message;
   // The same key in two objects is no duplicate.
   EXPECT_TRUE(parse_json(R"({"a":{"x":1},"b":{"x":2},"c":[{"x":3}]})").ok());
 }

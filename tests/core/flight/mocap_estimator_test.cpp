@@ -27,7 +27,8 @@ TEST(MocapEstimator, AOneFrameMarkerSwapIsNotBelieved) {
   for (; t < 0.5; t += 1.0 / 120) e.on_mocap(frame(t, {0.01 * t, 0, 1}));
   e.on_mocap(frame(t, {0.4, 0.3, 1}));  // another marker, 50 cm away, for one frame
   EXPECT_EQ(e.outliers(), 1);
-  EXPECT_LT(e.quad_position().value().norm() - 1.0, 0.02);
+  EXPECT_NEAR(e.quad_position().value().y(), 0.0, 0.01) << "not moved towards the swap";
+  EXPECT_NEAR(e.quad_position().value().x(), 0.005, 0.01);
   t += 1.0 / 120;
   e.on_mocap(frame(t, {0.01 * t, 0, 1}));
   EXPECT_EQ(e.outliers(), 1);

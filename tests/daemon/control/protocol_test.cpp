@@ -66,8 +66,7 @@ TEST(Protocol, EveryRequestErrorSaysWhat) {
        "malformed JSON at byte 7: syntax error while parsing object key - unexpected end of "
        "input; expected string literal"},
       {"arm", std::nullopt,
-       "malformed JSON at byte 0: syntax error while parsing value - invalid "
-       "literal; last read: 'a'"},
+       "malformed JSON at byte 0: syntax error while parsing value - invalid literal"},
       {"", std::nullopt,
        "malformed JSON at byte 0: syntax error while parsing value - unexpected "
        "end of input; expected '[', '{', or a literal"},

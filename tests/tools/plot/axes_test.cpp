@@ -101,6 +101,14 @@ TEST(Titles, LongNamesLoseTheirMiddle) {
   EXPECT_EQ(shortened("paper", 10), "paper");
   EXPECT_EQ(shortened("abcdefghijkl", 9), "abc...jkl");
   EXPECT_EQ(shortened("abcdefghijkl", 8).size(), 8U);
+  // Characters, not bytes: "é" is two bytes and one character, and is never cut in half.
+  EXPECT_EQ(shortened("\xC3\xA9\xC3\xA9\xC3\xA9\xC3\xA9\xC3\xA9\xC3\xA9", 5),
+            "\xC3\xA9...\xC3\xA9");
+  EXPECT_EQ(shortened("caf\xC3\xA9", 4), "caf\xC3\xA9");
+  EXPECT_EQ(shortened("ab\xFF" "cd", 10),
+            "ab\xEF\xBF\xBD"
+            "cd")
+      << "not UTF-8: U+FFFD";
 }
 
 }  // namespace

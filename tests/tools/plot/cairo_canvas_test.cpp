@@ -105,5 +105,21 @@ TEST(Canvas, AFinishedCanvasDrawsNoMore) {
   EXPECT_THROW(c.line({0, 0}, {5, 5}, kRed), std::invalid_argument);
 }
 
+// A scenario's name is free text: bytes that are not UTF-8 put a cairo context in an error
+// state for good, which dropped everything drawn after them and zeroed every later width.
+TEST(Canvas, TextThatIsNotUtf8IsDrawnAndSpoilsNothingAfterIt) {
+  const std::string bad = "caf\xC3 \xFF\x80 run";
+  EXPECT_GT(text_width(bad, kBodyFont), 20);
+  EXPECT_NEAR(text_width("H", kBodyFont), text_width(std::string("H"), kBodyFont), 1e-9);
+  EXPECT_GT(text_width("after", kBodyFont), 10) << "the measuring context still works";
+  Canvas c(300, 60);
+  c.text(10, 20, bad, {0, 0, 0}, kBodyFont);
+  c.text_up(280, 30, bad, {0, 0, 0});
+  c.line({0, 50}, {300, 50}, kRed);  // drawn after the bad text
+  const Raster img = pixels(c.finish());
+  EXPECT_GT(ink(img, 10, 4, 150, 24), 20) << "the text, its bad bytes as U+FFFD";
+  EXPECT_GT(ink(img, 0, 48, 300, 52), 100) << "what came after it is drawn too";
+}
+
 }  // namespace
 }  // namespace hoop::plot

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/util/check.hpp"
+#include "io/wire/json.hpp"
 
 namespace hoop::plot {
 
@@ -131,7 +132,8 @@ double left_edge(double x, double width, Align align) {
 
 void Canvas::text(double x, double y, std::string_view s, Rgb c, Font font, Align align,
                   VAlign valign) {
-  const std::string str(s);
+  // cairo takes UTF-8 only: other bytes would put the context in an error state for good.
+  const std::string str = io::valid_utf8(s);
   select_font(cr(), font);
   cairo_move_to(cr_, left_edge(x, text_width(s, font), align), baseline(y, font, valign));
   source(c);
@@ -140,7 +142,7 @@ void Canvas::text(double x, double y, std::string_view s, Rgb c, Font font, Alig
 }
 
 void Canvas::text_up(double x, double y, std::string_view s, Rgb c, Font font) {
-  const std::string str(s);
+  const std::string str = io::valid_utf8(s);
   cairo_save(cr());
   // Turned anticlockwise about the baseline's middle, which lies a capital's height right of x.
   cairo_translate(cr_, x + cap_height(font), y);
@@ -154,6 +156,11 @@ void Canvas::text_up(double x, double y, std::string_view s, Rgb c, Font font) {
 }
 
 Figure Canvas::finish() {
+  // Drawing stops at cairo's first error and says nothing: a figure with parts missing must not
+  // be written as if whole.
+  const cairo_status_t status = cairo_status(cr());
+  HOOP_CHECK(status == CAIRO_STATUS_SUCCESS,
+             "drawing the figure failed: " << cairo_status_to_string(status));
   cairo_destroy(cr());
   cr_ = nullptr;
   cairo_surface_flush(surface_.get());

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "io/wire/json.hpp"
+
 namespace hoop::plot {
 
 namespace {
@@ -39,7 +41,7 @@ double text_width(std::string_view text, Font font) {
   cairo_t* cr = measuring_context();
   select_font(cr, font);
   cairo_text_extents_t extents;
-  cairo_text_extents(cr, std::string(text).c_str(), &extents);
+  cairo_text_extents(cr, io::valid_utf8(text).c_str(), &extents);
   return extents.x_advance;
 }
 

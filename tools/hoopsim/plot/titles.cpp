@@ -1,6 +1,9 @@
 #include "tools/hoopsim/plot/titles.hpp"
 
 #include <algorithm>
+#include <vector>
+
+#include "io/wire/json.hpp"
 
 namespace hoop::plot {
 
@@ -10,12 +13,19 @@ constexpr int kRightMargin = 24;
 }  // namespace
 
 std::string shortened(std::string_view name, int max_chars) {
-  if (static_cast<int>(name.size()) <= max_chars) return std::string(name);
+  // Characters, not bytes: a cut inside a multi-byte character would not be text.
+  const std::string text = io::valid_utf8(name);
+  std::vector<std::size_t> starts;  // the byte where each character starts
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) starts.push_back(i);
+  }
+  const int chars = static_cast<int>(starts.size());
+  if (chars <= max_chars) return text;
   if (max_chars <= 3)
     return std::string("...").substr(0, static_cast<std::size_t>(std::max(max_chars, 0)));
   const auto keep = static_cast<std::size_t>(max_chars - 3);
   const std::size_t head = (keep + 1) / 2, tail = keep - head;
-  return std::string(name.substr(0, head)) + "..." + std::string(name.substr(name.size() - tail));
+  return text.substr(0, starts[head]) + "..." + text.substr(starts[starts.size() - tail]);
 }
 
 void title(Canvas& canvas, int x, std::string_view before, std::string_view name,
@@ -31,7 +41,8 @@ void title(Canvas& canvas, int x, std::string_view before, std::string_view name
   // The longest cut of the name that fits, in the smaller size (no more characters than a
   // figure's width could hold in any case).
   std::string cut;
-  for (int chars = std::min(static_cast<int>(name.size()) - 1, 300); chars >= 0; --chars) {
+  const int length = static_cast<int>(io::valid_utf8(name).size());  // chars at most this
+  for (int chars = std::min(length - 1, 300); chars >= 0; --chars) {
     cut = std::string(before) + shortened(name, chars) + std::string(after);
     if (text_width(cut, kSmallTitleFont) <= room) break;
   }
