@@ -181,6 +181,8 @@ if(HOOP_BUILD_TESTS)
                      ${CMAKE_CURRENT_BINARY_DIR}/hoopsim_plots/${case})
     set_tests_properties(hoopsim.plots_${case} PROPERTIES LABELS scenario)
   endforeach()
+  set_tests_properties(hoopsim.plots_svg PROPERTIES ENVIRONMENT
+                       "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_cairo_svg.supp")
   foreach(case runs bad-spec bad-value)
     add_test(NAME hoopsim.sweep_${case}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/hoopsim_sweep_test.sh ${case}
