@@ -105,7 +105,9 @@ TEST(Titles, LongNamesLoseTheirMiddle) {
   EXPECT_EQ(shortened("\xC3\xA9\xC3\xA9\xC3\xA9\xC3\xA9\xC3\xA9\xC3\xA9", 5),
             "\xC3\xA9...\xC3\xA9");
   EXPECT_EQ(shortened("caf\xC3\xA9", 4), "caf\xC3\xA9");
-  EXPECT_EQ(shortened("ab\xFF" "cd", 10),
+  EXPECT_EQ(shortened("ab\xFF"
+                      "cd",
+                      10),
             "ab\xEF\xBF\xBD"
             "cd")
       << "not UTF-8: U+FFFD";
