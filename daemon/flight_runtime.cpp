@@ -148,10 +148,14 @@ void FlightRuntime::before_tick(double now) {
   if (kill_pending_.exchange(false, std::memory_order_acq_rel)) {
     (void)pipeline_.command(Event::kKill);
   }
+  // The link's newest report, once a tick: what the arming checks and the link and battery
+  // failsafes (in the pipeline) watch, and what a refusal is worded from.
+  const io::LinkStatus link = link_status_.load();
+  pipeline_.on_vehicle(vehicle_health(link));
   CommandMsg m;
   while (commands_.pop(m)) {
     try {
-      acks_.push(apply(m, now));
+      acks_.push(apply(m, now, link));
     } catch (...) {
       // Answered, so that the operator hears why rather than a timeout; the tick's failsafe
       // (ControlTask::run) follows. The command may have taken effect before the throw.
@@ -168,18 +172,15 @@ void FlightRuntime::before_tick(double now) {
     pipeline_.on_mocap(frame);
     observe(frame);
   }
-  if (!started_) decide_startup(now);
-
-  // What the arming checks and the link and battery failsafes watch (in the pipeline).
-  pipeline_.on_vehicle(vehicle_health(link_status_.load()));
+  if (!started_) decide_startup(now, link.alive);
 }
 
-void FlightRuntime::decide_startup(double now) {
+void FlightRuntime::decide_startup(double now, bool link_alive) {
   if (first_tick_ < 0.0) first_tick_ = now;
   const bool quad_fresh = quad_seen_ >= 0.0 && now - quad_seen_ <= limits_.body_fresh;
   if (quad_fresh && pipeline_.quad_on_ground()) {
     started_ = true;  // standing on the ground: the usual zero-thrust setpoints
-  } else if (quad_fresh && link_status_.load().alive && pipeline_.take_over(now)) {
+  } else if (quad_fresh && link_alive && pipeline_.take_over(now)) {
     airborne_pending_.store(true, std::memory_order_release);
     started_ = true;
   } else if (now - first_tick_ >= limits_.startup_hold) {
@@ -187,15 +188,11 @@ void FlightRuntime::decide_startup(double now) {
   }
 }
 
-CommandAck FlightRuntime::apply(const CommandMsg& m, double now) {
+CommandAck FlightRuntime::apply(const CommandMsg& m, double now, const io::LinkStatus& link) {
   const std::uint64_t seq = m.seq;
   const Event event = m.event;
   const State state = pipeline_.state();
   auto refuse = [&](std::string_view why) { return CommandAck{seq, false, state, why}; };
-  // The arming checks (core/flight/arming_checks.hpp) run on the link's newest report, and a
-  // refusal is worded from the same one.
-  const io::LinkStatus link = link_status_.load();
-  if (event == Event::kArm) pipeline_.on_vehicle(vehicle_health(link));
   if (event == Event::kTrigger && hooks_ && state == State::kHovering) {
     const std::string_view why = hooks_->trigger_refusal();
     if (!why.empty()) return refuse(why);

@@ -263,11 +263,11 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
   void send(double t, const control::LegacySetpoint& setpoint) override;
   void on_plan(const slq::Plan& plan) override;
   void on_exception(const char* task, double now, const char* what, bool stopped) noexcept override;
-  CommandAck apply(const CommandMsg& m, double now);
+  CommandAck apply(const CommandMsg& m, double now, const io::LinkStatus& link);
   void observe(const flight::MocapFrame& frame);
   void follow_trial(double now);
   // At start-up: ground, air (take it over) or, once the hold has passed, unknown (as ground).
-  void decide_startup(double now);
+  void decide_startup(double now, bool link_alive);
 
   const rt::TimeSource& time_;
   flight::PipelineSettings settings_;

@@ -151,8 +151,9 @@ sim::TrialResult run_trial(const sim::Scenario& sc, const flight::PipelineSettin
     scheduler.run_due(t);
     if (pipeline.state() == trial::State::kHovering && !world.thrown()) {
       (void)pipeline.command(trial::Event::kTrigger, options.dry);
-      world.throw_hoop_at(t + kSettleBeforeThrow);
-      fault.schedule(t + kSettleBeforeThrow);
+      const double release = t + kSettleBeforeThrow;
+      world.throw_hoop_at(release);
+      fault.schedule(release);
     }
     world.finish_step(t);
     if (world.hoop()) result.forecasts.hoop(t, world.hoop()->centre(t));
@@ -164,12 +165,13 @@ sim::TrialResult run_trial(const sim::Scenario& sc, const flight::PipelineSettin
     const sim::CrossingScorer& scorer = world.scorer();
     if (scorer.crossed() && end == kMaxTrial) end = scorer.score().time + kAfterCrossing;
     if (world.hoop() && t > world.hoop_down() + 0.2 && end == kMaxTrial) end = t;
-    // Touching the floor in flight once it has left it, other than by landing, is a crash.
+    // How hard the vehicle comes down once a fault began: the speed of its last step in the air.
     if (fault.begun(t) && !was_on_ground && world.plant().on_ground()) {
       touchdown_speed = std::max(touchdown_speed, -falling);
     }
     was_on_ground = world.plant().on_ground();
     falling = world.plant().velocity().z();
+    // Touching the floor in flight once it has left it, other than by landing, is a crash.
     airborne = airborne || !world.plant().on_ground();
     if (airborne && trial::is_flying(pipeline.state()) && !trial::is_descending(pipeline.state()) &&
         world.plant().on_ground()) {

@@ -103,10 +103,6 @@ ArmingFacts FlightPipeline::arming_facts() const {
 }
 
 Result<State, trial::Refusal> FlightPipeline::fault(Fault why) {
-  return raise(why);
-}
-
-Result<State, trial::Refusal> FlightPipeline::raise(Fault why) {
   return raise(why, settings_.failsafe);
 }
 
@@ -244,7 +240,7 @@ void FlightPipeline::deliver(const PlanOutcome& o, const slq::Plan& plan) {
     // is not a fault: the next observation may say otherwise.
     ++stats_.failed_replans;
     if (o.status == PlanStatus::kRefused && !flying_.valid) {
-      (void)raise(Fault::kPlanRefused);
+      (void)fault(Fault::kPlanRefused);
       return;
     }
     apply_commit_rule(o.requested_at);
@@ -331,9 +327,9 @@ void FlightPipeline::check_failsafes(double t) {
   if (!trial::is_flying(state_)) return;
   if (!trial::is_descending(state_)) {
     if (!vehicle_.link_alive) {
-      (void)raise(Fault::kLinkLost);
+      (void)fault(Fault::kLinkLost);
     } else if (!std::isnan(vehicle_.battery_v) && vehicle_.battery_v < settings_.battery_land) {
-      (void)raise(Fault::kBatteryLow);
+      (void)fault(Fault::kBatteryLow);
     }
   }
   const bool fresh = estimator_.quad_fresh(t);
@@ -342,7 +338,7 @@ void FlightPipeline::check_failsafes(double t) {
     return;
   }
   if (!fresh) {
-    (void)raise(Fault::kMocapStale);
+    (void)fault(Fault::kMocapStale);
     return;
   }
   // The slack keeps a quad standing on the fence's floor (often z = 0) inside it despite
@@ -387,10 +383,10 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
       }
       if (state_ != State::kTakingOff) break;
       if (t - takeoff_started_ >= kRespondWithin && p[2] - takeoff_from_[2] < kRespondRise) {
-        (void)raise(Fault::kNoResponse);
+        (void)fault(Fault::kNoResponse);
       } else if (t - takeoff_started_ > settings_.takeoff_timeout +
                                             (hover_point_ - takeoff_from_).norm() / kTakeoffSpeed) {
-        (void)raise(Fault::kTakeoffTimeout);
+        (void)fault(Fault::kTakeoffTimeout);
       }
       break;
     case State::kWaitingForThrow:
@@ -432,7 +428,7 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
       const BlindCommand blind =
           blind_descent(settings_.blind_descent, blind_, t - stats_.blind_since);
       if (blind.done) {
-        (void)raise(Fault::kBlindDescentEnded);
+        (void)fault(Fault::kBlindDescentEnded);
         break;
       }
       return send(blind.command);

@@ -68,8 +68,8 @@ class FlightPipeline {
   bool quad_on_ground() const;
   // Above this height (m) the quad is in the air: arming is refused, start-up takes it over.
   static constexpr double kGroundHeight = 0.2;
-  // A fault the caller found (an exception in its tick): the failsafe, with `why` kept as
-  // stats().last_fault. The pipeline raises the others itself.
+  // A fault: the configured failsafe, with `why` kept as stats().last_fault. The pipeline
+  // raises its own; a caller raises what it found (an exception in its tick).
   Result<trial::State, trial::Refusal> fault(Fault why);
   void on_mocap(const MocapFrame& frame);
   // One control tick at time t: the trial logic, a replan when one is due, and the setpoint.
@@ -98,7 +98,6 @@ class FlightPipeline {
   Result<trial::State, trial::Refusal> event(trial::Event e, trial::FailsafeAction failsafe);
   void check_failsafes(double t);
   ArmingFacts arming_facts() const;
-  Result<trial::State, trial::Refusal> raise(Fault why);
   Result<trial::State, trial::Refusal> raise(Fault why, trial::FailsafeAction failsafe);
   // The hover thrust the vehicle is really using: nominal plus the altitude loop's integral.
   double used_hover_thrust() const;

@@ -1,6 +1,7 @@
 #include "tools/hoopsim/plot/cairo_canvas.hpp"
 
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include "core/util/check.hpp"
@@ -64,13 +65,17 @@ void Canvas::polyline(std::span<const Point> points, Rgb c, double width) {
   cairo_stroke(cr_);
 }
 
-void Canvas::dashed_line(Point a, Point b, Rgb c, double width, double dash, double gap) {
+void Canvas::dashed(double dash, double gap, const std::function<void()>& stroke) {
   const double pattern[] = {dash, gap};
   cairo_save(cr());
   cairo_set_dash(cr_, pattern, 2, 0);
   cairo_set_line_cap(cr_, CAIRO_LINE_CAP_BUTT);
-  line(a, b, c, width);
+  stroke();
   cairo_restore(cr_);
+}
+
+void Canvas::dashed_line(Point a, Point b, Rgb c, double width, double dash, double gap) {
+  dashed(dash, gap, [&] { line(a, b, c, width); });
 }
 
 void Canvas::ring(Point o, double radius, double width, Rgb c, double alpha) {
@@ -82,12 +87,7 @@ void Canvas::ring(Point o, double radius, double width, Rgb c, double alpha) {
 }
 
 void Canvas::dashed_ring(Point o, double radius, double width, Rgb c, double dash, double gap) {
-  const double pattern[] = {dash, gap};
-  cairo_save(cr());
-  cairo_set_dash(cr_, pattern, 2, 0);
-  cairo_set_line_cap(cr_, CAIRO_LINE_CAP_BUTT);
-  ring(o, radius, width, c);
-  cairo_restore(cr_);
+  dashed(dash, gap, [&] { ring(o, radius, width, c); });
 }
 
 void Canvas::disk(Point o, double radius, Rgb c, double alpha) {

@@ -7,6 +7,7 @@
 #include <cairo.h>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string_view>
@@ -74,6 +75,8 @@ class Canvas {
 
  private:
   cairo_t* cr() const;
+  // Strokes what `stroke` draws with the dash pattern (butt caps), then restores the context.
+  void dashed(double dash, double gap, const std::function<void()>& stroke);
   void source(Rgb c, double alpha = 1.0) const;
 
   int width_, height_;
