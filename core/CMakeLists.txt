@@ -1,6 +1,5 @@
 # hoop_core: pure computation. Links Eigen and nothing of ours.
 add_library(hoop_core STATIC
-  control/legacy_setpoint.cpp
   control/position_controller.cpp
   estimation/hoop_predictor.cpp
   estimation/motion_window.cpp
@@ -21,6 +20,7 @@ add_library(hoop_core STATIC
   firmware/attitude_controller.cpp
   firmware/attitude_estimator.cpp
   firmware/commander.cpp
+  firmware/legacy_setpoint.cpp
   firmware/crazyflie_firmware.cpp
   firmware/power_distribution.cpp
   firmware/release.cpp

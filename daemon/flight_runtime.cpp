@@ -240,7 +240,7 @@ void FlightRuntime::observe(const flight::MocapFrame& f) {
   }
 }
 
-void FlightRuntime::send(double t, const control::LegacySetpoint& setpoint) {
+void FlightRuntime::send(double t, const firmware::LegacySetpoint& setpoint) {
   if (!started_) return;  // held back until the vehicle's state is known
   // The frame this setpoint is the first to use, for the frame-to-link latency.
   const std::int64_t fresh = newest_received_ns_ != consumed_received_ns_ ? newest_received_ns_ : 0;
@@ -303,7 +303,7 @@ void FlightRuntime::follow_trial(double now) {
   }
 }
 
-void FlightRuntime::after_tick(double now, const control::LegacySetpoint& setpoint) {
+void FlightRuntime::after_tick(double now, const firmware::LegacySetpoint& setpoint) {
   follow_trial(now);
 
   auto body = [&](BodyStatus& b, double seen) {

@@ -109,7 +109,7 @@ struct TelemetryRow {
   trial::State state = trial::State::kDisarmed;
   bool quad_valid = false, hoop_valid = false;
   double quad[3] = {0, 0, 0}, hoop[3] = {0, 0, 0};  // last valid positions
-  control::LegacySetpoint setpoint;
+  firmware::LegacySetpoint setpoint;
   int replans = 0;
   bool plan = false;  // flying a plan
 };
@@ -235,7 +235,7 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
   };
   struct Sent {
     double t;
-    control::LegacySetpoint setpoint;
+    firmware::LegacySetpoint setpoint;
     std::int64_t frame_received_ns;  // of the newest frame it was computed from; 0 = none new
   };
   class RadioTask final : public Task {
@@ -259,8 +259,8 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
   };
 
   void before_tick(double now) override;
-  void after_tick(double now, const control::LegacySetpoint& setpoint) override;
-  void send(double t, const control::LegacySetpoint& setpoint) override;
+  void after_tick(double now, const firmware::LegacySetpoint& setpoint) override;
+  void send(double t, const firmware::LegacySetpoint& setpoint) override;
   void on_plan(const slq::Plan& plan) override;
   void on_exception(const char* task, double now, const char* what, bool stopped) noexcept override;
   CommandAck apply(const CommandMsg& m, double now, const io::LinkStatus& link);

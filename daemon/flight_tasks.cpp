@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/util/check.hpp"
+#include "io/wire/crtp_commander.hpp"
 
 namespace hoop::daemon {
 
@@ -78,7 +79,9 @@ void ControlTask::tick(double now) {
     // half written.
     if (hooks_ && outcome.status == flight::PlanStatus::kSolved) hooks_->on_plan(*plan);
   }
-  const control::LegacySetpoint setpoint = pipeline_.tick(now);
+  // Core's command in the Crazyflie's terms, on the power path the pipeline plans with.
+  const firmware::LegacySetpoint setpoint =
+      io::wire::to_legacy(pipeline_.tick(now), pipeline_.settings().thrust_map);
   sink_.send(now, setpoint);
   if (auto request = pipeline_.take_plan_request()) channel_.post_request(*request);
   if (hooks_) hooks_->after_tick(now, setpoint);

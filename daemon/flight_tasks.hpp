@@ -9,7 +9,7 @@
 #include <optional>
 #include <string_view>
 
-#include "core/control/legacy_setpoint.hpp"
+#include "core/firmware/legacy_setpoint.hpp"
 #include "core/flight/flight_pipeline.hpp"
 #include "core/flight/replanner.hpp"
 #include "daemon/rt/task.hpp"
@@ -49,7 +49,7 @@ struct PlanExchange final : PlanChannel {
 class SetpointSink {
  public:
   virtual ~SetpointSink() = default;
-  virtual void send(double t, const control::LegacySetpoint& setpoint) = 0;
+  virtual void send(double t, const firmware::LegacySetpoint& setpoint) = 0;
 };
 
 // What the real-time daemon adds around a tick, in the control thread: mocap frames and
@@ -59,7 +59,7 @@ class ControlHooks {
  public:
   virtual ~ControlHooks() = default;
   virtual void before_tick(double now) = 0;
-  virtual void after_tick(double now, const control::LegacySetpoint& setpoint) = 0;
+  virtual void after_tick(double now, const firmware::LegacySetpoint& setpoint) = 0;
   // A plan from the planner was handed to the pipeline this tick (for telemetry).
   virtual void on_plan(const slq::Plan& /*plan*/) {}
 };

@@ -68,7 +68,7 @@ std::optional<flight::MocapFrame> SimMocapSource::receive(double timeout_s) {
   }
 }
 
-void SimVehicleLink::send(double t, const control::LegacySetpoint& setpoint) {
+void SimVehicleLink::send(double t, const firmware::LegacySetpoint& setpoint) {
   world_.radio(t, setpoint);
   ++sent_;
 }
@@ -79,7 +79,7 @@ void SimVehicleLink::send_pose(double t, const firmware::ExternalPose& pose) {
 }
 
 void SimVehicleLink::send_stop(double t) {
-  world_.radio(t, control::LegacySetpoint{});  // thrust 0: the motors stop
+  world_.radio(t, firmware::LegacySetpoint{});  // thrust 0: the motors stop
   ++sent_;
 }
 

@@ -55,7 +55,7 @@ class SimWorldTask final : public Task {
 
   // The sim:// transports' ends of the rings.
   bool take_frame(FrameRecord& frame) { return frames_.pop(frame); }
-  void radio(double t, const control::LegacySetpoint& setpoint) { setpoints_.push({t, setpoint}); }
+  void radio(double t, const firmware::LegacySetpoint& setpoint) { setpoints_.push({t, setpoint}); }
   void radio_pose(double t, const firmware::ExternalPose& pose);
   std::uint64_t poses_dropped() const { return poses_.dropped(); }
   std::uint64_t frames_dropped() const { return frames_.dropped(); }
@@ -63,7 +63,7 @@ class SimWorldTask final : public Task {
  private:
   struct Sent {
     double t;
-    control::LegacySetpoint setpoint;
+    firmware::LegacySetpoint setpoint;
   };
   // The ring's plain words for a firmware::ExternalPose (Eigen's types are not, formally).
   struct SentPose {
@@ -98,7 +98,7 @@ class SimMocapSource final : public io::MocapSource {
 class SimVehicleLink final : public io::VehicleLink {
  public:
   explicit SimVehicleLink(SimWorldTask& world) : world_(world) {}
-  void send(double t, const control::LegacySetpoint& setpoint) override;
+  void send(double t, const firmware::LegacySetpoint& setpoint) override;
   void send_stop(double t) override;
   void send_pose(double t, const firmware::ExternalPose& pose) override;
   // The simulated world's vehicle has no thrust lock to keep released: nothing to do.

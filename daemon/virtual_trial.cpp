@@ -64,7 +64,7 @@ class WorldRadio final : public SetpointSink {
         recording_(recording),
         forecasts_(forecasts),
         fault_(fault) {}
-  void send(double t, const control::LegacySetpoint& setpoint) override {
+  void send(double t, const firmware::LegacySetpoint& setpoint) override {
     if (!fault_.link_cut(t)) world_.send(t, setpoint);
     const slq::Plan& plan = pipeline_.flying_plan();
     if (plan.valid && plan.t0 != forecast_t0_ && pipeline_.waypoint()) {

@@ -9,8 +9,8 @@
 #include <optional>
 #include <string_view>
 
-#include "core/control/legacy_setpoint.hpp"
 #include "core/firmware/external_pose.hpp"
+#include "core/firmware/legacy_setpoint.hpp"
 #include "core/firmware/release.hpp"
 
 namespace hoop::io {
@@ -61,7 +61,7 @@ class VehicleLink {
  public:
   virtual ~VehicleLink() = default;
   // One attitude setpoint at time `t` (daemon seconds).
-  virtual void send(double t, const control::LegacySetpoint& setpoint) = 0;
+  virtual void send(double t, const firmware::LegacySetpoint& setpoint) = 0;
   // One external pose (the quad as mocap measured it) for the vehicle's onboard estimator;
   // only the newest not yet sent is kept. Which poses and how often: daemon/pose_stream.hpp.
   // Pure, like resume_airborne(): a wrapper that forgot to pass it on would starve the

@@ -18,7 +18,6 @@ if(HOOP_BUILD_TESTS)
   endfunction()
 
   hoop_test(hoop_core_tests
-    core/control/legacy_setpoint_test.cpp
     core/control/floor_guard_test.cpp
     core/control/position_controller_test.cpp
     core/estimation/hoop_predictor_test.cpp
@@ -30,7 +29,6 @@ if(HOOP_BUILD_TESTS)
     core/flight/failsafe_test.cpp
     core/flight/mocap_estimator_test.cpp
     core/flight/flight_pipeline_test.cpp
-    core/flight/noisy_mocap_test.cpp
     core/estimation/velocity_observer_test.cpp
     core/math/euler_zyx_test.cpp
     core/model/quad_model_test.cpp
@@ -42,7 +40,6 @@ if(HOOP_BUILD_TESTS)
     core/firmware/power_distribution_test.cpp
     core/scoring/forecast_scorer_test.cpp
     core/scoring/mocap_trial_scorer_test.cpp
-    core/sim/closed_loop_test.cpp
     core/sim/distribution_test.cpp
     core/sim/hoop_and_scoring_test.cpp
     core/sim/vehicle_truth_test.cpp
@@ -75,7 +72,9 @@ if(HOOP_BUILD_TESTS)
 
   # Whole simulated trials with the shipped config and the public scenario (scenarios/).
   hoop_test(hoop_integration_tests
+    integration/closed_loop_test.cpp
     integration/failsafe_trials_test.cpp
+    integration/noisy_mocap_test.cpp
     integration/trials_test.cpp
     LABELS scenario
   )

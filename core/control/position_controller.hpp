@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "core/control/attitude_command.hpp"
 #include "core/control/floor_guard.hpp"
 #include "core/control/tracking_gains.hpp"
 #include "core/slq/plan.hpp"
@@ -28,13 +29,6 @@ struct Measurement {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   Eigen::Vector3d euler = Eigen::Vector3d::Zero();  // φ θ ψ
-};
-
-struct AttitudeCommand {
-  double thrust = 0.0;    // N, collective
-  double roll = 0.0;      // rad
-  double pitch = 0.0;     // rad
-  double yaw_rate = 0.0;  // rad/s
 };
 
 // Hover at a point: the reference a hover state tracks.

@@ -36,7 +36,7 @@ void AttitudeController::idle(const Eigen::Vector3d& e, const Eigen::Vector3d& r
   last_yaw_error_ = 0.0;
 }
 
-std::array<double, 4> AttitudeController::update(const control::LegacySetpoint& s,
+std::array<double, 4> AttitudeController::update(const firmware::LegacySetpoint& s,
                                                  const Eigen::Quaterniond& estimate,
                                                  const Eigen::Vector3d& gyro) {
   const double dt = kPeriod;
@@ -44,7 +44,7 @@ std::array<double, 4> AttitudeController::update(const control::LegacySetpoint& 
   // Firmware conventions: degrees; the legacy pitch is the negative of the right-handed one.
   const Eigen::Vector3d e(rpy[0] * kDeg, -rpy[1] * kDeg, rpy[2] * kDeg);
   const Eigen::Vector3d rate(gyro[0] * kDeg, -gyro[1] * kDeg, gyro[2] * kDeg);
-  const control::LegacyTarget target = control::from_legacy(s);
+  const firmware::LegacyTarget target = firmware::from_legacy(s);
   if (target.motor_command == 0.0) {
     // At zero thrust the firmware zeroes its outputs and resets its PIDs and yaw target.
     idle(e, rate);

@@ -12,7 +12,7 @@
 #include <Eigen/Geometry>
 #include <array>
 
-#include "core/control/legacy_setpoint.hpp"
+#include "core/firmware/legacy_setpoint.hpp"
 
 namespace hoop::firmware {
 
@@ -33,7 +33,7 @@ class AttitudeController {
   // One 500 Hz update: the setpoint in effect, the estimated attitude and the gyro (rad/s,
   // right-handed body frame). Returns the mixer's four motor commands, uncapped (they may
   // exceed 65535 or go below 0: the power distribution caps them).
-  std::array<double, 4> update(const control::LegacySetpoint& setpoint,
+  std::array<double, 4> update(const firmware::LegacySetpoint& setpoint,
                                const Eigen::Quaterniond& estimate, const Eigen::Vector3d& gyro);
 
  private:

@@ -60,7 +60,7 @@ void Commander::supervise(double tick) {
   if (motors_commanded(tick) && tick - last_setpoint_t_ <= kShutdownAfter) last_thrust_t_ = tick;
 }
 
-void Commander::legacy(const control::LegacySetpoint& s, double t) {
+void Commander::legacy(const firmware::LegacySetpoint& s, double t) {
   advance(t);
   last_legacy_ = s;
   last_setpoint_t_ = t;
@@ -68,10 +68,10 @@ void Commander::legacy(const control::LegacySetpoint& s, double t) {
   released_at_ = INFINITY;
   if (s.thrust == 0) thrust_locked_ = false;
   effective_ = s;
-  if (thrust_locked_ || s.thrust < control::kLegacyThrustMin) {
+  if (thrust_locked_ || s.thrust < firmware::kLegacyThrustMin) {
     effective_.thrust = 0;
   } else {
-    effective_.thrust = std::min(s.thrust, control::kLegacyThrustMax);
+    effective_.thrust = std::min(s.thrust, firmware::kLegacyThrustMax);
   }
   if (motors_commanded(t)) last_thrust_t_ = t;
 }
@@ -135,11 +135,11 @@ CommanderWatchdog Commander::watchdog(double t) const {
   return CommanderWatchdog::kActive;
 }
 
-control::LegacySetpoint Commander::in_effect(double t) const {
+firmware::LegacySetpoint Commander::in_effect(double t) const {
   if (!last_legacy_ || stopped_ || down() || !armed_ || t >= released_at_) return {};
   const CommanderWatchdog w = watchdog(t);
   if (w == CommanderWatchdog::kShutdown) return {};
-  control::LegacySetpoint s = effective_;
+  firmware::LegacySetpoint s = effective_;
   if (w == CommanderWatchdog::kLevelled) {
     s.roll_deg = 0;
     s.pitch_deg = 0;

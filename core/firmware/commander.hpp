@@ -26,7 +26,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "core/control/legacy_setpoint.hpp"
+#include "core/firmware/legacy_setpoint.hpp"
 
 namespace hoop::firmware {
 
@@ -58,7 +58,7 @@ class Commander {
   // emergency stop's watchdog).
   void advance(double t);
 
-  void legacy(const control::LegacySetpoint& setpoint, double t);
+  void legacy(const firmware::LegacySetpoint& setpoint, double t);
   void generic_stop(double t);
   void generic_other(double t);  // a generic setpoint of a type not modelled: only its age
   void notify_stop(double remain_valid_s, double t);
@@ -74,11 +74,11 @@ class Commander {
   // What the stabilizer flies at t (after advance(t)): the legacy setpoint after the lock,
   // cut, clamp and watchdog; thrust 0 when stopped, disarmed, locked, crashed or stopped by
   // an emergency.
-  control::LegacySetpoint in_effect(double t) const;
+  firmware::LegacySetpoint in_effect(double t) const;
   CommanderWatchdog watchdog(double t) const;
   bool flying(double t) const;  // the supervisor's "is flying" at its last tick before t
 
-  std::optional<control::LegacySetpoint> last_legacy() const { return last_legacy_; }
+  std::optional<firmware::LegacySetpoint> last_legacy() const { return last_legacy_; }
   double last_setpoint_time() const { return last_setpoint_t_; }  // any setpoint; NaN: none
   bool thrust_locked() const { return thrust_locked_; }
   bool stopped() const { return stopped_; }
@@ -99,8 +99,8 @@ class Commander {
   double now_ = -INFINITY;
   double last_tick_ = -INFINITY;
 
-  std::optional<control::LegacySetpoint> last_legacy_;
-  control::LegacySetpoint effective_{};  // last legacy setpoint after lock, cut and clamp
+  std::optional<firmware::LegacySetpoint> last_legacy_;
+  firmware::LegacySetpoint effective_{};  // last legacy setpoint after lock, cut and clamp
   double last_setpoint_t_ = NAN;
   double last_thrust_t_ = -INFINITY;  // a motor last ran (at a tick or a setpoint)
   bool thrust_locked_ = true;

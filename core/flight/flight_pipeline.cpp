@@ -352,7 +352,7 @@ void FlightPipeline::check_failsafes(double t) {
   }
 }
 
-control::LegacySetpoint FlightPipeline::tick(double t) {
+control::AttitudeCommand FlightPipeline::tick(double t) {
   // Ticks need not be evenly spaced (the real-time daemon ticks on each mocap frame, with the
   // control period as the longest wait): the loop integrates over the time that passed.
   const double since = t - last_tick_;
@@ -439,7 +439,7 @@ control::LegacySetpoint FlightPipeline::tick(double t) {
 
   if (!trial::is_flying(state_)) {
     controller_.reset();
-    return control::LegacySetpoint{};  // zero thrust: motors off, and the thrust lock released
+    return control::AttitudeCommand{};  // zero thrust: motors off, and the thrust lock released
   }
   control::Measurement m;
   const model::State x = estimator_.quad_state(t);
@@ -497,9 +497,9 @@ bool FlightPipeline::learning_thrust(double t) const {
 
 // Every thrust goes out through the learned scale: the nominal newtons of the plan and the
 // loop become what the true vehicle needs for them.
-control::LegacySetpoint FlightPipeline::send(control::AttitudeCommand c) {
+control::AttitudeCommand FlightPipeline::send(control::AttitudeCommand c) const {
   c.thrust *= thrust_scale_.scale();
-  return control::to_legacy(c, settings_.thrust_map);
+  return c;
 }
 
 }  // namespace hoop::flight

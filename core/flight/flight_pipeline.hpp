@@ -14,7 +14,7 @@
 #include <optional>
 #include <string_view>
 
-#include "core/control/legacy_setpoint.hpp"
+#include "core/control/attitude_command.hpp"
 #include "core/control/position_controller.hpp"
 #include "core/estimation/hoop_predictor.hpp"
 #include "core/estimation/thrust_scale.hpp"
@@ -72,9 +72,11 @@ class FlightPipeline {
   // raises its own; a caller raises what it found (an exception in its tick).
   Result<trial::State, trial::Refusal> fault(Fault why);
   void on_mocap(const MocapFrame& frame);
-  // One control tick at time t: the trial logic, a replan when one is due, and the setpoint.
-  // Ticks come every control period, or sooner (the real-time daemon ticks on mocap frames).
-  control::LegacySetpoint tick(double t);
+  // One control tick at time t: the trial logic, a replan when one is due, and the command for
+  // the vehicle's attitude loop, its thrust through the learned scale (motors off, all zero,
+  // when not flying; the link encodes it: io/wire/crtp_commander.hpp). Ticks come every
+  // control period, or sooner (the real-time daemon ticks on mocap frames).
+  control::AttitudeCommand tick(double t);
   // The replan the last tick asked for, once: the planner task takes it and answers with
   // deliver(). No new request is made while one is unanswered.
   std::optional<PlanRequest> take_plan_request();
@@ -107,7 +109,7 @@ class FlightPipeline {
   control::Reference reference(double t);
   // Whether the vehicle is holding a hover the thrust scale may be learned from.
   bool learning_thrust(double t) const;
-  control::LegacySetpoint send(control::AttitudeCommand c);
+  control::AttitudeCommand send(control::AttitudeCommand c) const;
 
   PipelineSettings settings_;
   double thrust_limit_;

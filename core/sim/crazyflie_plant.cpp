@@ -43,7 +43,7 @@ Eigen::Vector3d CrazyfliePlant::euler() const {
   return math::euler_zyx(q_.toRotationMatrix());
 }
 
-void CrazyfliePlant::receive(const control::LegacySetpoint& setpoint) {
+void CrazyfliePlant::receive(const firmware::LegacySetpoint& setpoint) {
   firmware_.commander().legacy(setpoint, t_);
 }
 

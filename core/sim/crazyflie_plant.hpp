@@ -17,9 +17,9 @@
 #include <Eigen/Geometry>
 #include <array>
 
-#include "core/control/legacy_setpoint.hpp"
 #include "core/firmware/crazyflie_firmware.hpp"
 #include "core/firmware/external_pose.hpp"
+#include "core/firmware/legacy_setpoint.hpp"
 #include "core/model/quad_params.hpp"
 #include "core/sim/battery.hpp"
 
@@ -49,7 +49,7 @@ class CrazyfliePlant {
   void reset(const Eigen::Vector3d& position, double yaw = 0.0, double charge = 1.0);
 
   // A setpoint arriving over the radio at the plant's current time.
-  void receive(const control::LegacySetpoint& setpoint);
+  void receive(const firmware::LegacySetpoint& setpoint);
   // An external pose arriving over the radio at the plant's current time.
   void receive_pose(const firmware::ExternalPose& pose);
 

@@ -118,7 +118,7 @@ std::optional<flight::MocapFrame> SimWorld::arrived_frame(double t) {
   return f;
 }
 
-void SimWorld::send(double t, const control::LegacySetpoint& setpoint) {
+void SimWorld::send(double t, const firmware::LegacySetpoint& setpoint) {
   if (chance_(rng_) >= sc_.radio.loss_probability) {
     radio_.push_back({t + draw_.radio_latency, setpoint});
   }

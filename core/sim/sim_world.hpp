@@ -9,8 +9,8 @@
 #include <deque>
 #include <optional>
 
-#include "core/control/legacy_setpoint.hpp"
 #include "core/firmware/external_pose.hpp"
+#include "core/firmware/legacy_setpoint.hpp"
 #include "core/flight/mocap_frame.hpp"
 #include "core/sim/crazyflie_plant.hpp"
 #include "core/sim/crossing_scorer.hpp"
@@ -34,7 +34,7 @@ class SimWorld {
   // The next frame that has arrived by t, if any.
   std::optional<flight::MocapFrame> arrived_frame(double t);
   // A setpoint sent at t: lost with the radio's probability, else received after its latency.
-  void send(double t, const control::LegacySetpoint& setpoint);
+  void send(double t, const firmware::LegacySetpoint& setpoint);
   // An external pose streamed at t: over the same radio (latency and loss) to the vehicle's
   // onboard estimator.
   void send_pose(double t, const firmware::ExternalPose& pose);
@@ -64,7 +64,7 @@ class SimWorld {
   };
   struct Radioed {
     double at;
-    control::LegacySetpoint setpoint;
+    firmware::LegacySetpoint setpoint;
   };
   struct RadioedPose {
     double at;

@@ -92,7 +92,7 @@ void CrazyflieEmulator::handle(const CrtpPacket& in, double t, Replies& out) {
 void CrazyflieEmulator::poll(double t, Replies& out) {
   advance(t);
   std::array<double, kEmulatedLogVarCount> values{};
-  const control::LegacySetpoint s = setpoint_in_effect(t);
+  const firmware::LegacySetpoint s = setpoint_in_effect(t);
   const auto var = [&values](EmulatedLogVar v) -> double& {
     return values[static_cast<std::size_t>(v)];
   };

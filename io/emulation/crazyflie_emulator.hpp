@@ -25,8 +25,8 @@
 #include <span>
 #include <string_view>
 
-#include "core/control/legacy_setpoint.hpp"
 #include "core/firmware/crazyflie_firmware.hpp"
+#include "core/firmware/legacy_setpoint.hpp"
 #include "io/emulation/emulated_log.hpp"
 #include "io/emulation/emulated_params.hpp"
 #include "io/wire/crtp_codec.hpp"
@@ -103,9 +103,9 @@ class CrazyflieEmulator {
 
   // What the motors get at `t`: the last legacy setpoint after the thrust lock, the firmware's
   // cut and clamp and the watchdog; zero when stopped, disarmed, locked or emergency stopped.
-  control::LegacySetpoint setpoint_in_effect(double t) const { return commander().in_effect(t); }
+  firmware::LegacySetpoint setpoint_in_effect(double t) const { return commander().in_effect(t); }
   // The last legacy setpoint as received (before the lock); nullopt before the first.
-  std::optional<control::LegacySetpoint> last_legacy_setpoint() const {
+  std::optional<firmware::LegacySetpoint> last_legacy_setpoint() const {
     return commander().last_legacy();
   }
   double last_setpoint_time() const { return commander().last_setpoint_time(); }

@@ -41,7 +41,7 @@ CrtpLink::CrtpLink(PacketPipe& pipe, const CrtpLinkOptions& options)
   HOOP_CHECK(options.rate_window_s > 0, "rate_window_s = " << options.rate_window_s);
 }
 
-void CrtpLink::send(double /*t*/, const control::LegacySetpoint& setpoint) {
+void CrtpLink::send(double /*t*/, const firmware::LegacySetpoint& setpoint) {
   pending_setpoint_ = setpoint;  // replaces an older one not yet sent
 }
 
@@ -193,7 +193,7 @@ void CrtpLink::service(double t) {
     return;
   }
   if (pending_setpoint_) {
-    control::LegacySetpoint s{};  // thrust 0 first: releases the firmware's thrust lock
+    firmware::LegacySetpoint s{};  // thrust 0 first: releases the firmware's thrust lock
     if (thrust_zero_first_) {
       thrust_zero_first_ = false;
     } else {

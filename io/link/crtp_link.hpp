@@ -85,7 +85,7 @@ class CrtpLink final : public VehicleLink {
   // `pipe` must outlive the link.
   explicit CrtpLink(PacketPipe& pipe, const CrtpLinkOptions& options = {});
 
-  void send(double t, const control::LegacySetpoint& setpoint) override;
+  void send(double t, const firmware::LegacySetpoint& setpoint) override;
   void send_stop(double t) override;
   void send_pose(double t, const firmware::ExternalPose& pose) override;
   void service(double t) override;
@@ -128,7 +128,7 @@ class CrtpLink final : public VehicleLink {
   AckWindow ack_window_;
   EchoWindow echo_window_;
 
-  std::optional<control::LegacySetpoint> pending_setpoint_;
+  std::optional<firmware::LegacySetpoint> pending_setpoint_;
   std::optional<firmware::ExternalPose> pending_pose_;
   bool pending_stop_ = false;
   int stop_tries_left_ = 0;

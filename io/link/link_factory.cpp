@@ -20,7 +20,9 @@ class OwningCrtpLink final : public VehicleLink {
  public:
   OwningCrtpLink(std::unique_ptr<PacketPipe> pipe, const CrtpLinkOptions& options)
       : pipe_(std::move(pipe)), link_(*pipe_, options) {}
-  void send(double t, const control::LegacySetpoint& setpoint) override { link_.send(t, setpoint); }
+  void send(double t, const firmware::LegacySetpoint& setpoint) override {
+    link_.send(t, setpoint);
+  }
   void send_stop(double t) override { link_.send_stop(t); }
   void send_pose(double t, const firmware::ExternalPose& pose) override {
     link_.send_pose(t, pose);

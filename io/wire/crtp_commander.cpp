@@ -2,12 +2,26 @@
 
 #include "io/wire/crtp_commander.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace hoop::io::wire {
 
 using detail::PayloadReader;
 using detail::PayloadWriter;
 
-CrtpPacket encode_legacy_setpoint(const control::LegacySetpoint& setpoint) {
+firmware::LegacySetpoint to_legacy(const control::AttitudeCommand& c, const model::ThrustMap& map) {
+  constexpr double kDeg = 180.0 / M_PI;
+  firmware::LegacySetpoint s;
+  s.roll_deg = static_cast<float>(c.roll * kDeg);
+  s.pitch_deg = static_cast<float>(-c.pitch * kDeg);
+  s.yaw_rate_deg_s = static_cast<float>(-c.yaw_rate * kDeg);
+  const double command = std::min(map.command(c.thrust / 4.0), double{firmware::kLegacyThrustMax});
+  s.thrust = static_cast<std::uint16_t>(std::lround(command));
+  return s;
+}
+
+CrtpPacket encode_legacy_setpoint(const firmware::LegacySetpoint& setpoint) {
   CrtpPacket p;
   p.header = crtp_header(CrtpPort::kCommander, kCommanderChannelSetpoint);
   PayloadWriter(p)
@@ -18,7 +32,7 @@ CrtpPacket encode_legacy_setpoint(const control::LegacySetpoint& setpoint) {
   return p;
 }
 
-CrtpResult<control::LegacySetpoint> decode_legacy_setpoint(const CrtpPacket& packet) {
+CrtpResult<firmware::LegacySetpoint> decode_legacy_setpoint(const CrtpPacket& packet) {
   if (packet.port() != static_cast<std::uint8_t>(CrtpPort::kCommander) ||
       packet.channel() != kCommanderChannelSetpoint) {
     return crtp_error(packet, "not a legacy setpoint (port 3 channel 0)");
@@ -26,7 +40,7 @@ CrtpResult<control::LegacySetpoint> decode_legacy_setpoint(const CrtpPacket& pac
   if (packet.size != kLegacySetpointSize) {
     return crtp_error(packet, "legacy setpoint is not 14 bytes", packet.size);
   }
-  control::LegacySetpoint s;
+  firmware::LegacySetpoint s;
   PayloadReader r(packet.data());
   r.f32(s.roll_deg);
   r.f32(s.pitch_deg);

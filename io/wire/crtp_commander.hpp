@@ -5,14 +5,16 @@
 // crtp_commander.c in bitcraze/crazyflie-firmware; commander.py (send_setpoint, send_stop_setpoint,
 // send_notify_setpoint_stop) in cflib.
 //
-// The legacy setpoint is packed as control::LegacySetpoint holds it, which is already in wire
-// conventions (core/control/legacy_setpoint.hpp): float roll, float pitch, float yaw rate,
+// The legacy setpoint is packed as firmware::LegacySetpoint holds it, which is already in wire
+// conventions (core/firmware/legacy_setpoint.hpp): float roll, float pitch, float yaw rate,
 // uint16 thrust, little-endian, 14 bytes. (cflib's send_setpoint negates pitch before packing;
 // LegacySetpoint's pitch is already the wire's.)
 
 #include <cstdint>
 
-#include "core/control/legacy_setpoint.hpp"
+#include "core/control/attitude_command.hpp"
+#include "core/firmware/legacy_setpoint.hpp"
+#include "core/model/thrust_map.hpp"
 #include "io/wire/crtp_codec.hpp"
 
 namespace hoop::io::wire {
@@ -24,10 +26,16 @@ inline constexpr std::uint8_t kGenericTypeStop = 0;
 inline constexpr std::uint8_t kMetaNotifySetpointsStop = 0;
 inline constexpr std::size_t kLegacySetpointSize = 14;
 
-CrtpPacket encode_legacy_setpoint(const control::LegacySetpoint& setpoint);
+// The setpoint that asks the vehicle for `command` on the power path's thrust map (the
+// collective thrust shared equally by the four motors): degrees, the legacy pitch's and yaw
+// rate's signs, and the thrust command capped at 60000. No thrust is command 0.
+firmware::LegacySetpoint to_legacy(const control::AttitudeCommand& command,
+                                   const model::ThrustMap& map);
+
+CrtpPacket encode_legacy_setpoint(const firmware::LegacySetpoint& setpoint);
 // The uplink packet as the Crazyflie reads it (the emulator's side): exactly 14 bytes on port 3
 // channel 0.
-CrtpResult<control::LegacySetpoint> decode_legacy_setpoint(const CrtpPacket& packet);
+CrtpResult<firmware::LegacySetpoint> decode_legacy_setpoint(const CrtpPacket& packet);
 
 // Motors off (type 0, no payload).
 CrtpPacket encode_stop_setpoint();

@@ -69,7 +69,7 @@ TEST(PlannerTask, RefusesANegativeDelay) {
 
 class CountingSink final : public SetpointSink {
  public:
-  void send(double t, const control::LegacySetpoint&) override {
+  void send(double t, const firmware::LegacySetpoint&) override {
     ++sent;
     last = t;
   }
@@ -110,7 +110,7 @@ struct ThrowingHooks final : ControlHooks {
   void before_tick(double) override {
     if (throwing) throw std::logic_error("a check failed");
   }
-  void after_tick(double, const control::LegacySetpoint&) override { ++after; }
+  void after_tick(double, const firmware::LegacySetpoint&) override { ++after; }
   bool throwing = false;
   int after = 0;
 };

@@ -37,7 +37,7 @@ inline flight::MocapFrame frame(double t, const Eigen::Vector3d& quad, bool hoop
 
 class FakeLink final : public io::VehicleLink {
  public:
-  void send(double, const control::LegacySetpoint& s) override {
+  void send(double, const firmware::LegacySetpoint& s) override {
     if (sends_throw) throw std::runtime_error("the radio is gone");
     sent.push_back(s.thrust);
   }

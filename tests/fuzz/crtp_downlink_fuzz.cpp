@@ -73,6 +73,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     out.clear();
     i += n + 1;
   }
-  check(cf.setpoint_in_effect(t).thrust <= hoop::control::kLegacyThrustMax);
+  check(cf.setpoint_in_effect(t).thrust <= hoop::firmware::kLegacyThrustMax);
   return 0;
 }

@@ -6,6 +6,7 @@ hoop_test(hoop_crtp_tests
   link/crtp_link_release_test.cpp
   link/crtp_link_test.cpp
   wire/crtp_commander_test.cpp
+  wire/legacy_setpoint_test.cpp
   wire/crtp_downlink_test.cpp
   wire/crtp_link_bits_test.cpp
   wire/crtp_localization_test.cpp

@@ -25,7 +25,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/control/legacy_setpoint.hpp"
+#include "core/firmware/legacy_setpoint.hpp"
 #include "io/wire/crtp_commander.hpp"
 #include "io/wire/crtp_log.hpp"
 #include "io/wire/crtp_param.hpp"
@@ -248,7 +248,7 @@ TEST(HoopsimServe, ServesNatnetAndACrazyflieOverUdp) {
   ASSERT_NE(body(*natnet.frames.back(), quad_id), nullptr);
   ASSERT_LT(body(*natnet.frames.back(), quad_id)->position.z, 0.01f) << "not on the floor";
   EXPECT_TRUE(sim.wait_for("crtp peer connected"));
-  hoop::control::LegacySetpoint lift;
+  hoop::firmware::LegacySetpoint lift;
   lift.thrust = 55000;
   float highest = 0.0f;
   natnet.frames.clear();  // only the frames of the lift

@@ -24,7 +24,7 @@ enum Caches : int { kHot = 0, kAfterSleep = 1, kAfterEviction = 2 };
 
 class NullLink final : public hoop::io::VehicleLink {
  public:
-  void send(double, const hoop::control::LegacySetpoint& s) override { last = s.thrust; }
+  void send(double, const hoop::firmware::LegacySetpoint& s) override { last = s.thrust; }
   void send_stop(double) override {}
   void send_pose(double, const hoop::firmware::ExternalPose&) override {}
   void service(double) override {}

@@ -10,7 +10,7 @@ namespace hoop::io::wire {
 namespace {
 
 void BM_EncodeLegacySetpoint(benchmark::State& state) {
-  control::LegacySetpoint s{1.5f, -2.25f, 0.0f, 36000};
+  firmware::LegacySetpoint s{1.5f, -2.25f, 0.0f, 36000};
   for (auto _ : state) {
     benchmark::DoNotOptimize(s);
     CrtpPacket p = encode_legacy_setpoint(s);

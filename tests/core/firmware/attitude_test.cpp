@@ -69,9 +69,9 @@ TEST(AttitudeEstimator, TheComplementaryFilterIgnoresPoses) {
 // on the mixer).
 TEST(AttitudeController, TheYawDTermActsOnTheMeasurementNotTheError) {
   AttitudeController c;
-  const control::LegacySetpoint hover{0, 0, 0, 40000};
+  const firmware::LegacySetpoint hover{0, 0, 0, 40000};
   c.update(hover, Quaterniond::Identity(), Vector3d::Zero());
-  const control::LegacySetpoint turn{0, 0, -90.0f, 40000};  // wire yaw rate is negated
+  const firmware::LegacySetpoint turn{0, 0, -90.0f, 40000};  // wire yaw rate is negated
   const auto m = c.update(turn, Quaterniond::Identity(), Vector3d::Zero());
   const double yaw = (m[0] - m[1] + m[2] - m[3]) / 4.0;
   EXPECT_LT(std::abs(yaw), 500.0) << yaw;
@@ -82,7 +82,7 @@ TEST(AttitudeController, TheYawDTermActsOnTheMeasurementNotTheError) {
 // about kd × rate.
 TEST(AttitudeController, OlderReleasesDifferentiatedTheError) {
   AttitudeController c({}, false);
-  const control::LegacySetpoint hover{0, 0, 0, 40000};
+  const firmware::LegacySetpoint hover{0, 0, 0, 40000};
   c.update(hover, Quaterniond::Identity(), Vector3d::Zero());
   const auto m = c.update({0, 0, -90.0f, 40000}, Quaterniond::Identity(), Vector3d::Zero());
   const double yaw = (m[0] - m[1] + m[2] - m[3]) / 4.0;

@@ -9,7 +9,7 @@
 namespace hoop::firmware {
 namespace {
 
-using control::LegacySetpoint;
+using firmware::LegacySetpoint;
 
 TEST(Commander, TheWatchdogActsOnTheSupervisorsTicks) {
   Commander c;

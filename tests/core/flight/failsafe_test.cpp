@@ -60,13 +60,14 @@ struct Hovering {
   }
   FlightPipeline pipeline;
   double t = 0.0;
-  control::LegacySetpoint last;
+  control::AttitudeCommand last;
 };
 
-std::uint16_t hover_command(const PipelineSettings& s) {
-  control::AttitudeCommand c;
-  c.thrust = s.vehicle.hover_thrust();
-  return control::to_legacy(c, s.thrust_map).thrust;
+// The pipeline's commands are core's (N, rad); the shipped power path's command unit is
+// 0.48 N / 65535 of collective thrust, so 1000 units are about 7.3 mN.
+constexpr double kDegree = M_PI / 180.0;
+double hover_thrust(const PipelineSettings& s) {
+  return s.vehicle.hover_thrust();
 }
 
 BlindStart at_rest(double height) {
@@ -243,24 +244,24 @@ TEST(Failsafes, MocapLostWhileLandingIsABlindDescentThatStopsTheMotors) {
   }
   ASSERT_EQ(h.pipeline.state(), State::kLanding);
   const double lost_at = h.t;  // no frame from here on
-  const std::uint16_t hover = hover_command(settings());
+  const double hover = hover_thrust(settings());
   bool blind = false;
   double stopped_at = -1.0;
   for (int i = 0; i < 1000 && stopped_at < 0.0; ++i) {
-    const control::LegacySetpoint sp = h.pipeline.tick(h.t);
+    const control::AttitudeCommand sp = h.pipeline.tick(h.t);
     if (h.pipeline.state() == State::kBlindDescent) {
       blind = true;
-      EXPECT_EQ(sp.roll_deg, 0.0f);
-      EXPECT_EQ(sp.pitch_deg, 0.0f);
-      EXPECT_EQ(sp.yaw_rate_deg_s, 0.0f);
+      EXPECT_EQ(sp.roll, 0.0);
+      EXPECT_EQ(sp.pitch, 0.0);
+      EXPECT_EQ(sp.yaw_rate, 0.0);
       EXPECT_LE(sp.thrust, hover) << "at " << h.t - lost_at << " s without mocap";
       EXPECT_GT(sp.thrust, hover / 2);
     } else if (h.pipeline.state() == State::kLanding) {
       EXPECT_LE(h.t - lost_at, settings().mocap_stale + 1e-9) << "flown on stale mocap";
-      EXPECT_LE(sp.thrust, 60000);
+      EXPECT_LE(sp.thrust, settings().thrust_map.collective_max() + 1e-9);
     } else {
       EXPECT_EQ(h.pipeline.state(), State::kEmergency);
-      EXPECT_EQ(sp.thrust, 0);
+      EXPECT_EQ(sp.thrust, 0.0);
       stopped_at = h.t;
     }
     h.t += 0.01;
@@ -295,7 +296,7 @@ TEST(Failsafes, MocapBackDuringTheBlindDescentResumesAGuidedLandingFromWhereTheQ
   EXPECT_EQ(h.pipeline.state(), State::kLanding);
   h.steady(lower, 20);
   EXPECT_EQ(h.pipeline.state(), State::kLanding);
-  EXPECT_GT(h.last.thrust, 0) << "a guided landing, under way";
+  EXPECT_GT(h.last.thrust, 0.0) << "a guided landing, under way";
 }
 
 // A ground station that stalls for less than the limit (a VM freezing a CPU for 100 ms, a
@@ -308,7 +309,7 @@ TEST(Failsafes, AStallShorterThanTheLimitIsRiddenOut) {
   h.steady(settings().start, 50);
   EXPECT_EQ(h.pipeline.state(), State::kHovering);
   EXPECT_EQ(h.pipeline.stats().faults, 0);
-  EXPECT_NEAR(h.last.thrust, hover_command(settings()), 2000);
+  EXPECT_NEAR(h.last.thrust, hover_thrust(settings()), 0.015);
 }
 
 // The old extrapolation carried the last velocity forward for as long as frames were missing:
@@ -322,11 +323,11 @@ TEST(Failsafes, ThePositionIsNeverExtrapolatedBeyondTheLimit) {
     h.steady(p, 1);
   }
   for (int i = 0; i < 300; ++i, h.t += 0.01) {
-    const control::LegacySetpoint sp = h.pipeline.tick(h.t);
-    EXPECT_LE(std::abs(sp.roll_deg), 1e-3f);
-    EXPECT_LE(std::abs(sp.pitch_deg), 1e-3f);
+    const control::AttitudeCommand sp = h.pipeline.tick(h.t);
+    EXPECT_LE(std::abs(sp.roll), 1e-3 * kDegree);
+    EXPECT_LE(std::abs(sp.pitch), 1e-3 * kDegree);
     if (h.pipeline.state() == State::kBlindDescent) {
-      EXPECT_LE(sp.thrust, hover_command(settings()) + 1);
+      EXPECT_LE(sp.thrust, hover_thrust(settings()) + 1e-9);
     }
   }
   EXPECT_NE(h.pipeline.state(), State::kHovering);
@@ -413,16 +414,16 @@ TEST(Failsafes, AOneFrameGlitchIsNotFlownOn) {
   const long before = h.pipeline.stats().outliers;
   const Eigen::Vector3d start = settings().start;
   h.steady(start + Eigen::Vector3d(1.0, 0, 0), 1);  // a marker swap
-  EXPECT_LT(std::abs(h.last.pitch_deg), 3.0f);
-  EXPECT_LT(std::abs(h.last.roll_deg), 3.0f);
+  EXPECT_LT(std::abs(h.last.pitch), 3.0 * kDegree);
+  EXPECT_LT(std::abs(h.last.roll), 3.0 * kDegree);
   h.steady(start, 20);
-  EXPECT_LT(std::abs(h.last.pitch_deg), 3.0f);
+  EXPECT_LT(std::abs(h.last.pitch), 3.0 * kDegree);
   EXPECT_EQ(h.pipeline.stats().outliers, before + 1);
   EXPECT_EQ(h.pipeline.state(), State::kHovering);
 
   h.steady(start + Eigen::Vector3d(0.3, 0, 0), 3);  // it was bumped and stays there
   h.steady(start + Eigen::Vector3d(0.3, 0, 0), 1);
-  EXPECT_GT(std::abs(h.last.pitch_deg), 3.0f) << "the new position is believed and corrected";
+  EXPECT_GT(std::abs(h.last.pitch), 3.0 * kDegree) << "the new position is believed and corrected";
 }
 
 // A take-off climbs along a reference at 0.6 m/s instead of stepping to the start: the step
@@ -437,10 +438,10 @@ TEST(Failsafes, ATakeOffClimbsAlongAReferenceInsteadOfSteppingToTheStart) {
   for (; t < 0.05; t += 0.01) pipeline.on_mocap(frame(t, floor));
   ASSERT_TRUE(pipeline.command(Event::kArm));
   ASSERT_TRUE(pipeline.command(Event::kTakeoff));
-  const std::uint16_t hover = hover_command(s);
+  const double hover = hover_thrust(s);
   for (int i = 0; i < 30; ++i, t += 0.01) {
     pipeline.on_mocap(frame(t, floor));
-    const control::LegacySetpoint sp = pipeline.tick(t);
+    const control::AttitudeCommand sp = pipeline.tick(t);
     EXPECT_LT(sp.thrust, hover * 1.5) << "at " << i * 10 << " ms of take-off";
   }
 }
@@ -453,11 +454,11 @@ TEST(Failsafes, ATakeOffClimbsAlongAReferenceInsteadOfSteppingToTheStart) {
 TEST(Failsafes, AGapInsideTheStaleLimitIsCoastedOnThePlanNotChased) {
   Hovering h;
   ASSERT_TRUE(h.pipeline.command(Event::kLand));
-  control::LegacySetpoint end;
+  control::AttitudeCommand end;
   for (int i = 0; i < 20; ++i, h.t += 0.01) end = h.pipeline.tick(h.t);  // 0.2 s, no frames
   ASSERT_EQ(h.pipeline.state(), State::kLanding);
   EXPECT_GT(h.pipeline.stats().coasted_ticks, 10u);
-  EXPECT_NEAR(end.thrust, hover_command(settings()), 1500) << "the landing's feed-forward";
+  EXPECT_NEAR(end.thrust, hover_thrust(settings()), 0.011) << "the landing's feed-forward";
 }
 
 VehicleHealth health(bool link_alive, double battery_v = NAN) {

@@ -57,8 +57,8 @@ TEST(FlightPipeline, ArmingIsRefusedInTheAirAndAFlyingVehicleIsTakenOverIntoALan
   EXPECT_FALSE(pipeline.take_over(0.5)) << "0.49 s without a frame: not known to be in the air";
   ASSERT_TRUE(pipeline.take_over(0.02));
   EXPECT_EQ(pipeline.state(), State::kLanding);
-  const control::LegacySetpoint sp = pipeline.tick(0.02);
-  EXPECT_GT(sp.thrust, 30000) << "holding it up from the first setpoint";
+  const control::AttitudeCommand sp = pipeline.tick(0.02);
+  EXPECT_GT(sp.thrust, 0.22) << "holding it up from the first setpoint";
 
   FlightPipeline grounded{settings()};
   grounded.on_mocap(frame(0.0, {-1, 0, 0.01}));
@@ -70,13 +70,14 @@ TEST(FlightPipeline, OnTheGroundItSendsZeroThrustAndInFlightItCommandsThrust) {
   FlightPipeline pipeline{settings()};
   pipeline.on_mocap(frame(0.0, {-1, 0, 0}));
   pipeline.on_mocap(frame(0.01, {-1, 0, 0}));
-  EXPECT_EQ(pipeline.tick(0.01).thrust, 0) << "disarmed";
+  EXPECT_EQ(pipeline.tick(0.01).thrust, 0.0) << "disarmed";
   ASSERT_TRUE(pipeline.command(Event::kArm));
-  EXPECT_EQ(pipeline.tick(0.02), control::LegacySetpoint{}) << "armed: the thrust-lock release";
+  EXPECT_EQ(pipeline.tick(0.02), control::AttitudeCommand{})
+      << "armed: zero thrust, the firmware's thrust-lock release";
   ASSERT_TRUE(pipeline.command(Event::kTakeoff));
   pipeline.on_mocap(frame(0.02, {-1, 0, 0}));
-  const control::LegacySetpoint sp = pipeline.tick(0.03);
-  EXPECT_GT(sp.thrust, 30000) << "at least hover thrust, climbing to the start point";
+  const control::AttitudeCommand sp = pipeline.tick(0.03);
+  EXPECT_GT(sp.thrust, 0.22) << "at least hover thrust, climbing to the start point";
   EXPECT_EQ(pipeline.state(), State::kTakingOff);
 }
 
@@ -142,7 +143,7 @@ struct Flight {
   bool answer = true;
   bool dry = false;  // trigger a dry run
   int requests = 0;
-  std::vector<control::LegacySetpoint> sent;  // every setpoint from the trigger on
+  std::vector<control::AttitudeCommand> sent;  // every setpoint from the trigger on
   double thrown_at = 1e9;
   double detected_at = -1.0;
   int tick = 2;           // the next tick to run, in 10 ms steps
@@ -168,7 +169,7 @@ struct Flight {
       pipeline->on_mocap(at(t));
       if (answered) pipeline->deliver(*answered, replanner->plan());
       answered.reset();
-      const control::LegacySetpoint sp = pipeline->tick(t);
+      const control::AttitudeCommand sp = pipeline->tick(t);
       if (thrown_at < 1e8) sent.push_back(sp);
       if (const auto request = pipeline->take_plan_request()) {
         ++requests;
@@ -275,11 +276,11 @@ TEST(FlightPipeline, ADryRunReplansAsATrialDoesButHoldsTheHover) {
   ASSERT_GT(dry.detected_at, 0.0);
   EXPECT_EQ(dry.requests, real.requests) << "the same replans";
   EXPECT_GT(dry.pipeline->stats().replans, 3);
-  float dry_tilt = 0.0f, real_tilt = 0.0f;
-  for (const auto& sp : dry.sent) dry_tilt = std::max(dry_tilt, std::abs(sp.pitch_deg));
-  for (const auto& sp : real.sent) real_tilt = std::max(real_tilt, std::abs(sp.pitch_deg));
-  EXPECT_LT(dry_tilt, 1.0f) << "held at the start point";
-  EXPECT_GT(real_tilt, 10.0f) << "while the real trial dashed";
+  double dry_tilt = 0.0, real_tilt = 0.0;  // degrees of commanded pitch
+  for (const auto& sp : dry.sent) dry_tilt = std::max(dry_tilt, std::abs(sp.pitch) * 180 / M_PI);
+  for (const auto& sp : real.sent) real_tilt = std::max(real_tilt, std::abs(sp.pitch) * 180 / M_PI);
+  EXPECT_LT(dry_tilt, 1.0) << "held at the start point";
+  EXPECT_GT(real_tilt, 10.0) << "while the real trial dashed";
   EXPECT_FALSE(dry.pipeline->command(Event::kArm, true)) << "only a trigger can be dry";
 }
 

@@ -9,8 +9,8 @@
 namespace hoop::sim {
 namespace {
 
-using control::LegacySetpoint;
 using Eigen::Vector3d;
+using firmware::LegacySetpoint;
 
 constexpr double kDeg = M_PI / 180.0;
 

@@ -18,7 +18,7 @@
 namespace hoop::io {
 namespace {
 
-using control::LegacySetpoint;
+using firmware::LegacySetpoint;
 using wire::CrtpPacket;
 
 class EmulatorTest : public ::testing::Test {

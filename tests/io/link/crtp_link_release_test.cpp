@@ -109,7 +109,7 @@ TEST_P(CrtpLinkRelease, PosesGoOutOnceEachAsExternalPoses) {
     p.position = {0.01 * i, -0.5, 1.25};
     p.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ()));
     rig.link.send_pose(rig.t(), p);
-    rig.link.send(rig.t(), control::LegacySetpoint{});
+    rig.link.send(rig.t(), firmware::LegacySetpoint{});
     rig.run_until(rig.t() + 0.01);
   }
   EXPECT_EQ(rig.cf.counters().poses - before, 50u);

@@ -19,7 +19,7 @@
 namespace hoop::io {
 namespace {
 
-using control::LegacySetpoint;
+using firmware::LegacySetpoint;
 using testing::EmulatedPipe;
 using wire::CrtpPacket;
 

@@ -17,7 +17,7 @@ TEST(CrtpCommander, LegacySetpointGoldenBytes) {
   // Header: port 3 << 4 | link bits 0b1100 | channel 0 = 0x3C.
   // roll 1.0f = 0x3F800000, pitch -2.5f = 0xC0200000, yaw rate 10.0f = 0x41200000, each
   // little-endian; thrust 30000 = 0x7530 -> 30 75. 14 bytes of payload.
-  const control::LegacySetpoint s{1.0f, -2.5f, 10.0f, 30000};
+  const firmware::LegacySetpoint s{1.0f, -2.5f, 10.0f, 30000};
   EXPECT_EQ(wire_bytes(encode_legacy_setpoint(s)),
             (Bytes{0x3C, 0x00, 0x00, 0x80, 0x3F, 0x00, 0x00, 0x20, 0xC0, 0x00, 0x00, 0x20, 0x41,
                    0x30, 0x75}));
@@ -29,7 +29,7 @@ TEST(CrtpCommander, LegacySetpointDecodesWhatItEncodes) {
                             0x41, 0x10, 0xA4});  // thrust 0xA410 = 42000
   auto s = decode_legacy_setpoint(p);
   ASSERT_TRUE(s.ok()) << describe(s.error());
-  EXPECT_EQ(*s, (control::LegacySetpoint{1.0f, -2.5f, 10.0f, 42000}));
+  EXPECT_EQ(*s, (firmware::LegacySetpoint{1.0f, -2.5f, 10.0f, 42000}));
 }
 
 TEST(CrtpCommander, LegacySetpointOfTheWrongSizeOrPortIsRefused) {

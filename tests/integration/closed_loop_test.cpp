@@ -3,10 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include "core/control/legacy_setpoint.hpp"
 #include "core/control/position_controller.hpp"
 #include "core/model/thrust_map.hpp"
 #include "core/sim/crazyflie_plant.hpp"
+#include "io/wire/crtp_commander.hpp"
 
 namespace hoop::sim {
 namespace {
@@ -30,7 +30,7 @@ struct Loop {
       m.velocity = plant.velocity();
       m.euler = plant.euler();
       const control::AttitudeCommand c = controller.update(m, r, 0.01);
-      plant.receive(control::to_legacy(c, map));
+      plant.receive(io::wire::to_legacy(c, map));
       plant.advance_to(plant.time() + 0.01);
     }
   }
@@ -39,7 +39,7 @@ struct Loop {
 TEST(ClosedLoop, HoldsAPointAndMovesToAnother) {
   Loop loop;
   loop.plant.reset({0, 0, 2});
-  loop.plant.receive(control::LegacySetpoint{});  // unlock the thrust
+  loop.plant.receive(firmware::LegacySetpoint{});  // unlock the thrust
   loop.hold({0, 0, 2}, 0.0, 3.0);
   EXPECT_LT((loop.plant.position() - Vector3d(0, 0, 2)).norm(), 0.05);
 
@@ -52,7 +52,7 @@ TEST(ClosedLoop, HoldsAPointAndMovesToAnother) {
 TEST(ClosedLoop, HoldsAPointFacingAnotherYaw) {
   Loop loop;
   loop.plant.reset({0, 0, 2});
-  loop.plant.receive(control::LegacySetpoint{});
+  loop.plant.receive(firmware::LegacySetpoint{});
   loop.hold({-0.5, 0.5, 1.8}, 1.2, 6.0);
   EXPECT_LT((loop.plant.position() - Vector3d(-0.5, 0.5, 1.8)).norm(), 0.05);
   EXPECT_NEAR(loop.plant.euler()[2], 1.2, 0.05);

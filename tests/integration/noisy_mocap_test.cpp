@@ -12,6 +12,7 @@
 
 #include "core/flight/flight_pipeline.hpp"
 #include "core/sim/crazyflie_plant.hpp"
+#include "io/wire/crtp_commander.hpp"
 #include "tests/core/slq/slq_fixtures.hpp"
 
 namespace hoop::flight {
@@ -83,7 +84,7 @@ Flown fly(double sigma, double attitude_deg, double thrust_truth = 1.0, bool lea
       (void)pipeline.command(Event::kTrigger);
       thrown_at = t + 1.0;
     }
-    plant.receive(pipeline.tick(t));
+    plant.receive(io::wire::to_legacy(pipeline.tick(t), s.thrust_map));
     if (pipeline.state() == State::kTracking) {
       out.tracking_at = t;
       out.height_error = plant.position().z() - s.start.z();
@@ -167,7 +168,7 @@ TEST(NoisyMocap, EachTakeOffStartsTheThrustScaleAfresh) {
       learned = pipeline.stats().thrust_scale;
       ASSERT_TRUE(pipeline.command(Event::kLand));
     }
-    plant.receive(pipeline.tick(t));
+    plant.receive(io::wire::to_legacy(pipeline.tick(t), s.thrust_map));
   }
   ASSERT_EQ(takeoffs, 2) << "the vehicle did not land and take off again";
   EXPECT_NEAR(learned, 1.0 / 0.88, 0.03) << "learned in the first hover";
