@@ -26,6 +26,7 @@ if(HOOP_BUILD_TESTS)
     core/estimation/thrust_scale_test.cpp
     core/flight/crossing_time_test.cpp
     core/flight/arming_checks_test.cpp
+    core/flight/trial_commander_test.cpp
     core/flight/failsafe_test.cpp
     core/flight/mocap_estimator_test.cpp
     core/flight/flight_pipeline_test.cpp

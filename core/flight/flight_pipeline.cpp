@@ -41,7 +41,6 @@ constexpr double kCoastAfter = 0.05;  // s
 constexpr double kTakeoffSpeed = 0.6;   // m/s
 constexpr double kLandedHeight = 0.06;  // m
 constexpr double kFellAbove = 0.3;      // m of landing still to go: on the floor, it fell
-constexpr double kFenceSlack = 0.02;    // m beyond the geofence before it is a fault
 // Take-off: after this long, a vehicle that has not risen this far does not respond to thrust
 // (locked by its firmware, a flat battery, held down).
 constexpr double kRespondWithin = 3.0;  // s
@@ -52,6 +51,12 @@ constexpr double kRespondRise = 0.05;   // m
 FlightPipeline::FlightPipeline(const PipelineSettings& s)
     : settings_(s),
       thrust_limit_(s.thrust_map.collective_max()),
+      commander_({s.failsafe,
+                  {s.battery_arm_min, s.thrust_map.path()},
+                  s.battery_land,
+                  s.geofence_min,
+                  s.geofence_max},
+                 *this),
       estimator_({s.observer_cutoff_hz, s.observer_max_gap, s.mocap_stale, s.vehicle.gravity}),
       thrust_scale_(kScaleTimeConstant, kScaleLowest, kScaleHighest),
       controller_(s.tracking, thrust_limit_, s.vehicle.thrust_min),
@@ -60,21 +65,17 @@ FlightPipeline::FlightPipeline(const PipelineSettings& s)
 
 Result<State, trial::Refusal> FlightPipeline::command(Event e, bool dry) {
   if (dry && e != Event::kTrigger) {
-    return trial::Refusal{state_, e, "only a trigger can be a dry run"};
+    return trial::Refusal{state(), e, "only a trigger can be a dry run"};
   }
-  // Preflight (docs/failsafes.md "Arming"), checked only where an arm would be taken.
-  if (e == Event::kArm) {
-    last_arm_refusal_.reset();
-    if (trial::transition(state_, e, settings_.failsafe)) {
-      last_arm_refusal_ =
-          first_failed(arming_facts(), {settings_.battery_arm_min, settings_.thrust_map.path()});
-      if (last_arm_refusal_) return trial::Refusal{state_, e, describe(*last_arm_refusal_)};
-    }
-  }
-  if (e == Event::kTakeOver) return trial::Refusal{state_, e, "take-over is not a command"};
-  const auto next = event(e);
+  const auto next = commander_.command(e, arming_facts());
+  sync_faults();
   if (next && e == Event::kTrigger) stats_.dry = dry;
   return next;
+}
+
+void FlightPipeline::sync_faults() {
+  stats_.faults = commander_.faults();
+  stats_.last_fault = commander_.last_fault();
 }
 
 bool FlightPipeline::quad_on_ground() const {
@@ -84,7 +85,7 @@ bool FlightPipeline::quad_on_ground() const {
 
 Result<State, trial::Refusal> FlightPipeline::take_over(double t) {
   if (!estimator_.quad_fresh(t) || quad_on_ground()) {
-    return trial::Refusal{state_, Event::kTakeOver, "the quad is not known to be in the air"};
+    return trial::Refusal{state(), Event::kTakeOver, "the quad is not known to be in the air"};
   }
   controller_.reset();
   return event(Event::kTakeOver);
@@ -98,33 +99,18 @@ ArmingFacts FlightPipeline::arming_facts() const {
   // the frames are all the time there is.
   f.hoop_tracked =
       estimator_.hoop_seen(std::max(last_tick_, estimator_.quad_position().last_time()));
-  f.vehicle = vehicle_;
+  f.vehicle = commander_.vehicle();
   return f;
 }
 
 Result<State, trial::Refusal> FlightPipeline::fault(Fault why) {
-  return raise(why, settings_.failsafe);
+  const auto next = commander_.raise(why);
+  sync_faults();
+  return next;
 }
 
-Result<State, trial::Refusal> FlightPipeline::raise(Fault why, trial::FailsafeAction failsafe) {
-  const Event e = why == Fault::kMocapStale          ? Event::kMocapLost
-                  : why == Fault::kBlindDescentEnded ? Event::kDescentEnded
-                                                     : Event::kFault;
-  stats_.last_fault = why;
-  return event(e, failsafe);
-}
-
-Result<State, trial::Refusal> FlightPipeline::event(Event e) {
-  return event(e, settings_.failsafe);
-}
-
-Result<State, trial::Refusal> FlightPipeline::event(Event e, trial::FailsafeAction failsafe) {
-  const auto next = trial::transition(state_, e, failsafe);
-  if (!next) return next;
-  const State from = state_;
-  state_ = *next;
-  if (state_ == from) return next;
-  switch (state_) {
+void FlightPipeline::enter(State from, State to) {
+  switch (to) {
     case State::kTakingOff:
       hover_point_ = settings_.start;
       controller_.reset();
@@ -179,9 +165,7 @@ Result<State, trial::Refusal> FlightPipeline::event(Event e, trial::FailsafeActi
     default:
       break;
   }
-  if (e == Event::kFault || e == Event::kMocapLost || e == Event::kDescentEnded) ++stats_.faults;
-  if (state_ != State::kBlindDescent) stats_.blind_since = -1.0;
-  return next;
+  if (to != State::kBlindDescent) stats_.blind_since = -1.0;
 }
 
 bool FlightPipeline::coasting(double t) const {
@@ -232,7 +216,7 @@ std::optional<PlanRequest> FlightPipeline::take_plan_request() {
 
 void FlightPipeline::deliver(const PlanOutcome& o, const slq::Plan& plan) {
   awaiting_plan_ = false;
-  if (state_ != State::kTracking || o.requested_at < tracking_since_) return;
+  if (state() != State::kTracking || o.requested_at < tracking_since_) return;
   if (o.status != PlanStatus::kSolved) {
     // The solver refuses non-finite inputs and rollouts that diverge (from aggressive states
     // a warm start can). With a plan still to fly, keep flying it; with none, it is a fault
@@ -279,7 +263,7 @@ void FlightPipeline::track(double t) {
 
 control::Reference FlightPipeline::reference(double t) {
   const double hover = settings_.vehicle.hover_thrust();
-  switch (state_) {
+  switch (state()) {
     case State::kTracking:
     case State::kCommitted:
     case State::kGoalHover:
@@ -317,42 +301,13 @@ control::Reference FlightPipeline::reference(double t) {
   }
 }
 
-// In flight: the link's and the battery's faults first, as the link reports them (a failsafe's
-// way down already goes on without either); then position older than the limit is lost
-// (nothing is flown on it, the guided landing included: the blind descent, or the stop); a
-// quad outside the geofence takes the failsafe, and one that leaves it while already
-// descending is stopped, since that is no landing. In the blind descent, fresh mocap hands the
-// vehicle back to a guided landing.
-void FlightPipeline::check_failsafes(double t) {
-  if (!trial::is_flying(state_)) return;
-  if (!trial::is_descending(state_)) {
-    if (!vehicle_.link_alive) {
-      (void)fault(Fault::kLinkLost);
-    } else if (!std::isnan(vehicle_.battery_v) && vehicle_.battery_v < settings_.battery_land) {
-      (void)fault(Fault::kBatteryLow);
-    }
-  }
-  const bool fresh = estimator_.quad_fresh(t);
-  if (state_ == State::kBlindDescent) {
-    if (fresh) (void)event(Event::kMocapRegained);
-    return;
-  }
-  if (!fresh) {
-    (void)fault(Fault::kMocapStale);
-    return;
-  }
-  // The slack keeps a quad standing on the fence's floor (often z = 0) inside it despite
-  // mocap noise.
-  const Eigen::Array3d lo = settings_.geofence_min.array() - kFenceSlack;
-  const Eigen::Array3d hi = settings_.geofence_max.array() + kFenceSlack;
-  const Eigen::Array3d p = estimator_.quad_position().value().array();
-  if ((p < lo).any() || (p > hi).any()) {
-    (void)raise(Fault::kGeofence,
-                trial::is_descending(state_) ? trial::FailsafeAction::kStop : settings_.failsafe);
-  }
+control::AttitudeCommand FlightPipeline::tick(double t) {
+  const control::AttitudeCommand c = step(t);
+  sync_faults();
+  return c;
 }
 
-control::AttitudeCommand FlightPipeline::tick(double t) {
+control::AttitudeCommand FlightPipeline::step(double t) {
   // Ticks need not be evenly spaced (the real-time daemon ticks on each mocap frame, with the
   // control period as the longest wait): the loop integrates over the time that passed.
   const double since = t - last_tick_;
@@ -363,17 +318,17 @@ control::AttitudeCommand FlightPipeline::tick(double t) {
     coast_.sample_time = estimator_.quad_position().last_time();
     coast_.seen_at = t;
   }
-  check_failsafes(t);
-  if (state_ == State::kLanding && landing_started_ < 0.0) landing_started_ = t;
-  if (state_ == State::kTakingOff && takeoff_started_ < 0.0) takeoff_started_ = t;
-  if (state_ == State::kBlindDescent && stats_.blind_since < 0.0) stats_.blind_since = t;
+  commander_.check_failsafes({estimator_.quad_fresh(t), estimator_.quad_position().value()});
+  if (state() == State::kLanding && landing_started_ < 0.0) landing_started_ = t;
+  if (state() == State::kTakingOff && takeoff_started_ < 0.0) takeoff_started_ = t;
+  if (state() == State::kBlindDescent && stats_.blind_since < 0.0) stats_.blind_since = t;
 
   // Still or not by the fit; an empty fit (just after a gap) is not still.
   const Eigen::Vector3d p = estimator_.quad_motion().valid() ? estimator_.quad_motion().position()
                                                              : estimator_.quad_position().value();
   const double speed =
       estimator_.quad_motion().valid() ? estimator_.quad_motion().velocity().norm() : 1e9;
-  switch (state_) {
+  switch (state()) {
     case State::kTakingOff:
       if ((p - hover_point_).norm() < kSettledDistance && speed < kSettledSpeed) {
         if (settled_since_ < 0.0) settled_since_ = t;
@@ -381,7 +336,7 @@ control::AttitudeCommand FlightPipeline::tick(double t) {
       } else {
         settled_since_ = -1.0;
       }
-      if (state_ != State::kTakingOff) break;
+      if (state() != State::kTakingOff) break;
       if (t - takeoff_started_ >= kRespondWithin && p[2] - takeoff_from_[2] < kRespondRise) {
         (void)fault(Fault::kNoResponse);
       } else if (t - takeoff_started_ > settings_.takeoff_timeout +
@@ -417,10 +372,7 @@ control::AttitudeCommand FlightPipeline::tick(double t) {
         // On the floor while the landing's reference was still well above it: the vehicle
         // came down by itself (its link lost, its own watchdog, a crash), not by this landing.
         const double reference = landing_height_ - kLandingSpeed * (t - landing_started_);
-        if (reference > kFellAbove) {
-          stats_.last_fault = Fault::kFell;
-          ++stats_.faults;
-        }
+        if (reference > kFellAbove) commander_.record(Fault::kFell);
         (void)event(Event::kLanded);
       }
       break;
@@ -437,7 +389,7 @@ control::AttitudeCommand FlightPipeline::tick(double t) {
       break;
   }
 
-  if (!trial::is_flying(state_)) {
+  if (!trial::is_flying(state())) {
     controller_.reset();
     return control::AttitudeCommand{};  // zero thrust: motors off, and the thrust lock released
   }
@@ -461,8 +413,9 @@ control::AttitudeCommand FlightPipeline::tick(double t) {
   // The trial's flight keeps the thrust floor; a take-off and a landing, slow and near hover,
   // keep the whole range (with the floor a take-off stopped by SIGTERM overshot 5 cm more and
   // touched down at 0.7 m/s instead of 0.5).
-  controller_.set_thrust_floor(trial::is_trial_flight(state_) ? settings_.vehicle.thrust_min : 0.0);
-  controller_.set_floor_guard(trial::is_trial_flight(state_)
+  controller_.set_thrust_floor(trial::is_trial_flight(state()) ? settings_.vehicle.thrust_min
+                                                               : 0.0);
+  controller_.set_floor_guard(trial::is_trial_flight(state())
                                   ? control::FloorGuard::floor_over(settings_.geofence_min[2])
                                   : NAN,
                               settings_.vehicle.hover_thrust(), settings_.vehicle.gravity);
@@ -482,7 +435,7 @@ control::AttitudeCommand FlightPipeline::tick(double t) {
 // scale is frozen from the throw to the goal) nor on a coasting loop.
 bool FlightPipeline::learning_thrust(double t) const {
   if (!settings_.learn_thrust_scale || coasting(t)) return false;
-  switch (state_) {
+  switch (state()) {
     case State::kHovering:
     case State::kWaitingForThrow:
       return true;

@@ -24,6 +24,7 @@
 #include "core/flight/mocap_frame.hpp"
 #include "core/flight/pipeline_settings.hpp"
 #include "core/flight/plan_request.hpp"
+#include "core/flight/trial_commander.hpp"
 #include "core/flight/vehicle_health.hpp"
 #include "core/slq/plan.hpp"
 #include "core/trial/state_machine.hpp"
@@ -47,7 +48,7 @@ struct PipelineStats {
   double thrust_scale = 1.0;  // learned in hover, frozen in a trial (estimation/thrust_scale)
 };
 
-class FlightPipeline {
+class FlightPipeline final : private StateEntry {
  public:
   explicit FlightPipeline(const PipelineSettings& settings);
 
@@ -56,10 +57,10 @@ class FlightPipeline {
   // while the vehicle holds its hover (nothing planned is flown). An arm must pass every
   // arming check (arming_checks.hpp); the one it failed is last_arm_refusal().
   Result<trial::State, trial::Refusal> command(trial::Event event, bool dry = false);
-  std::optional<ArmCheck> last_arm_refusal() const { return last_arm_refusal_; }
+  std::optional<ArmCheck> last_arm_refusal() const { return commander_.last_arm_refusal(); }
   // The vehicle's link, battery and firmware, as its link last reported them: what arming
   // checks and what the link and battery failsafes watch. Reported before every tick.
-  void on_vehicle(const VehicleHealth& health) { vehicle_ = health; }
+  void on_vehicle(const VehicleHealth& health) { commander_.on_vehicle(health); }
   // At start-up, a vehicle found in the air (fresh mocap above the ground, its link up):
   // taken over and landed from where it is (Disarmed → Landing). Refused otherwise.
   Result<trial::State, trial::Refusal> take_over(double t);
@@ -85,7 +86,7 @@ class FlightPipeline {
   // tracking, or for an earlier trial, are dropped.
   void deliver(const PlanOutcome& outcome, const slq::Plan& plan);
 
-  trial::State state() const { return state_; }
+  trial::State state() const { return commander_.state(); }
   const PipelineStats& stats() const { return stats_; }
   const slq::Plan& flying_plan() const { return flying_; }
   // The hoop prediction of the last successful replan, if any.
@@ -94,13 +95,16 @@ class FlightPipeline {
   const PipelineSettings& settings() const { return settings_; }
 
  private:
-  // Applies the transition, if allowed, and what entering the new state takes; `failsafe` is
-  // the configured one unless a case needs the stop.
-  Result<trial::State, trial::Refusal> event(trial::Event e);
-  Result<trial::State, trial::Refusal> event(trial::Event e, trial::FailsafeAction failsafe);
-  void check_failsafes(double t);
+  // What entering a state takes: the loop reset, a take-off's or a landing's start, ... The
+  // commander calls it on every change.
+  void enter(trial::State from, trial::State to) override;
+  // tick() before the fault record is synced.
+  control::AttitudeCommand step(double t);
+  // The trial's progress, to the commander.
+  Result<trial::State, trial::Refusal> event(trial::Event e) { return commander_.event(e); }
   ArmingFacts arming_facts() const;
-  Result<trial::State, trial::Refusal> raise(Fault why, trial::FailsafeAction failsafe);
+  // The commander's fault count and last fault, into stats_ (after each call into the pipeline).
+  void sync_faults();
   // The hover thrust the vehicle is really using: nominal plus the altitude loop's integral.
   double used_hover_thrust() const;
   void request_replan(double t);
@@ -113,9 +117,7 @@ class FlightPipeline {
 
   PipelineSettings settings_;
   double thrust_limit_;
-  VehicleHealth vehicle_;
-  std::optional<ArmCheck> last_arm_refusal_;
-  trial::State state_ = trial::State::kDisarmed;
+  TrialCommander commander_;
 
   MocapEstimator estimator_;
   estimation::ThrustScale thrust_scale_;
