@@ -27,6 +27,8 @@ if(HOOP_BUILD_TESTS)
     core/flight/crossing_time_test.cpp
     core/flight/arming_checks_test.cpp
     core/flight/trial_commander_test.cpp
+    core/flight/reference_generator_test.cpp
+    core/flight/replan_schedule_test.cpp
     core/flight/failsafe_test.cpp
     core/flight/mocap_estimator_test.cpp
     core/flight/flight_pipeline_test.cpp

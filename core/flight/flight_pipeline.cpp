@@ -25,20 +25,14 @@ constexpr double kSettledFor = 0.3;        // s
 constexpr double kScaleTimeConstant = 0.4;  // s
 constexpr double kScaleLowest = 0.7;
 constexpr double kScaleHighest = 1.4;
-constexpr double kPassedAfter = 0.15;   // s after t_wp the crossing is behind us
 constexpr double kGoalSettleFor = 1.0;  // s at the goal after the plan ends
-constexpr double kLandingSpeed = 0.4;   // m/s down
 // No new quad sample for this long (six frames at 120 Hz, whatever the mocap's latency): the
 // loop coasts. Feedback on a position that no longer moves chased the plan's reference to a
 // 60° tilt within the 0.25 s a stall is ridden out (the fault harness's mocap cut in Tracking
 // left at 1.9 m/s with nothing to brake by). Coasting, the plan's feed-forward is flown with
 // the tracking error held at its last measured value: the vehicle does what the plan expects,
 // and the plan's velocity is what the vehicle is believed to have.
-constexpr double kCoastAfter = 0.05;  // s
-// A take-off climbs to the start along a reference at this speed rather than stepping to it:
-// a step saturated the thrust (60000 for 0.4 s, 3.7 m/s up at 0.6 m), and a fault in that
-// climb left the vehicle metres above its hover (docs/failsafes.md).
-constexpr double kTakeoffSpeed = 0.6;   // m/s
+constexpr double kCoastAfter = 0.05;    // s
 constexpr double kLandedHeight = 0.06;  // m
 constexpr double kFellAbove = 0.3;      // m of landing still to go: on the floor, it fell
 // Take-off: after this long, a vehicle that has not risen this far does not respond to thrust
@@ -60,8 +54,10 @@ FlightPipeline::FlightPipeline(const PipelineSettings& s)
       estimator_({s.observer_cutoff_hz, s.observer_max_gap, s.mocap_stale, s.vehicle.gravity}),
       thrust_scale_(kScaleTimeConstant, kScaleLowest, kScaleHighest),
       controller_(s.tracking, thrust_limit_, s.vehicle.thrust_min),
-      flying_(s.planner.knots),
-      hover_point_(s.start) {}
+      schedule_(s.replan_period, s.control_period, s.commit_after_replans, s.commit_window),
+      references_(s.start, s.vehicle.hover_thrust(), s.tracking.lookahead,
+                  s.tracking.feedforward_lookahead),
+      flying_(s.planner.knots) {}
 
 Result<State, trial::Refusal> FlightPipeline::command(Event e, bool dry) {
   if (dry && e != Event::kTrigger) {
@@ -112,14 +108,12 @@ Result<State, trial::Refusal> FlightPipeline::fault(Fault why) {
 void FlightPipeline::enter(State from, State to) {
   switch (to) {
     case State::kTakingOff:
-      hover_point_ = settings_.start;
+      references_.take_off(estimator_.quad_position().value(), settings_.start);
       controller_.reset();
       // Each flight learns its own scale: the last one's battery and payload are not this one's.
       thrust_scale_.reset();
       stats_.thrust_scale = thrust_scale_.scale();
       controller_.set_thrust_limit(thrust_limit_);
-      takeoff_started_ = -1.0;  // the next tick stamps it
-      takeoff_from_ = estimator_.quad_position().value();
       break;
     case State::kTracking:
       stats_.replans = 0;
@@ -128,15 +122,14 @@ void FlightPipeline::enter(State from, State to) {
       stats_.planner_busy = 0;
       flying_.valid = false;
       request_.reset();
-      tracking_since_ = last_tick_;
-      next_replan_ = -1e9;  // now
+      schedule_.start(last_tick_);
       break;
     case State::kWaitingForThrow:
       waiting_since_ = -1.0;  // the next tick stamps it
       break;
     case State::kHovering:
       settled_since_ = -1.0;
-      if (from == State::kGoalHover && !stats_.dry) hover_point_ = settings_.goal;
+      if (from == State::kGoalHover && !stats_.dry) references_.hold(settings_.goal);
       stats_.dry = false;  // a trial, dry or not, ends here
       break;
     case State::kGoalHover:
@@ -144,12 +137,8 @@ void FlightPipeline::enter(State from, State to) {
       break;
     case State::kLanding:
       stats_.dry = false;
-      landing_started_ = -1.0;  // the next tick stamps it
-      landing_height_ = estimator_.quad_position().has_sample()
-                            ? estimator_.quad_position().value()[2]
-                            : hover_point_[2];
-      hover_point_ = estimator_.quad_position().has_sample() ? estimator_.quad_position().value()
-                                                             : hover_point_;
+      references_.land(estimator_.quad_position().has_sample() ? estimator_.quad_position().value()
+                                                               : references_.hold_point());
       break;
     case State::kBlindDescent:
       stats_.blind_since = -1.0;  // the next tick stamps it
@@ -184,7 +173,7 @@ void FlightPipeline::on_mocap(const MocapFrame& f) {
 }
 
 void FlightPipeline::request_replan(double t) {
-  if (awaiting_plan_) {
+  if (schedule_.awaiting()) {
     ++stats_.planner_busy;  // the planner has not answered the last one: skip this slot
     return;
   }
@@ -210,13 +199,13 @@ void FlightPipeline::request_replan(double t) {
 std::optional<PlanRequest> FlightPipeline::take_plan_request() {
   std::optional<PlanRequest> r;
   r.swap(request_);
-  if (r) awaiting_plan_ = true;
+  if (r) schedule_.asked();
   return r;
 }
 
 void FlightPipeline::deliver(const PlanOutcome& o, const slq::Plan& plan) {
-  awaiting_plan_ = false;
-  if (state() != State::kTracking || o.requested_at < tracking_since_) return;
+  schedule_.answered();
+  if (state() != State::kTracking || !schedule_.current(o.requested_at)) return;
   if (o.status != PlanStatus::kSolved) {
     // The solver refuses non-finite inputs and rollouts that diverge (from aggressive states
     // a warm start can). With a plan still to fly, keep flying it; with none, it is a fault
@@ -241,64 +230,15 @@ void FlightPipeline::deliver(const PlanOutcome& o, const slq::Plan& plan) {
   apply_commit_rule(o.requested_at);
 }
 
-// Commit after enough replans, or once the crossing is closer than the window, measured from
-// the time the last replan was asked for (not when its answer came).
+// `t`: when the last replan was asked for (not when its answer came).
 void FlightPipeline::apply_commit_rule(double t) {
-  if (stats_.replans >= settings_.commit_after_replans ||
-      (stats_.replans > 0 && stats_.t_wp - t < settings_.commit_window)) {
-    (void)event(Event::kCommit);
-  }
+  if (schedule_.commit_due(stats_.replans, stats_.t_wp, t)) (void)event(Event::kCommit);
 }
 
 // Replans on the schedule and commits by the rule; the crossing passes at t_wp.
 void FlightPipeline::track(double t) {
-  // On a fixed grid from the first replan, half a tick of tolerance: t + period lands a
-  // hair past the tick it means, and must not slip to the next one.
-  if (t + 0.5 * settings_.control_period >= next_replan_) {
-    next_replan_ = (next_replan_ < -1e8 ? t : next_replan_) + settings_.replan_period;
-    request_replan(t);
-  }
-  if (stats_.replans > 0 && t > stats_.t_wp + kPassedAfter) (void)event(Event::kPassed);
-}
-
-control::Reference FlightPipeline::reference(double t) {
-  const double hover = settings_.vehicle.hover_thrust();
-  switch (state()) {
-    case State::kTracking:
-    case State::kCommitted:
-    case State::kGoalHover:
-      if (stats_.dry) return control::hover_reference(hover_point_, 0.0, hover);  // held
-      if (flying_.valid && t <= flying_.time(flying_.knots())) {
-        control::Reference r = control::reference_at(flying_, t + settings_.tracking.lookahead);
-        const control::Reference ahead =
-            control::reference_at(flying_, t + settings_.tracking.feedforward_lookahead);
-        r.roll = ahead.roll;
-        r.pitch = ahead.pitch;
-        r.thrust = ahead.thrust;
-        return r;
-      }
-      return control::hover_reference(flying_.valid ? settings_.goal : hover_point_, 0.0, hover);
-    case State::kTakingOff: {
-      const Eigen::Vector3d path = hover_point_ - takeoff_from_;
-      const double length = path.norm();
-      const double along = takeoff_started_ < 0.0 ? 0.0 : kTakeoffSpeed * (t - takeoff_started_);
-      if (length < 1e-6 || along >= length)
-        return control::hover_reference(hover_point_, 0.0, hover);
-      control::Reference r =
-          control::hover_reference(takeoff_from_ + path * (along / length), 0.0, hover);
-      r.velocity = path * (kTakeoffSpeed / length);
-      return r;
-    }
-    case State::kLanding: {
-      Eigen::Vector3d p = hover_point_;
-      p[2] = std::max(0.0, landing_height_ - kLandingSpeed * (t - landing_started_));
-      control::Reference r = control::hover_reference(p, 0.0, hover);
-      r.velocity[2] = p[2] > 0.0 ? -kLandingSpeed : 0.0;
-      return r;
-    }
-    default:
-      return control::hover_reference(hover_point_, 0.0, hover);
-  }
+  if (schedule_.due(t)) request_replan(t);
+  if (stats_.replans > 0 && ReplanSchedule::passed(stats_.t_wp, t)) (void)event(Event::kPassed);
 }
 
 control::AttitudeCommand FlightPipeline::tick(double t) {
@@ -319,8 +259,7 @@ control::AttitudeCommand FlightPipeline::step(double t) {
     coast_.seen_at = t;
   }
   commander_.check_failsafes({estimator_.quad_fresh(t), estimator_.quad_position().value()});
-  if (state() == State::kLanding && landing_started_ < 0.0) landing_started_ = t;
-  if (state() == State::kTakingOff && takeoff_started_ < 0.0) takeoff_started_ = t;
+  references_.stamp(state(), t);
   if (state() == State::kBlindDescent && stats_.blind_since < 0.0) stats_.blind_since = t;
 
   // Still or not by the fit; an empty fit (just after a gap) is not still.
@@ -330,17 +269,18 @@ control::AttitudeCommand FlightPipeline::step(double t) {
       estimator_.quad_motion().valid() ? estimator_.quad_motion().velocity().norm() : 1e9;
   switch (state()) {
     case State::kTakingOff:
-      if ((p - hover_point_).norm() < kSettledDistance && speed < kSettledSpeed) {
+      if ((p - references_.hold_point()).norm() < kSettledDistance && speed < kSettledSpeed) {
         if (settled_since_ < 0.0) settled_since_ = t;
         if (t - settled_since_ >= kSettledFor) (void)event(Event::kReachedHover);
       } else {
         settled_since_ = -1.0;
       }
       if (state() != State::kTakingOff) break;
-      if (t - takeoff_started_ >= kRespondWithin && p[2] - takeoff_from_[2] < kRespondRise) {
+      if (t - references_.takeoff_started() >= kRespondWithin &&
+          p[2] - references_.takeoff_from()[2] < kRespondRise) {
         (void)fault(Fault::kNoResponse);
-      } else if (t - takeoff_started_ > settings_.takeoff_timeout +
-                                            (hover_point_ - takeoff_from_).norm() / kTakeoffSpeed) {
+      } else if (t - references_.takeoff_started() >
+                 settings_.takeoff_timeout + references_.takeoff_duration()) {
         (void)fault(Fault::kTakeoffTimeout);
       }
       break;
@@ -359,7 +299,7 @@ control::AttitudeCommand FlightPipeline::step(double t) {
       track(t);
       break;
     case State::kCommitted:
-      if (t > stats_.t_wp + kPassedAfter) (void)event(Event::kPassed);
+      if (ReplanSchedule::passed(stats_.t_wp, t)) (void)event(Event::kPassed);
       break;
     case State::kGoalHover:
       if (!flying_.valid || t > flying_.time(flying_.knots())) {
@@ -371,8 +311,7 @@ control::AttitudeCommand FlightPipeline::step(double t) {
       if (p[2] < kLandedHeight && speed < kSettledSpeed) {
         // On the floor while the landing's reference was still well above it: the vehicle
         // came down by itself (its link lost, its own watchdog, a crash), not by this landing.
-        const double reference = landing_height_ - kLandingSpeed * (t - landing_started_);
-        if (reference > kFellAbove) commander_.record(Fault::kFell);
+        if (references_.landing_height(t) > kFellAbove) commander_.record(Fault::kFell);
         (void)event(Event::kLanded);
       }
       break;
@@ -395,7 +334,7 @@ control::AttitudeCommand FlightPipeline::step(double t) {
   }
   control::Measurement m;
   const model::State x = estimator_.quad_state(t);
-  const control::Reference r = reference(t);
+  const control::Reference r = references_.at(state(), t, flying_, settings_.goal, stats_.dry);
   m.euler = x.segment<3>(model::kEuler);
   if (coasting(t)) {
     m.position = r.position + coast_.position_error;

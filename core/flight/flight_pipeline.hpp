@@ -1,7 +1,13 @@
 #pragma once
-// Everything between a mocap frame and a setpoint, for one vehicle: observers, the hoop
-// predictor, the SLQ planner with its replan-and-commit schedule, the position loop and the
-// trial state machine (docs/design.md "The controller", "The trial state machine").
+// Everything between a mocap frame and an attitude command, for one vehicle, as a composition
+// of one-idea units (docs/design.md "The controller", "The trial state machine"):
+//   - MocapEstimator: the observers, outlier gates and motion fits (mocap_estimator.hpp);
+//   - TrialCommander: the trial state, arming checks and failsafes (trial_commander.hpp);
+//   - ReplanSchedule: when to replan, commit and call the crossing passed (replan_schedule.hpp);
+//   - ReferenceGenerator: what the loop tracks in each state (reference_generator.hpp);
+//   - the position loop (control/position_controller.hpp), the thrust scale learned in hover
+//     (estimation/thrust_scale.hpp) and the blind descent (blind_descent.hpp).
+// What is left here is the trial's progress from tick to tick and what entering a state takes.
 //
 // It is driven from outside: on_mocap() for every frame, tick() every control period. When a
 // replan is due, tick() leaves a PlanRequest for the planner task (take_plan_request()), which
@@ -24,6 +30,8 @@
 #include "core/flight/mocap_frame.hpp"
 #include "core/flight/pipeline_settings.hpp"
 #include "core/flight/plan_request.hpp"
+#include "core/flight/reference_generator.hpp"
+#include "core/flight/replan_schedule.hpp"
 #include "core/flight/trial_commander.hpp"
 #include "core/flight/vehicle_health.hpp"
 #include "core/slq/plan.hpp"
@@ -110,7 +118,6 @@ class FlightPipeline final : private StateEntry {
   void request_replan(double t);
   void apply_commit_rule(double t);
   void track(double t);
-  control::Reference reference(double t);
   // Whether the vehicle is holding a hover the thrust scale may be learned from.
   bool learning_thrust(double t) const;
   control::AttitudeCommand send(control::AttitudeCommand c) const;
@@ -125,17 +132,12 @@ class FlightPipeline final : private StateEntry {
   control::PositionController controller_;
 
   std::optional<PlanRequest> request_;
-  bool awaiting_plan_ = false;
-  double tracking_since_ = 0.0;
+  ReplanSchedule schedule_;
+  ReferenceGenerator references_;
   double last_tick_ = 0.0;
   double tick_dt_ = 0.0;  // this tick's time since the last
   slq::Plan flying_;
-  double next_replan_ = 0.0;
   double settled_since_ = -1.0;
-  double landing_height_ = 0.0;
-  double landing_started_ = -1.0;
-  double takeoff_started_ = -1.0;
-  Eigen::Vector3d takeoff_from_ = Eigen::Vector3d::Zero();  // where the take-off began
   BlindPlan blind_;
   // The loop's memory for coasting through a mocap gap (kCoastAfter in the .cpp).
   struct Coast {
@@ -148,7 +150,6 @@ class FlightPipeline final : private StateEntry {
   bool coasting(double t) const;
   double waiting_since_ = -1.0;
   double goal_reached_at_ = -1.0;
-  Eigen::Vector3d hover_point_;
   PipelineStats stats_;
 };
 

@@ -1,0 +1,63 @@
+#pragma once
+// The reference the position loop tracks, by trial state: the plan in a trial's flight (its
+// position and velocity at t + tracking.lookahead, its attitude and thrust feed-forward at
+// t + tracking.feedforward_lookahead), a climb to the start along a line at kTakeoffSpeed, a
+// descent at kLandingSpeed from where the landing began, and a still hover at the hold point
+// otherwise (docs/design.md "The controller"). It keeps the profiles' start points and times;
+// the pipeline says when a profile begins. Allocation-free; never throws.
+
+#include <Eigen/Core>
+
+#include "core/control/position_controller.hpp"
+#include "core/slq/plan.hpp"
+#include "core/trial/state_machine.hpp"
+
+namespace hoop::flight {
+
+class ReferenceGenerator {
+ public:
+  // A take-off climbs to the start along a reference at this speed rather than stepping to
+  // it: a step saturated the thrust (60000 for 0.4 s, 3.7 m/s up at 0.6 m), and a fault in
+  // that climb left the vehicle metres above its hover (docs/failsafes.md).
+  static constexpr double kTakeoffSpeed = 0.6;  // m/s
+  static constexpr double kLandingSpeed = 0.4;  // m/s down
+
+  // `hold`: the first hold point (the start); `hover_thrust` (N) is every hover's feed-forward.
+  ReferenceGenerator(const Eigen::Vector3d& hold, double hover_thrust, double lookahead,
+                     double feedforward_lookahead);
+
+  const Eigen::Vector3d& hold_point() const { return hold_; }
+  void hold(const Eigen::Vector3d& point) { hold_ = point; }
+  // A take-off from `from` up to the hold point `to`; its climb is timed from the next stamp.
+  void take_off(const Eigen::Vector3d& from, const Eigen::Vector3d& to);
+  // A landing straight down from `at`, which it holds; timed from the next stamp.
+  void land(const Eigen::Vector3d& at);
+  // The tick's time, in `state`: a take-off's or a landing's profile begins at the first tick
+  // of its state.
+  void stamp(trial::State state, double t);
+
+  double takeoff_started() const { return takeoff_started_; }
+  const Eigen::Vector3d& takeoff_from() const { return takeoff_from_; }
+  // s the take-off's climb takes at kTakeoffSpeed.
+  double takeoff_duration() const { return (hold_ - takeoff_from_).norm() / kTakeoffSpeed; }
+  // m: where the landing's reference is at t (below 0: the profile is past the floor).
+  double landing_height(double t) const {
+    return landing_from_ - kLandingSpeed * (t - landing_started_);
+  }
+
+  // The reference at t in `state`. `flying` is the plan in flight (invalid: none); past its
+  // end a trial holds `goal`. `dry`: a dry-run trial, which holds the hover throughout.
+  control::Reference at(trial::State state, double t, const slq::Plan& flying,
+                        const Eigen::Vector3d& goal, bool dry) const;
+
+ private:
+  Eigen::Vector3d hold_;
+  double hover_thrust_;
+  double lookahead_, feedforward_lookahead_;
+  Eigen::Vector3d takeoff_from_ = Eigen::Vector3d::Zero();
+  double takeoff_started_ = -1.0;
+  double landing_from_ = 0.0;
+  double landing_started_ = -1.0;
+};
+
+}  // namespace hoop::flight
