@@ -14,6 +14,7 @@ add_library(hoop_daemon STATIC
   flight_runtime.cpp
   flight_tasks.cpp
   dds_telemetry.cpp
+  flight_log_columns.cpp
   log_writer.cpp
   logging.cpp
   pose_stream.cpp

@@ -342,8 +342,7 @@ void FlightRuntime::after_tick(double now, const firmware::LegacySetpoint& setpo
       row.hoop[i] = view_.hoop.position[i];
     }
     row.setpoint = setpoint;
-    row.replans = view_.replans;
-    row.plan = pipeline_.has_plan();
+    row.decisions = pipeline_.last_tick();
     telemetry_.push(row);
   }
 }

@@ -109,9 +109,8 @@ struct TelemetryRow {
   trial::State state = trial::State::kDisarmed;
   bool quad_valid = false, hoop_valid = false;
   double quad[3] = {0, 0, 0}, hoop[3] = {0, 0, 0};  // last valid positions
-  firmware::LegacySetpoint setpoint;
-  int replans = 0;
-  bool plan = false;  // flying a plan
+  firmware::LegacySetpoint setpoint;                // as sent
+  flight::TickRecord decisions;  // what the pipeline decided (core/flight/tick_record.hpp)
 };
 
 struct RuntimeLimits {

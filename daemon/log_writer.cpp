@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "daemon/flight_log_columns.hpp"
 #include "io/monotonic_clock.hpp"
 
 namespace hoop::daemon {
@@ -16,10 +17,6 @@ namespace hoop::daemon {
 namespace {
 
 constexpr double kFlushEvery = 1.0;  // s: at most this much of a flight is lost to a crash
-constexpr char kHeader[] =
-    "t,flight,state,quad_tracked,quad_x,quad_y,quad_z,hoop_tracked,hoop_x,hoop_y,hoop_z,"
-    "roll_deg,pitch_deg,yaw_rate_deg_s,thrust,replans,plan\n";
-
 // "20261217T021502.123Z": UTC to the millisecond.
 std::string utc_stamp() {
   timespec now{};
@@ -33,15 +30,6 @@ std::string utc_stamp() {
 
 bool flying(trial::State s) {
   return s != trial::State::kDisarmed;
-}
-
-std::string row_text(const TelemetryRow& r) {
-  return fmt::format(
-      "{:.4f},{},{},{:d},{:.4f},{:.4f},{:.4f},{:d},{:.4f},{:.4f},{:.4f},{:.3f},{:.3f},"
-      "{:.3f},{},{},{:d}\n",
-      r.t, r.flight, trial::to_string(r.state), r.quad_valid, r.quad[0], r.quad[1], r.quad[2],
-      r.hoop_valid, r.hoop[0], r.hoop[1], r.hoop[2], r.setpoint.roll_deg, r.setpoint.pitch_deg,
-      r.setpoint.yaw_rate_deg_s, r.setpoint.thrust, r.replans, r.plan);
 }
 
 }  // namespace
@@ -114,18 +102,19 @@ void LogWriter::write(const TelemetryRow& r) {
   if (file_ && r.flight != file_flight_) close_file();  // a Disarmed spell shorter than a row
   if (!flying(r.state)) {
     if (file_) {
-      file_->add(row_text(r));  // the disarmed row ends its own flight's file
+      file_->add(flight_log_row(r));  // the disarmed row ends its own flight's file
       close_file();
     }
     return;
   }
   if (!file_) open_file(r);
-  if (file_) file_->add(row_text(r));
+  if (file_) file_->add(flight_log_row(r));
 }
 
 void LogWriter::open_file(const TelemetryRow& r) {
-  auto file = FlightLogFile::create(
-      directory_, vehicle_ + "-" + utc_stamp() + "-f" + std::to_string(r.flight), kHeader, write_);
+  auto file = FlightLogFile::create(directory_,
+                                    vehicle_ + "-" + utc_stamp() + "-f" + std::to_string(r.flight),
+                                    flight_log_header(), write_);
   if (!file) {
     if (!reported_open_error_) {
       spdlog::warn("flight log: {}; this flight is not logged (logging.directory)",

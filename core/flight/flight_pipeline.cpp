@@ -16,6 +16,10 @@ using trial::State;
 // fitted speed below this, for this long. On the fit, not the observer: the observer's speed
 // under 1 mm of mocap noise reads about 0.15 m/s still, and no take-off ever settled; the
 // fit's noise at 3 mm is under 1 mm and 0.01 m/s per axis.
+Vec3 vec3(const Eigen::Vector3d& v) {
+  return {v[0], v[1], v[2]};
+}
+
 constexpr double kSettledDistance = 0.05;  // m
 constexpr double kSettledSpeed = 0.1;      // m/s
 constexpr double kSettledFor = 0.3;        // s
@@ -220,6 +224,7 @@ void FlightPipeline::deliver(const PlanOutcome& o, const slq::Plan& plan) {
     return;
   }
   flying_ = plan;  // same sizes: the vectors' storage is reused, nothing allocated
+  ++plans_;
   waypoint_.emplace(o.waypoint);
   stats_.t_wp = o.waypoint.t_wp;
   stats_.last_solve_ms = static_cast<double>(o.solve_ns) * 1e-6;
@@ -242,9 +247,33 @@ void FlightPipeline::track(double t) {
 }
 
 control::AttitudeCommand FlightPipeline::tick(double t) {
+  record_.quad_position = record_.quad_velocity = record_.quad_euler = kUnknown;
+  record_.reference_position = record_.reference_velocity = kUnknown;
+  record_.coasting = false;
   const control::AttitudeCommand c = step(t);
   sync_faults();
+  record(t, c);
   return c;
+}
+
+void FlightPipeline::record(double t, const control::AttitudeCommand& c) {
+  TickRecord& r = record_;
+  r.t = t;
+  r.hoop_position =
+      estimator_.hoop_motion().valid() ? vec3(estimator_.hoop_motion().position()) : kUnknown;
+  r.hoop_velocity =
+      estimator_.hoop_motion().valid() ? vec3(estimator_.hoop_motion().velocity()) : kUnknown;
+  r.plan = flying_.valid ? plans_ : 0;
+  r.t_wp = waypoint_ ? waypoint_->crossing_time() : NAN;
+  r.predicted_centre =
+      waypoint_ ? vec3(slq::ProjectileWaypoint::centre(waypoint_->params(), r.t_wp)) : kUnknown;
+  r.replans = stats_.replans;
+  r.command = c;
+  r.thrust_scale = thrust_scale_.scale();
+  r.link_alive = commander_.vehicle().link_alive;
+  r.battery_v = commander_.vehicle().battery_v;
+  r.last_fault = commander_.last_fault();
+  r.outliers = estimator_.outliers();
 }
 
 control::AttitudeCommand FlightPipeline::step(double t) {
@@ -349,6 +378,12 @@ control::AttitudeCommand FlightPipeline::step(double t) {
     }
   }
   coast_.velocity = m.velocity;
+  record_.quad_position = vec3(m.position);
+  record_.quad_velocity = vec3(m.velocity);
+  record_.quad_euler = vec3(m.euler);
+  record_.coasting = coasting(t);
+  record_.reference_position = vec3(r.position);
+  record_.reference_velocity = vec3(r.velocity);
   // The trial's flight keeps the thrust floor; a take-off and a landing, slow and near hover,
   // keep the whole range (with the floor a take-off stopped by SIGTERM overshot 5 cm more and
   // touched down at 0.7 m/s instead of 0.5).

@@ -32,6 +32,7 @@
 #include "core/flight/plan_request.hpp"
 #include "core/flight/reference_generator.hpp"
 #include "core/flight/replan_schedule.hpp"
+#include "core/flight/tick_record.hpp"
 #include "core/flight/trial_commander.hpp"
 #include "core/flight/vehicle_health.hpp"
 #include "core/slq/plan.hpp"
@@ -96,6 +97,8 @@ class FlightPipeline final : private StateEntry {
 
   trial::State state() const { return commander_.state(); }
   const PipelineStats& stats() const { return stats_; }
+  // What the last tick decided (the flight log's row): estimate, plan, reference, command.
+  const TickRecord& last_tick() const { return record_; }
   const slq::Plan& flying_plan() const { return flying_; }
   // The hoop prediction of the last successful replan, if any.
   const std::optional<slq::ProjectileWaypoint>& waypoint() const { return waypoint_; }
@@ -108,6 +111,7 @@ class FlightPipeline final : private StateEntry {
   void enter(trial::State from, trial::State to) override;
   // tick() before the fault record is synced.
   control::AttitudeCommand step(double t);
+  void record(double t, const control::AttitudeCommand& command);
   // The trial's progress, to the commander.
   Result<trial::State, trial::Refusal> event(trial::Event e) { return commander_.event(e); }
   ArmingFacts arming_facts() const;
@@ -151,6 +155,8 @@ class FlightPipeline final : private StateEntry {
   double waiting_since_ = -1.0;
   double goal_reached_at_ = -1.0;
   PipelineStats stats_;
+  std::uint64_t plans_ = 0;  // solved plans flown since construction: each plan's number
+  TickRecord record_;
 };
 
 }  // namespace hoop::flight

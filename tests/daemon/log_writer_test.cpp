@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "daemon/flight_log_columns.hpp"
 #include "tests/daemon/runtime_rig.hpp"
 
 namespace hoop::daemon {
@@ -145,6 +146,50 @@ TEST(LogWriter, RowsReachTheDiskWithinASecond) {
   EXPECT_EQ(lines(read(files[0])), first) << "buffered: half a second since the last flush";
   l.writer.drain(11.0);
   EXPECT_EQ(lines(read(files[0])), first + 10) << "a second since the last flush";
+}
+
+// A flight's rows carry what the pipeline decided, in the columns the header names
+// (daemon/flight_log_columns.hpp): on the ground none of the loop's values, in the take-off
+// the estimate it flew on, its reference and the thrust it commanded.
+TEST(LogWriter, RowsRecordWhatThePipelineDecided) {
+  Logged l;
+  const Eigen::Vector3d floor(-1, 0, 0);
+  l.rig.steady(floor, 10, l.t);
+  ASSERT_TRUE(l.rig.command(Event::kArm, l.t).ok);
+  l.rig.steady(floor, 4, l.t);
+  ASSERT_TRUE(l.rig.command(Event::kTakeoff, l.t).ok);
+  l.rig.steady(floor, 4, l.t);
+  l.writer.drain(5.0);
+  const auto files = l.dir.files();
+  ASSERT_EQ(files.size(), 1u);
+  std::istringstream text(read(files[0]));
+  std::string line;
+  std::getline(text, line);
+  EXPECT_EQ(line + "\n", flight_log_header());
+  std::vector<std::string> names;
+  for (std::stringstream ss(line); std::getline(ss, line, ',');) names.push_back(line);
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  bool armed = false, taking_off = false;
+  while (std::getline(text, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string v; std::getline(ss, v, ',');) f.push_back(v);
+    f.resize(names.size());  // trailing empty fields
+    if (f[column("state")] == "Armed") {
+      armed = true;
+      EXPECT_EQ(f[column("ref_z")], "") << line;
+      EXPECT_EQ(f[column("cmd_thrust_n")], "0.0000") << line;
+    } else if (f[column("state")] == "TakingOff") {
+      taking_off = true;
+      EXPECT_NEAR(std::stod(f[column("est_z")]), 0.0, 0.01) << line;
+      EXPECT_GE(std::stod(f[column("ref_z")]), 0.0) << line;
+      EXPECT_GT(std::stod(f[column("cmd_thrust_n")]), 0.2) << line;
+      EXPECT_EQ(f[column("link_alive")], "1") << line;
+    }
+  }
+  EXPECT_TRUE(armed && taking_off);
 }
 
 TEST(LogWriter, EveryTrialGoesToTrialsJsonl) {
