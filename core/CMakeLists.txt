@@ -9,6 +9,7 @@ add_library(hoop_core STATIC
   flight/fault.cpp
   flight/flight_pipeline.cpp
   flight/mocap_estimator.cpp
+  flight/pipeline_settings.cpp
   flight/reference_generator.cpp
   flight/replanner.cpp
   flight/crossing_time.cpp

@@ -52,7 +52,8 @@ if(HOOP_BUILD_TESTS)
     core/trial/state_machine_test.cpp
     core/uri/endpoint_test.cpp
   )
-  target_link_libraries(hoop_core_tests PRIVATE hoop_core)
+  # The settings the tests fly come from the config (tests/shipped_settings.hpp).
+  target_link_libraries(hoop_core_tests PRIVATE hoop_core hoop_config)
 
   # Replaces the global operator new: its own executable, so other tests keep the real one.
   hoop_test(hoop_allocation_tests

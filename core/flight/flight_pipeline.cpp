@@ -12,14 +12,19 @@ namespace {
 using trial::Event;
 using trial::State;
 
-// Settled: the quad's fitted position (kMotionWindow) within this of the hover point, its
-// fitted speed below this, for this long. On the fit, not the observer: the observer's speed
-// under 1 mm of mocap noise reads about 0.15 m/s still, and no take-off ever settled; the
-// fit's noise at 3 mm is under 1 mm and 0.01 m/s per axis.
 Vec3 vec3(const Eigen::Vector3d& v) {
   return {v[0], v[1], v[2]};
 }
 
+const PipelineSettings& checked(const PipelineSettings& s) {
+  check_settings(s);
+  return s;
+}
+
+// Settled: the quad's fitted position (kMotionWindow) within this of the hover point, its
+// fitted speed below this, for this long. On the fit, not the observer: the observer's speed
+// under 1 mm of mocap noise reads about 0.15 m/s still, and no take-off ever settled; the
+// fit's noise at 3 mm is under 1 mm and 0.01 m/s per axis.
 constexpr double kSettledDistance = 0.05;  // m
 constexpr double kSettledSpeed = 0.1;      // m/s
 constexpr double kSettledFor = 0.3;        // s
@@ -47,7 +52,7 @@ constexpr double kRespondRise = 0.05;   // m
 }  // namespace
 
 FlightPipeline::FlightPipeline(const PipelineSettings& s)
-    : settings_(s),
+    : settings_(checked(s)),
       thrust_limit_(s.thrust_map.collective_max()),
       commander_({s.failsafe,
                   {s.battery_arm_min, s.thrust_map.path()},

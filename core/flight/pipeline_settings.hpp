@@ -1,9 +1,15 @@
 #pragma once
 // Everything the flight pipeline needs, as core values. config::pipeline_settings() fills
-// every field from the daemon's config; the initializers here only keep a default-built
-// value sane (the shipped defaults are config/sim.yaml's).
+// every field from the daemon's config, whose schema (config/schema.hpp, with its ranges in
+// config/schema_visit.hpp) is the one declaration of each value's default, range and unit:
+// nothing here repeats them. A number left unset is NaN (a count, 0) and the pipeline and the
+// replanner refuse it when they are built (check_settings), naming the field. The nested core
+// structs are the schema's own: it embeds model::QuadParams and control::TrackingGains, and
+// config::slq_settings() fills slq::SlqSettings from planner.*. Tests take the schema's
+// defaults through config as well (tests/shipped_settings.hpp).
 
 #include <Eigen/Core>
+#include <cmath>
 
 #include "core/control/tracking_gains.hpp"
 #include "core/flight/blind_descent.hpp"
@@ -16,39 +22,47 @@
 namespace hoop::flight {
 
 struct PipelineSettings {
-  model::QuadParams vehicle;
-  // What a thrust command gives on the vehicle's power path (nominal; a scale is learned).
-  model::ThrustMap thrust_map{firmware::PowerPath::kLinear120,
-                              {2.130295e-11, 1.032633e-6, 5.484560e-4}};
-  slq::SlqSettings planner;
-  double replan_period = 0.05;  // s
-  int commit_after_replans = 20;
-  double commit_window = 0.05;  // s before t_wp
-  CrossingRule crossing = CrossingRule::kReachable;
-  control::TrackingGains tracking;
-  double observer_cutoff_hz = 10.0;
-  double observer_max_gap = 0.1;
-  double horizontal_velocity_factor = 1.0;
-  double pass_speed = 1.5;           // m/s: planner.pass_speed's default (config/schema.hpp)
-  double hoop_velocity_match = 0.6;  // fraction of the hoop's in-plane velocity matched there
-  double start_threshold = 1.5;
-  double passage_height = 2.0;
-  Eigen::Vector3d start{-1, 0, 2};
-  Eigen::Vector3d goal{1, 0, 2};
-  Eigen::Vector3d geofence_min{-3, -3, 0};
-  Eigen::Vector3d geofence_max{3, 3, 3.5};
-  // s: the quad's position older than this is not flown on (docs/failsafes.md)
-  double mocap_stale = 0.25;
-  double battery_arm_min = 3.8;   // V: arming needs at least this (failsafes.battery.arm_min)
-  double battery_land = 3.4;      // V: in flight, below this is the failsafe (…battery.land)
-  double throw_timeout = 30.0;    // s: trial.throw_timeout's default (config/schema.hpp)
-  double takeoff_timeout = 10.0;  // s in TakingOff without settling at the hover point
-  BlindDescentProfile blind_descent;
-  trial::FailsafeAction failsafe = trial::FailsafeAction::kLand;
-  double control_period = 0.01;  // s
+  static constexpr double kUnset = NAN;
+  static inline const Eigen::Vector3d kUnsetPoint = Eigen::Vector3d::Constant(NAN);
+
+  model::QuadParams vehicle;  // vehicle.model
+  // What a thrust command gives on the vehicle's power path (nominal; a scale is learned):
+  // vehicle.power_path over vehicle.rotor.thrust_coefficients. Unset, it gives no thrust.
+  model::ThrustMap thrust_map{firmware::PowerPath::kRawDuty, kUnsetPoint};
+  slq::SlqSettings planner;                    // planner.*, by config::slq_settings()
+  double replan_period = kUnset;               // s: planner.replan_period
+  int commit_after_replans = 0;                // planner.commit.after_replans
+  double commit_window = kUnset;               // s before t_wp: planner.commit.window
+  CrossingRule crossing = CrossingRule{};      // planner.crossing
+  control::TrackingGains tracking;             // tracking.*
+  double observer_cutoff_hz = kUnset;          // estimation.cutoff_hz
+  double observer_max_gap = kUnset;            // s: estimation.max_gap
+  double horizontal_velocity_factor = kUnset;  // estimation.horizontal_velocity_factor
+  double pass_speed = kUnset;                  // m/s along the hoop's normal: planner.pass_speed
+  double hoop_velocity_match = kUnset;  // share of the hoop's in-plane velocity matched there
+  double start_threshold = kUnset;      // m: trial.start_threshold
+  double passage_height = kUnset;       // m: trial.passage_height
+  Eigen::Vector3d start = kUnsetPoint;  // m: trial.start
+  Eigen::Vector3d goal = kUnsetPoint;   // m: trial.goal
+  Eigen::Vector3d geofence_min = kUnsetPoint;  // m: trial.geofence.min
+  Eigen::Vector3d geofence_max = kUnsetPoint;  // m: trial.geofence.max
+  // s: the quad's position older than this is not flown on (failsafes.mocap_stale)
+  double mocap_stale = kUnset;
+  double battery_arm_min = kUnset;    // V: arming needs at least this (failsafes.battery.arm_min)
+  double battery_land = kUnset;       // V: in flight, below this is the failsafe (…battery.land)
+  double throw_timeout = kUnset;      // s: trial.throw_timeout
+  double takeoff_timeout = kUnset;    // s in TakingOff without settling (failsafes.takeoff_timeout)
+  BlindDescentProfile blind_descent;  // no config key: the profile is the failsafe's design
+  trial::FailsafeAction failsafe = trial::FailsafeAction{};  // failsafes.action
+  double control_period = kUnset;                            // s: 1 / scheduler.control_rate_hz
   // Learn the thrust scale in hover (core/estimation/thrust_scale.hpp). Off only in the tests
   // that measure what it buys; the config has no key for it.
   bool learn_thrust_scale = true;
 };
+
+// Throws std::invalid_argument naming the first field left unset (NaN, a count of 0, a thrust
+// map that gives no thrust) or out of its sense (a period not above 0, a geofence whose
+// minimum is not below its maximum).
+void check_settings(const PipelineSettings& settings);
 
 }  // namespace hoop::flight

@@ -34,7 +34,7 @@ ReachEnvelope reach_envelope(const PipelineSettings& s) {
 }
 
 Replanner::Replanner(const PipelineSettings& s, slq::SlqSolver::Clock clock)
-    : goal_(model::QuadModel::hover_state(s.goal)),
+    : goal_((check_settings(s), model::QuadModel::hover_state(s.goal))),
       predictor_(predictor_settings(s)),
       crossing_(reach_envelope(s), s.start[2], s.passage_height),
       rule_(s.crossing),

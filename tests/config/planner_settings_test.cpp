@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "config/loader.hpp"
+#include "core/flight/flight_pipeline.hpp"
 #include "core/slq/slq_solver.hpp"
 #include "tests/core/slq/slq_fixtures.hpp"
 
@@ -37,11 +38,11 @@ TEST(PlannerSettings, TheCrossingRuleReachesThePipeline) {
 }
 
 // planner.pass_speed and trial.throw_timeout reach the pipeline; the shipped values are the
-// schema's defaults, which PipelineSettings's (the tests' vehicle and site) repeat.
+// schema's defaults.
 TEST(PlannerSettings, PassSpeedAndThrowTimeoutReachThePipeline) {
   const LoadResult shipped = load_config_file(std::string(HOOP_SOURCE_DIR) + "/config/sim.yaml");
   ASSERT_TRUE(shipped);
-  const flight::PipelineSettings defaults;
+  const flight::PipelineSettings defaults = pipeline_settings(Config{});
   EXPECT_EQ(pipeline_settings(*shipped).pass_speed, defaults.pass_speed);
   EXPECT_EQ(pipeline_settings(*shipped).throw_timeout, defaults.throw_timeout);
   std::string text(embedded_sim_config());
@@ -55,6 +56,36 @@ TEST(PlannerSettings, PassSpeedAndThrowTimeoutReachThePipeline) {
   const LoadResult bad = load_config_text(text, "bad.yaml");
   ASSERT_FALSE(bad);
   EXPECT_EQ(bad.error().front().path, "planner.pass_speed") << bad.error().front().to_string();
+}
+
+// Core's settings repeat none of the schema's defaults: a value left unset is refused when
+// the pipeline is built, with the field's name; what the config fills passes.
+TEST(PlannerSettings, UnsetPipelineSettingsAreRefusedByName) {
+  const auto refusal = [](const flight::PipelineSettings& s) -> std::string {
+    try {
+      flight::check_settings(s);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(refusal(flight::PipelineSettings{}).find("replan_period = nan"), std::string::npos)
+      << refusal(flight::PipelineSettings{});
+  Config site;
+  site.trial.start = {-1, 0, 2};
+  site.trial.goal = {1, 0, 2};
+  site.trial.geofence = {{-3, -3, 0}, {3, 3, 3.5}};
+  flight::PipelineSettings s = pipeline_settings(site);
+  EXPECT_EQ(refusal(s), "");
+  s.takeoff_timeout = NAN;
+  EXPECT_NE(refusal(s).find("takeoff_timeout = nan"), std::string::npos) << refusal(s);
+  s = pipeline_settings(site);
+  s.thrust_map = flight::PipelineSettings{}.thrust_map;
+  EXPECT_NE(refusal(s).find("thrust_map"), std::string::npos) << refusal(s);
+  EXPECT_THROW(flight::FlightPipeline(flight::PipelineSettings{}), std::invalid_argument);
+  EXPECT_NO_THROW(flight::FlightPipeline(pipeline_settings(site)));
+  // The schema's geofence default is empty: the site must give one (a required key).
+  EXPECT_NE(refusal(pipeline_settings(Config{})).find("geofence"), std::string::npos);
 }
 
 TEST(PlannerSettings, GroupsLandOnTheirStates) {

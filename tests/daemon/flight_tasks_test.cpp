@@ -1,4 +1,5 @@
 #include "daemon/flight_tasks.hpp"
+#include "tests/shipped_settings.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +13,7 @@ namespace hoop::daemon {
 namespace {
 
 flight::PipelineSettings settings() {
-  flight::PipelineSettings s;
+  flight::PipelineSettings s = hoop::testing::shipped_settings();
   s.planner = slq::testing::sim_settings();
   return s;
 }

@@ -13,6 +13,7 @@
 
 #include "daemon/flight_runtime.hpp"
 #include "tests/core/slq/slq_fixtures.hpp"
+#include "tests/shipped_settings.hpp"
 
 namespace hoop::daemon::testing {
 
@@ -20,7 +21,7 @@ using trial::Event;
 using trial::State;
 
 inline flight::PipelineSettings settings() {
-  flight::PipelineSettings s;
+  flight::PipelineSettings s = hoop::testing::shipped_settings();
   s.planner = slq::testing::sim_settings();
   return s;
 }

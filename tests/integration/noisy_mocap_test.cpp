@@ -14,6 +14,7 @@
 #include "core/sim/crazyflie_plant.hpp"
 #include "io/wire/crtp_commander.hpp"
 #include "tests/core/slq/slq_fixtures.hpp"
+#include "tests/shipped_settings.hpp"
 
 namespace hoop::flight {
 namespace {
@@ -32,7 +33,7 @@ struct Flown {
 Flown fly(double sigma, double attitude_deg, double thrust_truth = 1.0, bool learn = true,
           double mass_factor = 1.0) {
   sim::RotorParams rotors;
-  PipelineSettings s;
+  PipelineSettings s = hoop::testing::shipped_settings();
   s.planner = slq::testing::sim_settings();
   // The current firmware's power path, the plant's (2026.08): nominal is the truth unless the
   // test scales the rotors.
@@ -137,7 +138,7 @@ TEST(NoisyMocap, TheThrustScaleIsLearnedInTheHoverBeforeTheThrow) {
 TEST(NoisyMocap, EachTakeOffStartsTheThrustScaleAfresh) {
   sim::RotorParams rotors;
   rotors.thrust_scale = 0.88;
-  PipelineSettings s;
+  PipelineSettings s = hoop::testing::shipped_settings();
   s.planner = slq::testing::sim_settings();
   s.thrust_map = model::ThrustMap(firmware::PowerPath::kLinear120, {});
   sim::CrazyfliePlant plant(s.vehicle, rotors);

@@ -1,4 +1,5 @@
 #include "core/flight/crossing_time.hpp"
+#include "tests/shipped_settings.hpp"
 
 #include <gtest/gtest.h>
 
@@ -42,7 +43,7 @@ model::State at_rest(const Vector3d& position) {
 }
 
 // PipelineSettings' defaults, the shipped vehicle's: 32 g, 0.43 N planned, 0.15 N least, 52°.
-const ReachEnvelope kEnvelope = reach_envelope(PipelineSettings{});
+const ReachEnvelope kEnvelope = reach_envelope(hoop::testing::shipped_settings());
 
 TEST(ReachUsage, TheEnvelopeIsTheShippedVehicles) {
   EXPECT_DOUBLE_EQ(kEnvelope.mass, 0.032);
@@ -224,7 +225,7 @@ TEST(CrossingTime, RefusesHeightsThatAreNotNumbersAndAnEnvelopeThatCannotHover) 
 // where the passage is; with `passage` it aims at the passage, as the paper did.
 TEST(Replanner, AimsAtTheReachableCrossingOrAtThePassageByTheRule) {
   for (const CrossingRule rule : {CrossingRule::kReachable, CrossingRule::kPassage}) {
-    PipelineSettings s;
+    PipelineSettings s = hoop::testing::shipped_settings();
     s.start = {-2, 0, 2};  // far_start.yaml's
     s.goal = {1, 0, 2};
     s.crossing = rule;

@@ -12,6 +12,7 @@
 #include "core/flight/flight_pipeline.hpp"
 #include "core/model/thrust_map.hpp"
 #include "tests/core/slq/slq_fixtures.hpp"
+#include "tests/shipped_settings.hpp"
 
 namespace hoop::flight {
 namespace {
@@ -20,7 +21,7 @@ using trial::Event;
 using trial::State;
 
 PipelineSettings settings() {
-  PipelineSettings s;
+  PipelineSettings s = hoop::testing::shipped_settings();
   s.planner = slq::testing::sim_settings();
   return s;
 }

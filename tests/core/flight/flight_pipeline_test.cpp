@@ -1,4 +1,5 @@
 #include "core/flight/flight_pipeline.hpp"
+#include "tests/shipped_settings.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +18,7 @@ using trial::State;
 
 // Default settings with the shipped planner weights (a default SlqWeights weighs nothing).
 PipelineSettings settings() {
-  PipelineSettings s;
+  PipelineSettings s = hoop::testing::shipped_settings();
   s.planner = slq::testing::sim_settings();
   return s;
 }

@@ -7,12 +7,13 @@
 #include "core/flight/replanner.hpp"
 #include "tests/core/slq/slq_fixtures.hpp"
 #include "tests/counting_allocator.hpp"
+#include "tests/shipped_settings.hpp"
 
 namespace hoop::flight {
 namespace {
 
 TEST(PipelineAllocation, TicksAndReplansAllocateNothing) {
-  PipelineSettings s;
+  PipelineSettings s = hoop::testing::shipped_settings();
   s.planner = slq::testing::sim_settings();
   FlightPipeline pipeline(s);
   Replanner replanner(s);

@@ -1,0 +1,39 @@
+#include "core/flight/pipeline_settings.hpp"
+
+#include "core/util/check.hpp"
+
+namespace hoop::flight {
+
+void check_settings(const PipelineSettings& s) {
+  const auto set = [](double v) { return std::isfinite(v); };
+  HOOP_CHECK(set(s.replan_period) && s.replan_period > 0, "replan_period = " << s.replan_period);
+  HOOP_CHECK(s.commit_after_replans > 0, "commit_after_replans = " << s.commit_after_replans);
+  HOOP_CHECK(set(s.commit_window), "commit_window = " << s.commit_window);
+  HOOP_CHECK(set(s.observer_cutoff_hz) && s.observer_cutoff_hz > 0,
+             "observer_cutoff_hz = " << s.observer_cutoff_hz);
+  HOOP_CHECK(set(s.observer_max_gap) && s.observer_max_gap > 0,
+             "observer_max_gap = " << s.observer_max_gap);
+  HOOP_CHECK(set(s.horizontal_velocity_factor),
+             "horizontal_velocity_factor = " << s.horizontal_velocity_factor);
+  HOOP_CHECK(set(s.pass_speed), "pass_speed = " << s.pass_speed);
+  HOOP_CHECK(set(s.hoop_velocity_match), "hoop_velocity_match = " << s.hoop_velocity_match);
+  HOOP_CHECK(set(s.start_threshold), "start_threshold = " << s.start_threshold);
+  HOOP_CHECK(set(s.passage_height), "passage_height = " << s.passage_height);
+  HOOP_CHECK(s.start.allFinite(), "start = " << s.start.transpose());
+  HOOP_CHECK(s.goal.allFinite(), "goal = " << s.goal.transpose());
+  HOOP_CHECK(s.geofence_min.allFinite() && s.geofence_max.allFinite() &&
+                 (s.geofence_min.array() < s.geofence_max.array()).all(),
+             "geofence " << s.geofence_min.transpose() << " to " << s.geofence_max.transpose());
+  HOOP_CHECK(set(s.mocap_stale) && s.mocap_stale > 0, "mocap_stale = " << s.mocap_stale);
+  HOOP_CHECK(set(s.battery_arm_min), "battery_arm_min = " << s.battery_arm_min);
+  HOOP_CHECK(set(s.battery_land), "battery_land = " << s.battery_land);
+  HOOP_CHECK(set(s.throw_timeout) && s.throw_timeout > 0, "throw_timeout = " << s.throw_timeout);
+  HOOP_CHECK(set(s.takeoff_timeout) && s.takeoff_timeout > 0,
+             "takeoff_timeout = " << s.takeoff_timeout);
+  HOOP_CHECK(set(s.control_period) && s.control_period > 0,
+             "control_period = " << s.control_period);
+  const double most = s.thrust_map.collective_max();
+  HOOP_CHECK(set(most) && most > 0, "thrust_map gives " << most << " N at its cap");
+}
+
+}  // namespace hoop::flight
