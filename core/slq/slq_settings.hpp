@@ -1,5 +1,11 @@
 #pragma once
 // What the SLQ solver is asked to do: the horizon, the cost weights, the iteration's knobs.
+// The horizon, step, iterations, tolerance, integrator and weights are the config's
+// (planner.*, filled by config::slq_settings: the schema declares their defaults once); here
+// they are unset (0, NaN) and the solver refuses them so. The solver's own knobs below
+// (the seed's limit, the line search, the regularization) have no config key and are declared
+// here only.
+#include <cmath>
 
 #include "core/model/quad_model.hpp"
 #include "core/slq/quadratic_costs.hpp"
@@ -13,15 +19,15 @@ struct SlqWeights {
   InputWeights r = InputWeights::Zero();    // input, about hover
   StateWeights h = StateWeights::Zero();    // terminal, about the goal
   StateWeights w_p = StateWeights::Zero();  // waypoint
-  double rho = 1000.0;                      // 1/s², waypoint time window sharpness
+  double rho = NAN;                         // 1/s², waypoint time window sharpness
 };
 
 struct SlqSettings {
-  int knots = 300;   // N: inputs u_0..u_{N-1}, states x_0..x_N
-  double dt = 0.01;  // s
-  int max_iterations = 1;
-  double tolerance = 1e-4;  // stop when |ΔJ| / J falls below this
-  Integrator integrator = Integrator::kConstantAcceleration;
+  int knots = 0;           // N: inputs u_0..u_{N-1}, states x_0..x_N (planner.horizon / step)
+  double dt = NAN;         // s (planner.step)
+  int max_iterations = 0;  // planner.iterations
+  double tolerance = NAN;  // stop when |ΔJ| / J falls below this (planner.tolerance)
+  Integrator integrator = Integrator{};  // planner.integrator
   SlqWeights weights;
   // The cold seed's LQR acts on the position error saturated to this many metres per axis:
   // LQR about hover is only meaningful near hover, and a far goal must not make it flip.

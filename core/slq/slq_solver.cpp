@@ -99,6 +99,8 @@ SlqSolver::SlqSolver(const model::QuadParams& params, const SlqSettings& setting
   HOOP_CHECK(std::isfinite(settings.dt) && settings.dt > 0.0, "dt = " << settings.dt);
   HOOP_CHECK(settings.max_iterations >= 1, "max_iterations = " << settings.max_iterations);
   HOOP_CHECK(settings.tolerance >= 0.0, "tolerance = " << settings.tolerance);
+  HOOP_CHECK(std::isfinite(settings.weights.rho) && settings.weights.rho > 0.0,
+             "rho = " << settings.weights.rho);
   HOOP_CHECK(settings.line_search_steps >= 1, "line_search_steps = " << settings.line_search_steps);
   HOOP_CHECK(settings.line_search_factor > 0.0 && settings.line_search_factor < 1.0,
              "line_search_factor = " << settings.line_search_factor);

@@ -18,13 +18,16 @@ TEST(PlannerSettings, SimYamlMapsOntoTheSolversDiagonals) {
   EXPECT_EQ(s.dt, 0.01);
   EXPECT_EQ(s.max_iterations, 1);
   EXPECT_EQ(s.integrator, slq::Integrator::kConstantAcceleration);
-  // The solver tests fly with these weights; they must be the shipped ones.
-  const slq::SlqWeights expected = slq::testing::sim_weights();
-  EXPECT_EQ(s.weights.q, expected.q);
-  EXPECT_EQ(s.weights.r, expected.r);
-  EXPECT_EQ(s.weights.h, expected.h);
-  EXPECT_EQ(s.weights.w_p, expected.w_p);
-  EXPECT_EQ(s.weights.rho, expected.rho);
+  // sim.yaml's planner.weights, group by group onto the solver's diagonals.
+  using slq::testing::diagonal;
+  EXPECT_EQ(s.weights.q, diagonal(0.5, 0.1, 0.2, 0.01));
+  EXPECT_EQ(s.weights.r, slq::InputWeights(10, 2e4, 2e4, 2e4));
+  EXPECT_EQ(s.weights.h, diagonal(200, 10, 50, 1));
+  EXPECT_EQ(s.weights.w_p, diagonal(2000, 0, 5, 0));
+  EXPECT_EQ(s.weights.rho, 1000.0);
+  // The solver tests fly the schema's defaults, which are sim.yaml's.
+  EXPECT_EQ(slq::testing::sim_settings().weights.q, s.weights.q);
+  EXPECT_EQ(slq::testing::sim_settings().weights.w_p, s.weights.w_p);
 }
 
 TEST(PlannerSettings, TheCrossingRuleReachesThePipeline) {

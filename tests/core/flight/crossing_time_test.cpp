@@ -229,7 +229,6 @@ TEST(Replanner, AimsAtTheReachableCrossingOrAtThePassageByTheRule) {
     s.start = {-2, 0, 2};  // far_start.yaml's
     s.goal = {1, 0, 2};
     s.crossing = rule;
-    s.planner.weights = slq::testing::sim_weights();
     Replanner replanner(s);
     const auto hoop = thrown(2.5, 2.0);
     PlanRequest r;

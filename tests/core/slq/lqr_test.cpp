@@ -14,7 +14,7 @@ TEST(Dare, SolvesTheRiccatiEquationAndStabilizesHover) {
   model::Jacobians jac;
   quad.step_constant_acceleration(model::QuadModel::hover_state({0, 0, 1}), quad.hover_input(),
                                   0.01, jac);
-  const SlqWeights w = testing::sim_weights();
+  const SlqWeights w = testing::sim_settings().weights;
   const auto lqr = solve_dare(jac.a, jac.b, w.q, w.r);
   ASSERT_TRUE(lqr.has_value());
   EXPECT_LT(lqr->doublings, 40);

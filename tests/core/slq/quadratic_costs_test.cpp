@@ -40,7 +40,7 @@ void expect_expansion_matches_value(const CostTerm& term, const Knot& knot, cons
 }
 
 TEST(QuadraticCosts, ExpansionsAreTheDerivativesOfTheValues) {
-  const SlqWeights w = testing::sim_weights();
+  const SlqWeights w = testing::sim_settings().weights;
   GoalCost goal(w.q, w.h);
   goal.set_goal(model::QuadModel::hover_state({1, 0, 2}));
   InputCost input(w.r);
@@ -67,7 +67,7 @@ TEST(QuadraticCosts, ExpansionsAreTheDerivativesOfTheValues) {
 }
 
 TEST(QuadraticCosts, WaypointTermIsGatedToItsTimeWindow) {
-  const SlqWeights w = testing::sim_weights();
+  const SlqWeights w = testing::sim_settings().weights;
   const testing::FallingHoop hoop;
   WaypointCost waypoint(w.w_p, w.rho, 300);
   waypoint.set_trajectory(&hoop.waypoint);

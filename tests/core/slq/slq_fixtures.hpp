@@ -1,9 +1,10 @@
 #pragma once
-// Shared set-ups for the SLQ tests and benchmarks: the weights of config/sim.yaml (a config
-// test holds the two together) and the paper's two waypoint scenarios.
+// Shared set-ups for the SLQ tests and benchmarks: the shipped planner settings (through the
+// config, whose schema declares them) and the paper's two waypoint scenarios.
 
 #include <cmath>
 
+#include "config/planner_settings.hpp"
 #include "core/slq/slq_solver.hpp"
 
 namespace hoop::slq::testing {
@@ -15,20 +16,10 @@ inline StateWeights diagonal(double position, double attitude, double velocity, 
   return w;
 }
 
-// config/sim.yaml's planner weights.
-inline SlqWeights sim_weights() {
-  SlqWeights w;
-  w.q = diagonal(0.5, 0.1, 0.2, 0.01);
-  w.r << 10, 2e4, 2e4, 2e4;
-  w.h = diagonal(200, 10, 50, 1);
-  w.w_p = diagonal(2000, 0, 5, 0);
-  w.rho = 1000;
-  return w;
-}
-
+// The shipped planner (the schema's defaults: config/sim.yaml's) with `iterations` SLQ
+// iterations.
 inline SlqSettings sim_settings(int iterations = 1) {
-  SlqSettings s;
-  s.weights = sim_weights();
+  SlqSettings s = config::slq_settings(config::PlannerConfig{});
   s.max_iterations = iterations;
   return s;
 }
