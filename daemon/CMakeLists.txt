@@ -10,6 +10,7 @@ add_subdirectory(service)
 add_library(hoop_daemon STATIC
   config_commands.cpp
   daemon_commands.cpp
+  from_config.cpp
   flight_log_file.cpp
   flight_runtime.cpp
   flight_tasks.cpp

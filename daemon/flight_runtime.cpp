@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include "core/util/check.hpp"
+
 namespace hoop::daemon {
 
 namespace {
@@ -62,7 +64,10 @@ FlightRuntime::FlightRuntime(const flight::PipelineSettings& settings, const Run
       planner_(replanner_, channel_, ComputeDelay{0.0, false}, kPlannerPoll, this),
       radio_(*this, limits.pose_stream),
       scorer_(limits.hoop_radius, limits.tube_radius, limits.quad_radius, settings.vehicle.gravity),
-      forecasts_(settings.passage_height) {}
+      forecasts_(settings.passage_height) {
+  HOOP_CHECK(std::isfinite(limits.body_fresh) && limits.body_fresh > 0.0,
+             "body_fresh = " << limits.body_fresh << " s (runtime_limits() fills it)");
+}
 
 void FlightRuntime::seed_last_trial(const TrialRecord& trial) {
   view_.last_trial = trial;

@@ -113,15 +113,18 @@ struct TelemetryRow {
   flight::TickRecord decisions;  // what the pipeline decided (core/flight/tick_record.hpp)
 };
 
+// runtime_limits() (daemon/from_config.hpp) fills what the config says; those fields carry no
+// default of their own (NaN: the runtime refuses to be built on one left unset).
 struct RuntimeLimits {
-  double body_fresh = 0.1;  // s: a body is tracked when its last pose is younger
-  double hoop_radius = 0.44;
+  double body_fresh = NAN;   // s: a body is tracked when its last pose is younger (mocap_stale)
+  double hoop_radius = NAN;  // m: trial.hoop_radius
+  // m: the hoop's tube, for scoring a crossing from mocap (no config key: the paper's hoop)
   double tube_radius = 0.01;
-  double quad_radius = 0.065;
-  int telemetry_every = 2;  // control ticks per telemetry row; 0 = none
+  double quad_radius = NAN;  // m: vehicle.radius
+  int telemetry_every = 0;   // control ticks per telemetry row; 0 = none (logging.*)
   // Tick on every mocap frame (the control period is then the longest wait), or only on the
-  // control period's timer.
-  bool tick_on_mocap = true;
+  // control period's timer (scheduler.tick_on_mocap).
+  bool tick_on_mocap = false;
   // s at start-up during which no setpoint is sent until the vehicle is known to stand on the
   // ground or is found flying and taken over (docs/failsafes.md "A restarted hoopd"): a
   // thrust-0 setpoint to a vehicle in the air drops it. Well inside the firmware's 500 ms

@@ -101,7 +101,7 @@ class ControlTask final : public Task {
 // How long a solve takes in virtual time: a configured figure, or the solve's own measured
 // time (which needs the replanner's clock, and makes runs depend on the machine).
 struct ComputeDelay {
-  double seconds = 0.003;
+  double seconds = NAN;  // planner.compute_delay
   bool measured = false;
 };
 

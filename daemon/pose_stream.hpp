@@ -20,11 +20,11 @@
 
 namespace hoop::daemon {
 
+// pose_stream_settings() (daemon/from_config.hpp) fills the config's two; max_age has no key.
 struct PoseStreamSettings {
-  double rate_hz =
-      0.0;  // 0: every frame; else at least kMinRateHz (config: transports.pose_rate_hz)
+  double rate_hz = NAN;  // 0: every frame; else at least kMinRateHz (transports.pose_rate_hz)
   double max_age = 0.1;  // s from capture to send
-  bool enabled = true;   // false: nothing is ever due (transports.stream_pose)
+  bool enabled = false;  // false: nothing is ever due (transports.stream_pose)
 };
 
 class PoseStream {

@@ -8,6 +8,7 @@
 #include "config/planner_settings.hpp"
 #include "config/scenario_loader.hpp"
 #include "core/uri/endpoint.hpp"
+#include "daemon/from_config.hpp"
 #include "daemon/rt/rt_setup.hpp"
 #include "daemon/status_json.hpp"
 #include "io/link/link_factory.hpp"
@@ -151,18 +152,7 @@ Result<bool> Session::open(const std::string& socket) {
     mocap_ = std::move(mocap).value();
   }
 
-  RuntimeLimits limits;
-  limits.body_fresh = config_.failsafes.mocap_stale;
-  limits.hoop_radius = config_.trial.hoop_radius;
-  limits.quad_radius = config_.vehicle.radius;
-  limits.tick_on_mocap = sc.tick_on_mocap;
-  limits.pose_stream.rate_hz = config_.transports.pose_rate_hz;
-  limits.pose_stream.enabled = config_.transports.stream_pose;
-  const double log_rate = config_.logging.telemetry_rate_hz;
-  limits.telemetry_every =
-      config_.logging.directory.empty() || log_rate <= 0.0
-          ? 0
-          : std::max(1, static_cast<int>(std::lround(sc.control_rate_hz / log_rate)));
+  const RuntimeLimits limits = runtime_limits(config_);
   runtime_ = std::make_unique<FlightRuntime>(config::pipeline_settings(config_), limits, *link_,
                                              hooks_.get());
   if (options_.last_trial.number > 0) runtime_->seed_last_trial(options_.last_trial);

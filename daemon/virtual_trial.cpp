@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/sim/sim_world.hpp"
+#include "core/util/check.hpp"
 #include "daemon/virtual_scheduler.hpp"
 
 namespace hoop::daemon {
@@ -90,6 +91,9 @@ class WorldRadio final : public SetpointSink {
 sim::TrialResult run_trial(const sim::Scenario& sc, const flight::PipelineSettings& settings,
                            const sim::RotorParams& rotors, std::uint64_t seed, int index,
                            const TrialOptions& options) {
+  HOOP_CHECK(
+      std::isfinite(options.link_loss) && options.link_loss > 0.0,
+      "link_loss = " << options.link_loss << " s (trial_options() fills it from the config)");
   flight::PipelineSettings s = settings;
   s.start = sc.quad.start;
   s.goal = sc.quad.goal;

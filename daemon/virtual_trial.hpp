@@ -17,6 +17,8 @@
 
 namespace hoop::daemon {
 
+// trial_options() (daemon/from_config.hpp) fills the config's values (the compute delay, the
+// pose stream, the link-loss time), which carry no default here: run_trial refuses them unset.
 struct TrialOptions {
   slq::SlqSolver::Clock clock = nullptr;  // times the planner (the statistics; a measured delay)
   ComputeDelay compute_delay;
@@ -29,11 +31,11 @@ struct TrialOptions {
   PoseStreamSettings pose_stream{};
   // s of silence after which the daemon's link reports itself down (failsafes.link_loss): when
   // a scenario's injected link loss reaches the link-lost failsafe.
-  double link_loss = 0.25;
+  double link_loss = NAN;
 };
 
 sim::TrialResult run_trial(const sim::Scenario& scenario, const flight::PipelineSettings& settings,
                            const sim::RotorParams& rotors, std::uint64_t seed, int index,
-                           const TrialOptions& options = {});
+                           const TrialOptions& options);
 
 }  // namespace hoop::daemon

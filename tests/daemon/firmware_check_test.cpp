@@ -7,6 +7,7 @@
 
 #include "io/link/crtp_link.hpp"
 #include "tests/daemon/runtime_rig.hpp"
+#include "tests/daemon/shipped_runtime.hpp"
 #include "tests/io/link/emulated_pipe.hpp"
 
 namespace hoop::daemon {
@@ -119,7 +120,7 @@ TEST(FirmwareCheck, PosesGoToTheLinkPerFrameAndStopWhenMocapStops) {
 
 TEST(FirmwareCheck, PosesKeepTheConfiguredRate) {
   FakeLink link;
-  RuntimeLimits limits;
+  RuntimeLimits limits = hoop::testing::shipped_limits();
   limits.pose_stream.rate_hz = 50.0;
   Rig rig(link, limits);
   double t = 0.0;

@@ -345,7 +345,7 @@ class JammedThrower final : public TrialHooks {
 TEST(FlightRuntime, AnExceptionOnTheControlThreadInFlightIsALandingNotTheEnd) {
   FakeLink link;
   JammedThrower thrower;
-  Rig rig(link, {}, &thrower);
+  Rig rig(link, hoop::testing::shipped_limits(), &thrower);
   double t = 0.0;
   const Eigen::Vector3d hover = settings().start;
   ASSERT_TRUE(rig.hover(t));

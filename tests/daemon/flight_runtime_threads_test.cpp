@@ -11,6 +11,7 @@
 
 #include "daemon/flight_runtime.hpp"
 #include "tests/daemon/runtime_rig.hpp"
+#include "tests/daemon/shipped_runtime.hpp"
 
 namespace hoop::daemon {
 namespace {
@@ -20,7 +21,7 @@ using namespace testing;
 TEST(FlightRuntimeThreads, CommandsFromTwoThreadsAreEachAnsweredWithTheirOwnAnswer) {
   FakeLink link;
   link.alive = false;  // arming is refused (no mocap, no link); a landing on the ground too
-  FlightRuntime runtime(settings(), RuntimeLimits{}, link, nullptr);
+  FlightRuntime runtime(settings(), hoop::testing::shipped_limits(), link, nullptr);
   std::atomic<bool> stop{false};
   std::thread control([&] {
     const rt::TimeSource& time = rt::system_time();

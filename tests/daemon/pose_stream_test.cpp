@@ -9,8 +9,17 @@
 #include <stdexcept>
 #include <vector>
 
+#include "daemon/from_config.hpp"
+
 namespace hoop::daemon {
 namespace {
+
+// The config's defaults (transports.pose_rate_hz 0: every frame; stream_pose on), at `rate_hz`.
+PoseStreamSettings at_rate(double rate_hz = 0.0) {
+  PoseStreamSettings p = pose_stream_settings(config::Config{});
+  p.rate_hz = rate_hz;
+  return p;
+}
 
 flight::BodyPose quad_at(double x, bool valid = true) {
   flight::BodyPose b;
@@ -41,21 +50,21 @@ std::vector<double> run(PoseStream& s, double frame_dt, double latency, double f
 }
 
 TEST(PoseStream, SwitchedOffNothingIsEverDue) {
-  PoseStreamSettings off;
+  PoseStreamSettings off = at_rate();
   off.enabled = false;
   PoseStream s(off);
   EXPECT_TRUE(run(s, 1.0 / 120, 0.005, 0.0, 1.0).empty());
 }
 
 TEST(PoseStream, EveryFrameByDefault) {
-  PoseStream s({});
+  PoseStream s(at_rate());
   const auto sent = run(s, 1.0 / 120, 0.004, 0.0, 1.0);
   EXPECT_EQ(sent.size(), 120u);  // frames captured in [0, 0.996], arrived by 1.0
   EXPECT_EQ(s.sent(), 120u);
 }
 
 TEST(PoseStream, AConfiguredRateIsKeptOnAverageFromFasterMocap) {
-  PoseStream s({.rate_hz = 100.0});
+  PoseStream s(at_rate(100.0));
   const auto sent = run(s, 1.0 / 120, 0.004, 0.0, 2.0);
   // 100 a second, not the 60 that "at least 10 ms apart" would give from 120 Hz frames.
   EXPECT_NEAR(static_cast<double>(sent.size()), 200.0, 2.0);
@@ -65,12 +74,12 @@ TEST(PoseStream, AConfiguredRateIsKeptOnAverageFromFasterMocap) {
 }
 
 TEST(PoseStream, NeverFasterThanTheFramesCome) {
-  PoseStream s({.rate_hz = 200.0});
+  PoseStream s(at_rate(200.0));
   EXPECT_EQ(run(s, 0.01, 0.003, 0.0, 1.0).size(), 100u);  // 100 Hz mocap: each frame once
 }
 
 TEST(PoseStream, StopsWhenMocapStopsAndNeverRepeats) {
-  PoseStream s({});
+  PoseStream s(at_rate());
   ASSERT_FALSE(run(s, 0.01, 0.003, 0.0, 0.5).empty());
   // No frames from 0.5 on: nothing more goes out, however long it is asked.
   for (int ms = 501; ms < 1500; ++ms) EXPECT_FALSE(s.due(ms * 1e-3)) << ms;
@@ -82,7 +91,7 @@ TEST(PoseStream, StopsWhenMocapStopsAndNeverRepeats) {
 }
 
 TEST(PoseStream, ALostBodyWithdrawsThePoseWaiting) {
-  PoseStream s({.rate_hz = 50.0});
+  PoseStream s(at_rate(50.0));
   s.on_frame(0.0, quad_at(0.0));
   ASSERT_TRUE(s.due(0.001));
   s.on_frame(0.010, quad_at(0.010));  // waits for the next grid point (0.021)
@@ -93,7 +102,9 @@ TEST(PoseStream, ALostBodyWithdrawsThePoseWaiting) {
 }
 
 TEST(PoseStream, AStalePoseIsDroppedNotSent) {
-  PoseStream s({.rate_hz = 0.0, .max_age = 0.05});
+  PoseStreamSettings quick = at_rate();
+  quick.max_age = 0.05;
+  PoseStream s(quick);
   s.on_frame(1.0, quad_at(1.0));  // arrives (or is asked about) 80 ms after its capture
   EXPECT_FALSE(s.due(1.08));
   EXPECT_EQ(s.dropped_stale(), 1u);

@@ -14,6 +14,7 @@
 #include "daemon/session.hpp"
 #include "daemon/sim_world_task.hpp"
 #include "tests/counting_allocator.hpp"
+#include "tests/daemon/shipped_runtime.hpp"
 #include "tests/wait_until.hpp"
 
 namespace hoop::daemon {
@@ -67,7 +68,7 @@ TEST(RealtimeAllocation, AWholeTrialAllocatesNothingInTheFlightThreads) {
   // the failsafe would end the trial that the test needs to see through.
   flight::PipelineSettings settings = config::pipeline_settings(*config);
   settings.mocap_stale = 0.5;
-  FlightRuntime runtime(settings, RuntimeLimits{}, link, &thrower);
+  FlightRuntime runtime(settings, hoop::testing::shipped_limits(), link, &thrower);
 
   Counted control(runtime.control_task()), planner(runtime.planner_task()),
       radio(runtime.radio_task()), room(world);

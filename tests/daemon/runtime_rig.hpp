@@ -13,6 +13,7 @@
 
 #include "daemon/flight_runtime.hpp"
 #include "tests/core/slq/slq_fixtures.hpp"
+#include "tests/daemon/shipped_runtime.hpp"
 #include "tests/shipped_settings.hpp"
 
 namespace hoop::daemon::testing {
@@ -122,7 +123,8 @@ class TickingTime final : public rt::TimeSource {
 };
 
 struct Rig {
-  explicit Rig(FakeLink& l, RuntimeLimits limits = {}, TrialHooks* hooks = nullptr)
+  explicit Rig(FakeLink& l, RuntimeLimits limits = hoop::testing::shipped_limits(),
+               TrialHooks* hooks = nullptr)
       : link(l), runtime(settings(), limits, link, hooks, time) {}
   // Frames through the ingest loop into the ring, then ticks of control and radio.
   void feed(std::deque<flight::MocapFrame> frames) {

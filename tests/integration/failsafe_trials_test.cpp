@@ -10,6 +10,7 @@
 #include "config/planner_settings.hpp"
 #include "config/scenario_loader.hpp"
 #include "daemon/virtual_trial.hpp"
+#include "tests/daemon/shipped_runtime.hpp"
 
 namespace hoop {
 namespace {
@@ -30,7 +31,7 @@ TEST_P(FailsafeTrials, EndAsTheScenarioSays) {
   const auto scenario = config::load_scenario_file(path);
   ASSERT_TRUE(scenario) << scenario.error().front().to_string();
   ASSERT_NE(scenario->fault.kind, sim::InjectedFault::kNone);
-  daemon::TrialOptions options;
+  daemon::TrialOptions options = hoop::testing::shipped_trial_options();
   options.link_loss = config->failsafes.link_loss;
   for (int i = 0; i < 3; ++i) {
     const sim::TrialResult t =

@@ -8,6 +8,7 @@
 #include "config/planner_settings.hpp"
 #include "config/scenario_loader.hpp"
 #include "daemon/virtual_trial.hpp"
+#include "tests/daemon/shipped_runtime.hpp"
 
 namespace hoop {
 namespace {
@@ -39,7 +40,8 @@ class Trials : public ::testing::Test {
     RunStats r;
     for (int i = 0; i < count; ++i) {
       const sim::TrialResult t =
-          daemon::run_trial(sc, settings, config::rotor_params(config.vehicle), seed, i);
+          daemon::run_trial(sc, settings, config::rotor_params(config.vehicle), seed, i,
+                            hoop::testing::shipped_trial_options());
       ++r.trials;
       if (t.score.outcome == sim::Outcome::kClean) ++r.clean;
       if (t.score.crossed) {
@@ -56,9 +58,12 @@ class Trials : public ::testing::Test {
 TEST_F(Trials, AreReproducibleFromSeedAndIndex) {
   const auto settings = config::pipeline_settings(config);
   const auto rotors = config::rotor_params(config.vehicle);
-  const sim::TrialResult a = daemon::run_trial(scenario, settings, rotors, 7, 3);
-  const sim::TrialResult b = daemon::run_trial(scenario, settings, rotors, 7, 3);
-  const sim::TrialResult c = daemon::run_trial(scenario, settings, rotors, 7, 4);
+  const sim::TrialResult a =
+      daemon::run_trial(scenario, settings, rotors, 7, 3, hoop::testing::shipped_trial_options());
+  const sim::TrialResult b =
+      daemon::run_trial(scenario, settings, rotors, 7, 3, hoop::testing::shipped_trial_options());
+  const sim::TrialResult c =
+      daemon::run_trial(scenario, settings, rotors, 7, 4, hoop::testing::shipped_trial_options());
   EXPECT_EQ(a.score.error, b.score.error);
   EXPECT_EQ(a.score.time, b.score.time);
   EXPECT_EQ(a.replans, b.replans);
@@ -79,8 +84,9 @@ TEST_F(Trials, AnIdealThrowInAPerfectWorldIsACleanCentredPass) {
   ideal.mocap.dropout_probability = ideal.mocap.degraded_dropout_probability = 0;
   ideal.radio.latency_s = sim::Distribution::fixed(0);
   ideal.radio.loss_probability = 0;
-  const sim::TrialResult t = daemon::run_trial(ideal, config::pipeline_settings(config),
-                                               config::rotor_params(config.vehicle), 1, 0);
+  const sim::TrialResult t =
+      daemon::run_trial(ideal, config::pipeline_settings(config),
+                        config::rotor_params(config.vehicle), 1, 0, daemon::trial_options(config));
   EXPECT_EQ(t.score.outcome, sim::Outcome::kClean) << sim::to_string(t.score.reason);
   EXPECT_LT(t.score.error, 0.15) << t.score.error;
   EXPECT_GT(t.replans, 4);
@@ -92,11 +98,12 @@ TEST_F(Trials, AnIdealThrowInAPerfectWorldIsACleanCentredPass) {
 TEST_F(Trials, TheLowestHeightIsThatOfTheDashAndTheGoalHover) {
   const auto settings = config::pipeline_settings(config);
   const auto rotors = config::rotor_params(config.vehicle);
-  daemon::TrialOptions dry;
+  daemon::TrialOptions dry = hoop::testing::shipped_trial_options();
   dry.dry = true;
   const sim::TrialResult held = daemon::run_trial(scenario, settings, rotors, 1, 0, dry);
   EXPECT_NEAR(held.lowest_height, scenario.quad.start[2], 0.05);
-  const sim::TrialResult flown = daemon::run_trial(scenario, settings, rotors, 1, 0);
+  const sim::TrialResult flown =
+      daemon::run_trial(scenario, settings, rotors, 1, 0, hoop::testing::shipped_trial_options());
   EXPECT_LT(flown.lowest_height, scenario.quad.start[2] - 0.05);
   EXPECT_GT(flown.lowest_height, 1.0);
 }
@@ -126,8 +133,9 @@ TEST_F(Trials, FiftyPaperTrialsBeatThePapersOwnSchedule) {
 TEST_F(Trials, ALongComputeDelayMeansFewerPlans) {
   const auto settings = config::pipeline_settings(config);
   const auto rotors = config::rotor_params(config.vehicle);
-  const sim::TrialResult quick = daemon::run_trial(scenario, settings, rotors, 1, 0);
-  daemon::TrialOptions slow;
+  const sim::TrialResult quick =
+      daemon::run_trial(scenario, settings, rotors, 1, 0, hoop::testing::shipped_trial_options());
+  daemon::TrialOptions slow = hoop::testing::shipped_trial_options();
   slow.compute_delay.seconds = 1.5 * settings.replan_period;
   const sim::TrialResult late = daemon::run_trial(scenario, settings, rotors, 1, 0, slow);
   ASSERT_GT(quick.replans, 6);
@@ -162,7 +170,8 @@ TEST_F(Trials, ADiveToALowCrossingIsBrakedAboveTheFloor) {
   const auto rotors = config::rotor_params(config.vehicle);
   int clean = 0;
   for (int i = 0; i < 40; ++i) {
-    const sim::TrialResult t = daemon::run_trial(*s, settings, rotors, 1, i);
+    const sim::TrialResult t =
+        daemon::run_trial(*s, settings, rotors, 1, i, hoop::testing::shipped_trial_options());
     EXPECT_FALSE(t.crashed) << "trial " << i;
     EXPECT_GT(t.lowest_height, 0.1) << "trial " << i;
     if (t.score.outcome == sim::Outcome::kClean) ++clean;

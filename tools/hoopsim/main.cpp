@@ -20,6 +20,7 @@
 #include "config/loader.hpp"
 #include "config/planner_settings.hpp"
 #include "config/scenario_loader.hpp"
+#include "daemon/from_config.hpp"
 #include "daemon/virtual_trial.hpp"
 #include "tools/hoopsim/plot/figure_files.hpp"
 #include "tools/hoopsim/plot/figures.hpp"
@@ -208,12 +209,10 @@ int run_trials(const Options& o) {
   }
   const auto settings = hoop::config::pipeline_settings(*config);
   const auto rotors = hoop::config::rotor_params(config->vehicle);
-  const hoop::daemon::ComputeDelay delay{config->planner.compute_delay, o.measured_delay};
-  // What the daemon's radio thread and link would do with this config.
-  hoop::daemon::TrialOptions from_config;
-  from_config.pose_stream.rate_hz = config->transports.pose_rate_hz;
-  from_config.pose_stream.enabled = config->transports.stream_pose;
-  from_config.link_loss = config->failsafes.link_loss;
+  // What the daemon's planner, radio thread and link would do with this config.
+  const hoop::daemon::TrialOptions from_config =
+      hoop::daemon::trial_options(*config, o.measured_delay);
+  const hoop::daemon::ComputeDelay delay = from_config.compute_delay;
   if (!o.sweep.empty()) return run_sweep(o, settings, rotors, delay, from_config);
   const auto scenario = hoop::config::load_scenario_file(o.scenario);
   if (!scenario) {

@@ -15,6 +15,7 @@
 #include "config/loader.hpp"
 #include "config/planner_settings.hpp"
 #include "daemon/flight_runtime.hpp"
+#include "daemon/from_config.hpp"
 
 namespace {
 
@@ -63,7 +64,8 @@ hoop::flight::MocapFrame frame(double t) {
 void BM_ControlTick(benchmark::State& state) {
   const auto config = hoop::config::load_embedded_sim_config();
   NullLink link;
-  FlightRuntime runtime(hoop::config::pipeline_settings(*config), {}, link, nullptr);
+  FlightRuntime runtime(hoop::config::pipeline_settings(*config),
+                        hoop::daemon::runtime_limits(*config), link, nullptr);
   double t = 0.0;
   auto step = [&] {
     std::atomic<bool> stop{false};

@@ -7,6 +7,7 @@
 #include "config/loader.hpp"
 #include "config/planner_settings.hpp"
 #include "config/scenario_loader.hpp"
+#include "daemon/from_config.hpp"
 #include "daemon/virtual_trial.hpp"
 #include "tests/tools/plot/raster.hpp"
 #include "tools/hoopsim/plot/side_view.hpp"
@@ -196,10 +197,12 @@ TEST(ReplansFigure, ARecordedReRunIsTheSameTrial) {
   ASSERT_TRUE(sc) << sc.error().front().to_string();
   const auto settings = config::pipeline_settings(*config);
   const auto rotors = config::rotor_params(config->vehicle);
-  const sim::TrialResult plain = daemon::run_trial(*sc, settings, rotors, 1, 2);
+  const daemon::TrialOptions options = daemon::trial_options(*config);
+  const sim::TrialResult plain = daemon::run_trial(*sc, settings, rotors, 1, 2, options);
   sim::TrialRecording rec;
-  const sim::TrialResult again =
-      daemon::run_trial(*sc, settings, rotors, 1, 2, {nullptr, {}, &rec});
+  daemon::TrialOptions recorded = options;
+  recorded.recording = &rec;
+  const sim::TrialResult again = daemon::run_trial(*sc, settings, rotors, 1, 2, recorded);
   EXPECT_EQ(again.score.outcome, plain.score.outcome);
   EXPECT_EQ(again.score.point, plain.score.point);
   EXPECT_EQ(again.replans, plain.replans);

@@ -1,0 +1,38 @@
+#include "daemon/from_config.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hoop::daemon {
+
+PoseStreamSettings pose_stream_settings(const config::Config& c) {
+  PoseStreamSettings p;
+  p.rate_hz = c.transports.pose_rate_hz;
+  p.enabled = c.transports.stream_pose;
+  return p;
+}
+
+RuntimeLimits runtime_limits(const config::Config& c) {
+  RuntimeLimits limits;
+  limits.body_fresh = c.failsafes.mocap_stale;
+  limits.hoop_radius = c.trial.hoop_radius;
+  limits.quad_radius = c.vehicle.radius;
+  limits.tick_on_mocap = c.scheduler.tick_on_mocap;
+  limits.pose_stream = pose_stream_settings(c);
+  const double log_rate = c.logging.telemetry_rate_hz;
+  limits.telemetry_every =
+      c.logging.directory.empty() || log_rate <= 0.0
+          ? 0
+          : std::max(1, static_cast<int>(std::lround(c.scheduler.control_rate_hz / log_rate)));
+  return limits;
+}
+
+TrialOptions trial_options(const config::Config& c, bool measured_delay) {
+  TrialOptions o;
+  o.compute_delay = {c.planner.compute_delay, measured_delay};
+  o.pose_stream = pose_stream_settings(c);
+  o.link_loss = c.failsafes.link_loss;
+  return o;
+}
+
+}  // namespace hoop::daemon
