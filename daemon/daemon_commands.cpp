@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "daemon/control/status_keys.hpp"
+
 namespace hoop::daemon {
 
 namespace {
@@ -86,12 +88,12 @@ control_socket::Reply DaemonCommands::handle(const control_socket::Request& requ
       reply.data =
           status_json(facts_, clock_.now(), snap, runtime_.link_status(), runtime_.frame_to_link(),
                       runtime_.kill_to_stop_ms(), tasks(), truth());
-      if (log_) reply.data["log"] = log_json(log_->status());
+      if (log_) reply.data[std::string(status::status_key("log"))] = log_json(log_->status());
       break;
     case Command::kStats: {
       reply.ok = true;
       io::Json data = io::Json::object();
-      data["tasks"] = tasks_json(tasks());
+      data[std::string(status::status_key("tasks"))] = tasks_json(tasks());
       reply.data = std::move(data);
       break;
     }

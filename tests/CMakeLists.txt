@@ -135,6 +135,7 @@ if(HOOP_BUILD_TESTS)
     daemon/flight_runtime_test.cpp
     daemon/log_writer_test.cpp
     daemon/flight_log_columns_test.cpp
+    daemon/status_keys_test.cpp
     daemon/flight_tasks_test.cpp
     daemon/pose_stream_test.cpp
     daemon/firmware_check_test.cpp

@@ -1,0 +1,165 @@
+// The status description (daemon/control/status_keys.hpp) against what it describes: every key
+// a status, stats or trial answer carries is in it, every key it says is always there is, the
+// docs' table is the table, and the DDS State message's fields are the ones it names. (That
+// the writer and hoopctl name only described keys, the compiler holds.)
+
+#include "daemon/control/status_keys.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include "daemon/status_json.hpp"
+
+namespace hoop::daemon {
+namespace {
+
+using status::kKeys;
+
+bool is_key(const std::string& path) {
+  for (const auto& k : kKeys) {
+    if (k.path == path) return true;
+  }
+  return false;
+}
+
+// Every leaf's path (objects by '.', arrays of objects by "[]"; a scalar, a null or an array
+// of scalars is a leaf), and every object's, into `out`.
+void walk(const io::Json& j, const std::string& path, std::set<std::string>& leaves,
+          std::set<std::string>& present) {
+  if (!path.empty()) present.insert(path);
+  if (j.is_object()) {
+    for (const auto& [key, value] : j.items()) {
+      walk(value, path.empty() ? key : path + "." + key, leaves, present);
+    }
+  } else if (j.is_array() && !j.empty() && j.front().is_object()) {
+    for (const auto& e : j) walk(e, path + "[]", leaves, present);
+  } else {
+    leaves.insert(path);
+  }
+}
+
+std::string parent(std::string_view path) {
+  const auto dot = path.rfind('.');
+  return dot == std::string_view::npos ? "" : std::string(path.substr(0, dot));
+}
+
+// A status with everything in it: a link that found its firmware, a task, a flown trial whose
+// hoop was not tracked at the crossing, the world's truth, and the flight log.
+io::Json full_status() {
+  DaemonFacts facts{"config/sim.yaml", "sim://", "sim://", true, false, {"no SCHED_FIFO"}};
+  ControlSnapshot snap;
+  snap.state = trial::State::kHovering;
+  snap.quad.tracked = true;
+  snap.quad.age = 0.004;
+  snap.last_trial.number = 2;
+  snap.last_trial.scored = false;
+  snap.last_trial.crossed = true;
+  io::LinkStatus link;
+  link.firmware = io::firmware_answered("2026.08");
+  rt::TaskStatsSummary task;
+  std::snprintf(task.name, sizeof task.name, "control");
+  SimTruth truth;
+  truth.thrown = true;
+  io::Json j = status_json(facts, 12.0, snap, link, {}, 3.5, {task}, truth);
+  j[std::string(status::status_key("log"))] = log_json(FlightLogStatus{});
+  return j;
+}
+
+io::Json dry_trial() {
+  TrialRecord t;
+  t.number = 3;
+  t.dry = true;
+  t.passed = true;
+  t.forecasts = 1;
+  return trial_json(t, std::nullopt);
+}
+
+TEST(StatusKeys, EveryKeyAnAnswerCarriesIsDescribed) {
+  std::set<std::string> leaves, present;
+  walk(full_status(), "", leaves, present);
+  io::Json dry = io::Json::object();
+  dry["last_trial"] = dry_trial();
+  walk(dry, "", leaves, present);
+  EXPECT_GT(leaves.size(), 80u);
+  for (const auto& leaf : leaves) EXPECT_TRUE(is_key(leaf)) << leaf << " is not described";
+}
+
+TEST(StatusKeys, EveryKeyDescribedAsAlwaysThereIsThere) {
+  std::set<std::string> leaves, present;
+  walk(full_status(), "", leaves, present);
+  std::set<std::string> dry_leaves, dry_present;
+  io::Json dry = io::Json::object();
+  dry["last_trial"] = dry_trial();
+  walk(dry, "", dry_leaves, dry_present);
+  int checked = 0;
+  for (const auto& k : kKeys) {
+    const std::string path(k.path);
+    const std::string up = parent(path);
+    if (!k.always || (!up.empty() && !present.count(up))) continue;
+    EXPECT_TRUE(present.count(path)) << path << " is missing from a full status";
+    if (up.rfind("last_trial", 0) == 0 && dry_present.count(up)) {
+      EXPECT_TRUE(dry_present.count(path)) << path << " is missing from a dry run's trial";
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 60);
+  // And what is described as not always there is absent somewhere: a flown trial has no
+  // forecasts, a dry one no crossing error.
+  EXPECT_FALSE(present.count("last_trial.forecasts"));
+  EXPECT_FALSE(dry_present.count("last_trial.error_cm"));
+}
+
+// docs/status.md lists the table, row for row. On a mismatch the expected rows are printed.
+TEST(StatusKeys, TheDocsListEveryKeyInOrder) {
+  std::string expected;
+  for (const auto& k : kKeys) {
+    expected += "| `" + std::string(k.path) + "` | " + std::string(k.unit) + " | " +
+                std::string(k.meaning) + (k.always ? "" : " (not always present)") +
+                (k.dds.empty() ? "" : "; DDS State `" + std::string(k.dds) + "`") + " |\n";
+  }
+  std::ifstream in(std::string(HOOP_SOURCE_DIR) + "/docs/status.md");
+  ASSERT_TRUE(in) << "docs/status.md";
+  std::string table, line;
+  while (std::getline(in, line)) {
+    if (line.rfind("| `", 0) == 0) table += line + "\n";
+  }
+  EXPECT_EQ(table, expected) << "docs/status.md's key table should read:\n" << expected;
+}
+
+// hoopd/msg/State's fields (after its header) are the description's DDS names, no more, no
+// fewer: the JSON and the DDS message carry the same facts under names the table ties.
+TEST(StatusKeys, TheDdsStateFieldsAreTheDescribedOnes) {
+  std::ifstream in(std::string(HOOP_SOURCE_DIR) + "/io/dds/idl/hoopd_msgs.idl");
+  ASSERT_TRUE(in);
+  std::string line;
+  bool inside = false;
+  std::set<std::string> idl;
+  while (std::getline(in, line)) {
+    if (line.find("struct State_") != std::string::npos) {
+      inside = true;
+      continue;
+    }
+    if (!inside) continue;
+    if (line.find("};") != std::string::npos) break;
+    const auto semi = line.find(';');
+    if (semi == std::string::npos || line.find("Header_") != std::string::npos) continue;
+    const auto start = line.find_last_of(' ', semi) + 1;
+    idl.insert(line.substr(start, semi - start));
+  }
+  std::set<std::string> described;
+  for (const auto& k : kKeys) {
+    if (!k.dds.empty()) {
+      EXPECT_TRUE(described.insert(std::string(k.dds)).second) << k.dds;
+    }
+  }
+  for (const auto& k : status::kDdsOnly) described.insert(std::string(k.dds));
+  EXPECT_EQ(idl.size(), 9u);
+  EXPECT_EQ(idl, described);
+}
+
+}  // namespace
+}  // namespace hoop::daemon
