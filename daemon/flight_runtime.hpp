@@ -114,7 +114,9 @@ struct TelemetryRow {
 };
 
 // runtime_limits() (daemon/from_config.hpp) fills what the config says; those fields carry no
-// default of their own (NaN: the runtime refuses to be built on one left unset).
+// default of their own. Unset, a number is NaN and the runtime refuses to be built on it; a
+// count or a flag reads 0 or false (no rows, the timer's ticks only), which is no claim about
+// the config's default.
 struct RuntimeLimits {
   double body_fresh = NAN;   // s: a body is tracked when its last pose is younger (mocap_stale)
   double hoop_radius = NAN;  // m: trial.hoop_radius

@@ -79,9 +79,13 @@ void ControlTask::tick(double now) {
     // half written.
     if (hooks_ && outcome.status == flight::PlanStatus::kSolved) hooks_->on_plan(*plan);
   }
-  // Core's command in the Crazyflie's terms, on the power path the pipeline plans with.
+  // Core's command in the Crazyflie's terms, on the power path the pipeline plans with; not
+  // flying, the all-zero setpoint (motors off, the thrust lock released), +0 in every field.
+  const control::AttitudeCommand command = pipeline_.tick(now);
   const firmware::LegacySetpoint setpoint =
-      io::wire::to_legacy(pipeline_.tick(now), pipeline_.settings().thrust_map);
+      trial::is_flying(pipeline_.state())
+          ? io::wire::to_legacy(command, pipeline_.settings().thrust_map)
+          : firmware::LegacySetpoint{};
   sink_.send(now, setpoint);
   if (auto request = pipeline_.take_plan_request()) channel_.post_request(*request);
   if (hooks_) hooks_->after_tick(now, setpoint);

@@ -21,6 +21,7 @@
 namespace hoop::daemon {
 
 // pose_stream_settings() (daemon/from_config.hpp) fills the config's two; max_age has no key.
+// Unset, the rate is NaN (refused) and the stream off.
 struct PoseStreamSettings {
   double rate_hz = NAN;  // 0: every frame; else at least kMinRateHz (transports.pose_rate_hz)
   double max_age = 0.1;  // s from capture to send

@@ -23,11 +23,12 @@ void SimWorldTask::run(double now) {
     pose.has_attitude = p.has_attitude;
     world_.send_pose(p.t, pose);
   }
-  world_.step(now);
-  while (const auto frame = world_.arrived_frame(now)) frames_.push(to_record(*frame, 0));
-  const double at = throw_at_.load(std::memory_order_acquire);
-  if (at >= 0.0) world_.throw_hoop_at(at);
-  world_.finish_step(now);
+  world_.advance(
+      now, [&](const flight::MocapFrame& frame) { frames_.push(to_record(frame, 0)); },
+      [&] {
+        const double at = throw_at_.load(std::memory_order_acquire);
+        if (at >= 0.0) world_.throw_hoop_at(at);
+      });
 
   SimTruth t;
   t.t = now;

@@ -132,34 +132,36 @@ sim::TrialResult run_trial(const sim::Scenario& sc, const flight::PipelineSettin
   double touchdown_speed = 0.0;  // m/s, the fastest touchdown once the fault began
   for (long step = 1;; ++step) {
     t = static_cast<double>(step) * sim::CrazyfliePlant::kPhysicsDt;
-    world.step(t);
-    while (const auto frame = world.arrived_frame(t)) {
-      if (fault.mocap_blocked(t)) continue;  // as if the cameras had lost the quad and the hoop
-      pipeline.on_mocap(*frame);
-      poses.on_frame(*frame);
-    }
-    if (const auto pose = poses.due(t); pose && !fault.link_cut(t)) world.send_pose(t, *pose);
-    // What the daemon's link would report: the simulated link knows no battery (as sim://)
-    // unless the scenario makes it report a low one.
-    flight::VehicleHealth health;
-    health.link_alive = !fault.link_reported_down(t);
-    if (fault.battery_low(t)) health.battery_v = fault.battery_v();
-    pipeline.on_vehicle(health);
+    world.advance(
+        t,
+        [&](const flight::MocapFrame& frame) {
+          if (fault.mocap_blocked(t)) return;  // as if the cameras had lost the quad and the hoop
+          pipeline.on_mocap(frame);
+          poses.on_frame(frame);
+        },
+        [&] {
+          if (const auto pose = poses.due(t); pose && !fault.link_cut(t)) world.send_pose(t, *pose);
+          // What the daemon's link would report: the simulated link knows no battery (as sim://)
+          // unless the scenario makes it report a low one.
+          flight::VehicleHealth health;
+          health.link_alive = !fault.link_reported_down(t);
+          if (fault.battery_low(t)) health.battery_v = fault.battery_v();
+          pipeline.on_vehicle(health);
 
-    // The operator: arm and take off once (a trial that lands on a failsafe stays down),
-    // trigger once hovering, and throw the hoop a little later.
-    if (!armed && t >= kArmAt && pipeline.command(trial::Event::kArm)) {
-      armed = true;
-      (void)pipeline.command(trial::Event::kTakeoff);
-    }
-    scheduler.run_due(t);
-    if (pipeline.state() == trial::State::kHovering && !world.thrown()) {
-      (void)pipeline.command(trial::Event::kTrigger, options.dry);
-      const double release = t + kSettleBeforeThrow;
-      world.throw_hoop_at(release);
-      fault.schedule(release);
-    }
-    world.finish_step(t);
+          // The operator: arm and take off once (a trial that lands on a failsafe stays down),
+          // trigger once hovering, and throw the hoop a little later.
+          if (!armed && t >= kArmAt && pipeline.command(trial::Event::kArm)) {
+            armed = true;
+            (void)pipeline.command(trial::Event::kTakeoff);
+          }
+          scheduler.run_due(t);
+          if (pipeline.state() == trial::State::kHovering && !world.thrown()) {
+            (void)pipeline.command(trial::Event::kTrigger, options.dry);
+            const double release = t + kSettleBeforeThrow;
+            world.throw_hoop_at(release);
+            fault.schedule(release);
+          }
+        });
     if (world.hoop()) result.forecasts.hoop(t, world.hoop()->centre(t));
     // The dash and the goal hover after it; not a landing, which goes to the floor by design.
     if (trial::is_trial_flight(pipeline.state())) {

@@ -6,11 +6,11 @@
 namespace hoop::firmware {
 
 LegacyTarget from_legacy(const LegacySetpoint& s) {
-  constexpr double kRad = M_PI / 180.0;
+  constexpr double kDeg = 180.0 / M_PI;  // divided by, as the firmware model always has
   LegacyTarget t;
-  t.roll = s.roll_deg * kRad;
-  t.pitch = -s.pitch_deg * kRad;
-  t.yaw_rate = -s.yaw_rate_deg_s * kRad;
+  t.roll = s.roll_deg / kDeg;
+  t.pitch = -s.pitch_deg / kDeg;
+  t.yaw_rate = -s.yaw_rate_deg_s / kDeg;
   t.motor_command =
       s.thrust < kLegacyThrustMin ? 0.0 : std::min<double>(s.thrust, kLegacyThrustMax);
   return t;

@@ -268,10 +268,13 @@ void FlightPipeline::record(double t, const control::AttitudeCommand& c) {
       estimator_.hoop_motion().valid() ? vec3(estimator_.hoop_motion().position()) : kUnknown;
   r.hoop_velocity =
       estimator_.hoop_motion().valid() ? vec3(estimator_.hoop_motion().velocity()) : kUnknown;
+  // The plan in flight and what it aimed at; none between trials (the last trial's waypoint is
+  // kept for the status, not for this trial's rows).
+  const bool planned = flying_.valid && waypoint_;
   r.plan = flying_.valid ? plans_ : 0;
-  r.t_wp = waypoint_ ? waypoint_->crossing_time() : NAN;
+  r.t_wp = planned ? waypoint_->crossing_time() : NAN;
   r.predicted_centre =
-      waypoint_ ? vec3(slq::ProjectileWaypoint::centre(waypoint_->params(), r.t_wp)) : kUnknown;
+      planned ? vec3(slq::ProjectileWaypoint::centre(waypoint_->params(), r.t_wp)) : kUnknown;
   r.replans = stats_.replans;
   r.command = c;
   r.thrust_scale = thrust_scale_.scale();

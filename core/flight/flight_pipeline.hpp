@@ -60,6 +60,9 @@ struct PipelineStats {
 class FlightPipeline final : private StateEntry {
  public:
   explicit FlightPipeline(const PipelineSettings& settings);
+  // Its commander calls back into it (StateEntry): a copy would call the original.
+  FlightPipeline(const FlightPipeline&) = delete;
+  FlightPipeline& operator=(const FlightPipeline&) = delete;
 
   // An operator command (arm, disarm, takeoff, trigger, land, kill). `dry` (with trigger only):
   // a dry-run trial, in which the throw is tracked, predicted and replanned as in a real one

@@ -6,6 +6,9 @@ namespace hoop::flight {
 
 void check_settings(const PipelineSettings& s) {
   const auto set = [](double v) { return std::isfinite(v); };
+  // The flown plan's storage is sized by the knots: none would make the first plan allocate.
+  HOOP_CHECK(s.planner.knots >= 2 && set(s.planner.dt) && s.planner.dt > 0,
+             "planner knots = " << s.planner.knots << ", dt = " << s.planner.dt);
   HOOP_CHECK(set(s.replan_period) && s.replan_period > 0, "replan_period = " << s.replan_period);
   HOOP_CHECK(s.commit_after_replans > 0, "commit_after_replans = " << s.commit_after_replans);
   HOOP_CHECK(set(s.commit_window), "commit_window = " << s.commit_window);

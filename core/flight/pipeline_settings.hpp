@@ -3,7 +3,9 @@
 // every field from the daemon's config, whose schema (config/schema.hpp, with its ranges in
 // config/schema_visit.hpp) is the one declaration of each value's default, range and unit:
 // nothing here repeats them. A number left unset is NaN (a count, 0) and the pipeline and the
-// replanner refuse it when they are built (check_settings), naming the field. The nested core
+// replanner refuse it when they are built (check_settings), naming the field. A choice (the
+// crossing rule, the failsafe action) cannot be unset: it holds its type's first value until
+// the config sets it, which is no claim about the default (the schema's). The nested core
 // structs are the schema's own: it embeds model::QuadParams and control::TrackingGains, and
 // config::slq_settings() fills slq::SlqSettings from planner.*. Tests take the schema's
 // defaults through config as well (tests/shipped_settings.hpp).
@@ -61,8 +63,8 @@ struct PipelineSettings {
 };
 
 // Throws std::invalid_argument naming the first field left unset (NaN, a count of 0, a thrust
-// map that gives no thrust) or out of its sense (a period not above 0, a geofence whose
-// minimum is not below its maximum).
+// map that gives no thrust, a planner of no knots) or out of its sense (a period not above 0,
+// a geofence whose minimum is not below its maximum).
 void check_settings(const PipelineSettings& settings);
 
 }  // namespace hoop::flight

@@ -27,7 +27,7 @@ struct TickRecord {
   Vec3 quad_velocity = kUnknown;  // m/s
   Vec3 quad_euler = kUnknown;     // rad, roll pitch yaw
   bool coasting = false;
-  // The hoop's observer: its filtered position and velocity (NaN before a sample).
+  // The hoop's motion fit, which the replans start from (NaN before one is valid).
   Vec3 hoop_position = kUnknown;  // m
   Vec3 hoop_velocity = kUnknown;  // m/s
   // The plan in flight: its number (plans flown since start-up, 0 none), the crossing it aims
@@ -36,7 +36,8 @@ struct TickRecord {
   double t_wp = NAN;                 // s
   Vec3 predicted_centre = kUnknown;  // m, at t_wp
   int replans = 0;                   // this trial's solved replans
-  // What the loop tracked (NaN when not flying) and what went to the vehicle.
+  // What the loop tracked (NaN when not flying and in the blind descent, which flies no
+  // position) and what went to the vehicle.
   Vec3 reference_position = kUnknown;  // m
   Vec3 reference_velocity = kUnknown;  // m/s
   control::AttitudeCommand command;    // through the thrust scale; all zero when not flying

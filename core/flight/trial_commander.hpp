@@ -51,6 +51,8 @@ class TrialCommander {
   static constexpr double kFenceSlack = 0.02;
 
   TrialCommander(const TrialCommanderSettings& settings, StateEntry& entry);
+  TrialCommander(const TrialCommander&) = delete;  // it holds its owner's StateEntry
+  TrialCommander& operator=(const TrialCommander&) = delete;
 
   trial::State state() const { return state_; }
 

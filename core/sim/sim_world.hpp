@@ -28,11 +28,20 @@ class SimWorld {
   SimWorld(const Scenario& scenario, const model::QuadParams& vehicle, const RotorParams& rotors,
            Rng rng);
 
-  // Physics up to t: setpoints that arrived, the plant, the scorer, and the camera frames
-  // captured by t (they arrive later, by the mocap latency).
-  void step(double t);
-  // The next frame that has arrived by t, if any.
-  std::optional<flight::MocapFrame> arrived_frame(double t);
+  // The world's one step to t (1 ms of physics), for every driver alike: the virtual-time
+  // trials (daemon/virtual_trial.cpp), the real-time sim:// world (daemon/sim_world_task.hpp)
+  // and hoopsim serve (tools/hoopsim/serve). In order: physics up to t (the setpoints that
+  // arrived, the plant, the scorer, the camera frames captured by t); each frame that has
+  // arrived by t to `on_frame`; then `turn()`, the room's turn at t (the flight software, the
+  // packet emulator, the thrower: what it sends and whether it throws, via send(),
+  // send_pose() and throw_hoop_at()); then the world's end of the step (a due release).
+  template <class OnFrame, class Turn>
+  void advance(double t, OnFrame&& on_frame, Turn&& turn) {
+    step(t);
+    while (const auto frame = arrived_frame(t)) on_frame(*frame);
+    turn();
+    finish_step(t);
+  }
   // A setpoint sent at t: lost with the radio's probability, else received after its latency.
   void send(double t, const firmware::LegacySetpoint& setpoint);
   // An external pose streamed at t: over the same radio (latency and loss) to the vehicle's
@@ -46,8 +55,6 @@ class SimWorld {
   firmware::CrazyflieFirmware& vehicle_firmware() { return plant_.firmware(); }
   // The hoop leaves the hand at t (once).
   void throw_hoop_at(double t);
-  // After the flight software's turn at t: releases the hoop when due.
-  void finish_step(double t);
 
   const TrialDraw& draw() const { return draw_; }
   const CrazyfliePlant& plant() const { return plant_; }
@@ -58,6 +65,10 @@ class SimWorld {
   double hoop_down() const { return hoop_down_; }
 
  private:
+  void step(double t);
+  std::optional<flight::MocapFrame> arrived_frame(double t);
+  void finish_step(double t);  // releases the hoop when due
+
   struct Delivery {
     double at;
     flight::MocapFrame frame;

@@ -72,7 +72,7 @@ TEST(PlannerSettings, UnsetPipelineSettingsAreRefusedByName) {
     }
     return "";
   };
-  EXPECT_NE(refusal(flight::PipelineSettings{}).find("replan_period = nan"), std::string::npos)
+  EXPECT_NE(refusal(flight::PipelineSettings{}).find("planner knots = 0"), std::string::npos)
       << refusal(flight::PipelineSettings{});
   Config site;
   site.trial.start = {-1, 0, 2};
@@ -80,6 +80,9 @@ TEST(PlannerSettings, UnsetPipelineSettingsAreRefusedByName) {
   site.trial.geofence = {{-3, -3, 0}, {3, 3, 3.5}};
   flight::PipelineSettings s = pipeline_settings(site);
   EXPECT_EQ(refusal(s), "");
+  s.replan_period = NAN;
+  EXPECT_NE(refusal(s).find("replan_period = nan"), std::string::npos) << refusal(s);
+  s = pipeline_settings(site);
   s.takeoff_timeout = NAN;
   EXPECT_NE(refusal(s).find("takeoff_timeout = nan"), std::string::npos) << refusal(s);
   s = pipeline_settings(site);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "io/wire/crtp_commander.hpp"
 #include "tests/core/slq/slq_fixtures.hpp"
 
 namespace hoop::daemon {
@@ -70,13 +71,31 @@ TEST(PlannerTask, RefusesANegativeDelay) {
 
 class CountingSink final : public SetpointSink {
  public:
-  void send(double t, const firmware::LegacySetpoint&) override {
+  void send(double t, const firmware::LegacySetpoint& setpoint) override {
     ++sent;
     last = t;
+    bytes = io::wire::encode_legacy_setpoint(setpoint);
   }
   int sent = 0;
   double last = -1.0;
+  io::wire::CrtpPacket bytes;
 };
+
+// Not flying, the setpoint is the all-zero one, to the byte (no -0.0 from a negated zero
+// pitch or yaw rate): motors off, and the firmware's thrust lock released.
+TEST(ControlTask, OnTheGroundTheSetpointIsAllZeroBytes) {
+  const auto s = settings();
+  flight::FlightPipeline pipeline(s);
+  PlanExchange x;
+  CountingSink sink;
+  ControlTask control(pipeline, x, sink);
+  control.run(0.01);
+  ASSERT_EQ(sink.sent, 1);
+  ASSERT_EQ(sink.bytes.size, io::wire::kLegacySetpointSize);
+  for (std::size_t i = 0; i < sink.bytes.size; ++i) {
+    EXPECT_EQ(sink.bytes.payload[i], 0) << "byte " << i;
+  }
+}
 
 TEST(ControlTask, SendsEveryTickAndTakesAnAnswerOnlyOnceItIsReady) {
   const auto s = settings();

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "daemon/flight_log_columns.hpp"
 #include "tests/daemon/runtime_rig.hpp"
@@ -169,8 +170,14 @@ TEST(LogWriter, RowsRecordWhatThePipelineDecided) {
   std::vector<std::string> names;
   for (std::stringstream ss(line); std::getline(ss, line, ',');) names.push_back(line);
   const auto column = [&](const std::string& name) {
-    return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+    const auto at =
+        static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+    if (at == names.size()) throw std::runtime_error("no column " + name);
+    return at;
   };
+  for (const char* name : {"state", "ref_z", "cmd_thrust_n", "est_z", "link_alive"}) {
+    ASSERT_NO_THROW(column(name));
+  }
   bool armed = false, taking_off = false;
   while (std::getline(text, line)) {
     std::vector<std::string> f;

@@ -42,7 +42,7 @@ model::State at_rest(const Vector3d& position) {
   return x;
 }
 
-// PipelineSettings' defaults, the shipped vehicle's: 32 g, 0.43 N planned, 0.15 N least, 52°.
+// The schema's defaults, the shipped vehicle's: 32 g, 0.43 N planned, 0.15 N least, 52°.
 const ReachEnvelope kEnvelope = reach_envelope(hoop::testing::shipped_settings());
 
 TEST(ReachUsage, TheEnvelopeIsTheShippedVehicles) {

@@ -16,11 +16,9 @@ namespace {
 using trial::Event;
 using trial::State;
 
-// Default settings with the shipped planner weights (a default SlqWeights weighs nothing).
+// The shipped settings (the schema's defaults) on the tests' site.
 PipelineSettings settings() {
-  PipelineSettings s = hoop::testing::shipped_settings();
-  s.planner = slq::testing::sim_settings();
-  return s;
+  return hoop::testing::shipped_settings();
 }
 
 MocapFrame frame(double t, const Eigen::Vector3d& quad, bool quad_valid = true) {
@@ -200,6 +198,49 @@ TEST(FlightPipeline, ReplansKeepTheirPeriodExactly) {
   EXPECT_EQ(g.requests, 7);
   EXPECT_EQ(g.pipeline->stats().replans, 6);
   EXPECT_TRUE(g.pipeline->has_plan());
+}
+
+// The tick's record (the flight log's row): nothing of the loop on the ground, the estimate,
+// reference and command in flight, and from the first plan its number, crossing time and the
+// hoop centre it predicted there, numbered on across plans.
+TEST(FlightPipeline, EachTickRecordsWhatItDecided) {
+  Flight f;
+  f.s.commit_after_replans = 1000;
+  f.s.commit_window = 0.0;
+  f.pipeline = std::make_unique<FlightPipeline>(f.s);
+  f.replanner = std::make_unique<Replanner>(f.s);
+  f.pipeline->on_mocap(f.at(0.0));
+  (void)f.pipeline->tick(0.01);
+  const TickRecord& r = f.pipeline->last_tick();
+  EXPECT_DOUBLE_EQ(r.t, 0.01);
+  EXPECT_TRUE(std::isnan(r.quad_position[2])) << "disarmed: the loop flew on nothing";
+  EXPECT_TRUE(std::isnan(r.reference_position[2]));
+  EXPECT_EQ(r.command, control::AttitudeCommand{});
+  EXPECT_EQ(r.plan, 0u);
+  EXPECT_TRUE(std::isnan(r.t_wp));
+  f.pipeline->on_mocap(f.at(0.01));
+  ASSERT_TRUE(f.pipeline->command(Event::kArm));
+  ASSERT_TRUE(f.pipeline->command(Event::kTakeoff));
+  f.on_ground = false;
+  f.fly(1.0);
+  ASSERT_GT(f.detected_at, 0.0);
+  const TickRecord& flying = f.pipeline->last_tick();
+  EXPECT_DOUBLE_EQ(flying.t, 1.0);
+  EXPECT_NEAR(flying.quad_position[2], f.s.start.z(), 0.05);
+  EXPECT_FALSE(std::isnan(flying.reference_position[2]));
+  EXPECT_GT(flying.command.thrust, 0.0);
+  ASSERT_GT(f.pipeline->stats().replans, 1);
+  EXPECT_EQ(flying.plan, static_cast<std::uint64_t>(f.pipeline->stats().replans))
+      << "each solved plan flown is the next number";
+  EXPECT_EQ(flying.replans, f.pipeline->stats().replans);
+  EXPECT_DOUBLE_EQ(flying.t_wp, f.pipeline->stats().t_wp);
+  ASSERT_TRUE(f.pipeline->waypoint());
+  // The crossing's band (crossing_time.hpp): from 0.4 m under the lower of start and passage
+  // up to the higher.
+  EXPECT_GE(flying.predicted_centre[2], std::min(f.s.start.z(), f.s.passage_height) - 0.4 - 1e-9);
+  EXPECT_LE(flying.predicted_centre[2], std::max(f.s.start.z(), f.s.passage_height) + 1e-9);
+  EXPECT_TRUE(flying.link_alive);
+  EXPECT_EQ(flying.last_fault, Fault::kNone);
 }
 
 TEST(FlightPipeline, AnUnansweredRequestHoldsBackTheNextAndCountsTheSlot) {

@@ -18,7 +18,12 @@ using trial::State;
 
 struct Entries final : StateEntry {
   std::vector<std::pair<State, State>> seen;
-  void enter(State from, State to) override { seen.emplace_back(from, to); }
+  const TrialCommander* commander = nullptr;  // to read its fault count as it tells
+  std::vector<int> faults_told;
+  void enter(State from, State to) override {
+    seen.emplace_back(from, to);
+    if (commander) faults_told.push_back(commander->faults());
+  }
 };
 
 ArmingFacts ready() {
@@ -86,6 +91,7 @@ TEST(TrialCommander, TakeOverIsNotAnOperatorCommand) {
 
 TEST(TrialCommander, ALostLinkInFlightLands) {
   Flying f;
+  f.entries.commander = &f.commander;
   VehicleHealth lost;
   lost.link_alive = false;
   f.commander.on_vehicle(lost);
@@ -93,6 +99,7 @@ TEST(TrialCommander, ALostLinkInFlightLands) {
   EXPECT_EQ(f.commander.state(), State::kLanding);
   EXPECT_EQ(f.commander.last_fault(), Fault::kLinkLost);
   EXPECT_EQ(f.commander.faults(), 1);
+  EXPECT_EQ(f.entries.faults_told, std::vector<int>{1}) << "counted before the entry is told";
   f.commander.check_failsafes(kInside);
   EXPECT_EQ(f.commander.faults(), 1) << "the landing goes on without the link";
 }

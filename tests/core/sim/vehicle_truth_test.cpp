@@ -136,9 +136,9 @@ TEST(VehicleTruth, MocapReportsTheMarkerBodyNotTheCentreOfMass) {
   sc.vehicle.marker_offset = {Distribution::fixed(0.01), Distribution::fixed(0.0),
                               Distribution::fixed(0.02)};
   SimWorld world(sc, {}, RotorParams{}, trial_rng(1, 0));
-  world.step(0.05);
   std::optional<flight::MocapFrame> last;
-  while (auto f = world.arrived_frame(0.05)) last = f;
+  world.advance(
+      0.05, [&](const flight::MocapFrame& f) { last = f; }, [] {});
   ASSERT_TRUE(last && last->quad.valid);
   const Eigen::Vector3d expected =
       world.plant().position() + world.plant().attitude() * Eigen::Vector3d(0.01, 0, 0.02);

@@ -70,17 +70,18 @@ void ServeSession::tick(double t) {
   for (const auto& p : replies_.packets()) crtp_.send_to_peer(p);
 
   natnet_.service(t);
-  world_.step(t);
-  send_frames(t);
-  if (const auto timer = throws_.observe(t, world_.plant().position())) {
-    log_("throw at t=" + seconds(timer->release_time) + " s trigger=timer");
-    world_.throw_hoop_at(timer->release_time);
-  }
-  if (!announced_hover_ && throws_.hovering_since()) {
-    announced_hover_ = true;
-    log_("hovering at start t=" + seconds(*throws_.hovering_since()) + " s");
-  }
-  world_.finish_step(t);
+  world_.advance(
+      t, [&](const flight::MocapFrame& frame) { send_frame(frame); },
+      [&] {
+        if (const auto timer = throws_.observe(t, world_.plant().position())) {
+          log_("throw at t=" + seconds(timer->release_time) + " s trigger=timer");
+          world_.throw_hoop_at(timer->release_time);
+        }
+        if (!announced_hover_ && throws_.hovering_since()) {
+          announced_hover_ = true;
+          log_("hovering at start t=" + seconds(*throws_.hovering_since()) + " s");
+        }
+      });
   report_result(t);
   if (truth_) {
     truth_->record(
@@ -133,21 +134,19 @@ void ServeSession::trigger(ThrowTrigger trigger, double t) {
   world_.throw_hoop_at(d.release_time);
 }
 
-void ServeSession::send_frames(double t) {
-  while (const auto frame = world_.arrived_frame(t)) {
-    FrameStamps stamps;
-    stamps.frame_number = ++frame_number_;
-    stamps.capture_ns =
-        settings_.epoch_ns + static_cast<std::int64_t>(std::llround(frame->capture_time * 1e9));
-    stamps.transmit_ns = io::monotonic_ns();
-    stamps.timestamp_s = frame->capture_time;
-    const auto content = frame_content(*frame, settings_.bodies, stamps, frame_bodies_);
-    const auto n = io::wire::encode_frame(content, kServeNatnetVersion, datagram_);
-    if (n) natnet_.send_frame({datagram_.data(), *n});
-    if (dds_poses_) {
-      dds_poses_->publish(*frame,
-                          io::wall_ns_of(io::TimeBase{settings_.epoch_ns}, frame->capture_time));
-    }
+void ServeSession::send_frame(const flight::MocapFrame& frame) {
+  FrameStamps stamps;
+  stamps.frame_number = ++frame_number_;
+  stamps.capture_ns =
+      settings_.epoch_ns + static_cast<std::int64_t>(std::llround(frame.capture_time * 1e9));
+  stamps.transmit_ns = io::monotonic_ns();
+  stamps.timestamp_s = frame.capture_time;
+  const auto content = frame_content(frame, settings_.bodies, stamps, frame_bodies_);
+  const auto n = io::wire::encode_frame(content, kServeNatnetVersion, datagram_);
+  if (n) natnet_.send_frame({datagram_.data(), *n});
+  if (dds_poses_) {
+    dds_poses_->publish(frame,
+                        io::wall_ns_of(io::TimeBase{settings_.epoch_ns}, frame.capture_time));
   }
 }
 

@@ -74,7 +74,7 @@ class ServeSession {
   void drain_crtp(double t);
   void deliver_crtp(double t);
   void trigger(ThrowTrigger trigger, double t);
-  void send_frames(double t);
+  void send_frame(const flight::MocapFrame& frame);
   void report_result(double t);
 
   ServeWorldSettings settings_;
