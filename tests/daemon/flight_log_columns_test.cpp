@@ -3,6 +3,7 @@
 // decided, in the units the table names, and leaves what is unknown empty.
 
 #include "daemon/flight_log_columns.hpp"
+#include "tests/doc_table.hpp"
 
 #include <gtest/gtest.h>
 
@@ -84,13 +85,10 @@ TEST(FlightLogColumns, TheDocsListEveryColumnInOrder) {
   for (const auto& c : flight_log_columns()) {
     expected += "| `" + c.name + "` | " + c.unit + " | " + c.meaning + " |\n";
   }
-  std::ifstream in(std::string(HOOP_SOURCE_DIR) + "/docs/flight_log.md");
-  ASSERT_TRUE(in) << "docs/flight_log.md";
-  std::string table, line;
-  while (std::getline(in, line)) {
-    if (line.rfind("| `", 0) == 0) table += line + "\n";
-  }
-  EXPECT_EQ(table, expected) << "docs/flight_log.md's column table should read:\n" << expected;
+  const auto table =
+      hoop::testing::doc_table_rows(std::string(HOOP_SOURCE_DIR) + "/docs/flight_log.md");
+  ASSERT_TRUE(table) << "docs/flight_log.md";
+  EXPECT_EQ(*table, expected) << "docs/flight_log.md's column table should read:\n" << expected;
 }
 
 }  // namespace

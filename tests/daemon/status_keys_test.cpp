@@ -13,6 +13,7 @@
 #include <string>
 
 #include "daemon/status_json.hpp"
+#include "tests/doc_table.hpp"
 
 namespace hoop::daemon {
 namespace {
@@ -121,13 +122,10 @@ TEST(StatusKeys, TheDocsListEveryKeyInOrder) {
                 std::string(k.meaning) + (k.always ? "" : " (not always present)") +
                 (k.dds.empty() ? "" : "; DDS State `" + std::string(k.dds) + "`") + " |\n";
   }
-  std::ifstream in(std::string(HOOP_SOURCE_DIR) + "/docs/status.md");
-  ASSERT_TRUE(in) << "docs/status.md";
-  std::string table, line;
-  while (std::getline(in, line)) {
-    if (line.rfind("| `", 0) == 0) table += line + "\n";
-  }
-  EXPECT_EQ(table, expected) << "docs/status.md's key table should read:\n" << expected;
+  const auto table =
+      hoop::testing::doc_table_rows(std::string(HOOP_SOURCE_DIR) + "/docs/status.md");
+  ASSERT_TRUE(table) << "docs/status.md";
+  EXPECT_EQ(*table, expected) << "docs/status.md's key table should read:\n" << expected;
 }
 
 // hoopd/msg/State's fields (after its header) are the description's DDS names, no more, no

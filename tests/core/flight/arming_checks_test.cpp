@@ -2,6 +2,7 @@
 // own fact and passes when the fact is put right, and the order says which is reported first.
 
 #include "core/flight/arming_checks.hpp"
+#include "tests/core/flight/arming_fixtures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,17 +11,7 @@
 namespace hoop::flight {
 namespace {
 
-// Facts that pass every check.
-ArmingFacts ready() {
-  ArmingFacts f;
-  f.quad_tracked = true;
-  f.quad_on_ground = true;
-  f.hoop_tracked = true;
-  f.vehicle.link_alive = true;
-  f.vehicle.battery_v = 4.1;
-  f.vehicle.firmware.release = firmware::Release{2026, 8};
-  return f;
-}
+using testing::ready;  // facts that pass every check
 
 constexpr ArmingLimits kLimits{3.8, firmware::PowerPath::kLinear120};
 

@@ -2,6 +2,7 @@
 // checks, each failsafe it raises, the order of the transitions it reports, and its fault record.
 
 #include "core/flight/trial_commander.hpp"
+#include "tests/core/flight/arming_fixtures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -26,16 +27,7 @@ struct Entries final : StateEntry {
   }
 };
 
-ArmingFacts ready() {
-  ArmingFacts f;
-  f.quad_tracked = true;
-  f.quad_on_ground = true;
-  f.hoop_tracked = true;
-  f.vehicle.link_alive = true;
-  f.vehicle.battery_v = 4.1;
-  f.vehicle.firmware.release = firmware::Release{2026, 8};
-  return f;
-}
+using testing::ready;  // facts that pass every check
 
 TrialCommanderSettings settings(FailsafeAction failsafe = FailsafeAction::kLand) {
   TrialCommanderSettings s;
