@@ -9,7 +9,7 @@
 #include "config/text_util.hpp"
 #include "core/firmware/external_pose.hpp"
 #include "core/firmware/release.hpp"
-#include "core/model/thrust_map.hpp"
+#include "core/firmware/thrust_map.hpp"
 
 namespace hoop::config {
 
@@ -86,7 +86,7 @@ void check_vehicle(const VehicleConfig& v, Reporter& report) {
     report({"vehicle." + problem.field, "vehicle.mass"}, problem.message);
   }
   const double physical_max =
-      model::ThrustMap(v.power_path, v.rotor.thrust_coefficients).collective_max();
+      firmware::ThrustMap(v.power_path, v.rotor.thrust_coefficients).collective_max();
   const std::string path(firmware::power_path_name(v.power_path));
   if (v.model.thrust_max > physical_max) {
     report({"vehicle.thrust_max", "vehicle.power_path"},

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
+#include "core/firmware/thrust_map.hpp"
 #include "core/model/quad_model.hpp"
-#include "core/model/thrust_map.hpp"
 
 namespace hoop::config {
 
@@ -44,7 +44,7 @@ slq::SlqSettings slq_settings(const PlannerConfig& p) {
 flight::PipelineSettings pipeline_settings(const Config& c) {
   flight::PipelineSettings s;
   s.vehicle = c.vehicle.model;
-  s.thrust_map = model::ThrustMap(c.vehicle.power_path, c.vehicle.rotor.thrust_coefficients);
+  s.thrust_map = firmware::ThrustMap(c.vehicle.power_path, c.vehicle.rotor.thrust_coefficients);
   s.planner = slq_settings(c.planner);
   s.replan_period = c.planner.replan_period;
   s.hoop_velocity_match = c.planner.hoop_velocity_match;

@@ -19,7 +19,7 @@ add_library(hoop_core STATIC
   math/euler_zyx.cpp
   model/quad_model.cpp
   model/quad_params.cpp
-  model/thrust_map.cpp
+  firmware/thrust_map.cpp
   firmware/attitude_controller.cpp
   firmware/attitude_estimator.cpp
   firmware/commander.cpp
@@ -32,7 +32,7 @@ add_library(hoop_core STATIC
   sim/crazyflie_plant.cpp
   scoring/forecast_scorer.cpp
   scoring/mocap_trial_scorer.cpp
-  sim/crossing_scorer.cpp
+  scoring/crossing_scorer.cpp
   sim/distribution.cpp
   sim/hoop.cpp
   sim/sim_world.cpp

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "core/sim/crossing_scorer.hpp"
+#include "core/scoring/crossing_scorer.hpp"
 #include "daemon/rt/clock.hpp"
 
 namespace hoop::daemon {
@@ -75,7 +75,7 @@ void DdsTelemetry::publish(double now) {
     io::TrialSample t;
     t.time_s = s.last_trial.ended_at;
     t.index = static_cast<int>(s.last_trial.number);
-    t.outcome = sim::to_string(static_cast<sim::Outcome>(s.last_trial.outcome));
+    t.outcome = scoring::to_string(static_cast<scoring::Outcome>(s.last_trial.outcome));
     t.crossed = s.last_trial.crossed;
     t.crossing_error_m = s.last_trial.error;
     t.crossing_time_s = s.last_trial.crossing_time;

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/sim/crossing_scorer.hpp"
+#include "core/scoring/crossing_scorer.hpp"
 #include "daemon/control/status_keys.hpp"
 
 namespace hoop::daemon {

@@ -29,6 +29,17 @@ for module in rt control service; do
     status=1
   fi
 done
+# core/'s modules (control, estimation, flight, sim, ...) form no include cycle between them:
+# the graph of which module includes which is acyclic (a module may include itself).
+cycle=$(grep -rhoE '^#include "core/[a-z_]+/' core --include='*.hpp' --include='*.cpp' -H |
+  sed -E 's#^core/([a-z_]+)/[^:]*:\#include "core/([a-z_]+)/#\1 \2#' | awk '$1 != $2' | sort -u |
+  tsort 2>&1 >/dev/null | grep -iE "loop|cycle" -A20 || true)
+if [ -n "$cycle" ]; then
+  echo "core/'s modules include each other in a cycle:"
+  echo "$cycle"
+  status=1
+fi
 [ $status -eq 0 ] &&
-  echo "layering ok: core < io, config < daemon < tools; daemon/{rt,control,service} < daemon/"
+  echo "layering ok: core < io, config < daemon < tools; daemon/{rt,control,service} < daemon/;" \
+    "core's modules acyclic"
 exit $status

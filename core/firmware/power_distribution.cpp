@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/model/thrust_map.hpp"
+#include "core/firmware/thrust_map.hpp"
 
 namespace hoop::firmware {
 
@@ -33,7 +33,7 @@ double PowerDistribution::compensate(double command, double battery_v) const {
       if (battery_v < kCompensationFloor) return command;
       const double grams = command / 65536.0 * 60.0;
       const double volts = -0.0006239 * grams * grams + 0.088 * grams;
-      return model::kMotorCommandMax * volts / battery_v;
+      return firmware::kMotorCommandMax * volts / battery_v;
     }
     case PowerPath::kLinear1125:
     case PowerPath::kLinear120:
@@ -41,10 +41,10 @@ double PowerDistribution::compensate(double command, double battery_v) const {
   }
   // Below 2 V the linear releases turn the motors off (motors.c: a damaged battery).
   if (filtered_v_ < kCompensationFloor) return 0.0;
-  const model::LinearScale scale = model::linear_scale(path_);
-  const double thrust = command / model::kMotorCommandMax * scale.full;
+  const firmware::LinearScale scale = firmware::linear_scale(path_);
+  const double thrust = command / firmware::kMotorCommandMax * scale.full;
   if (thrust < scale.minimum) return 0.0;
-  return model::kMotorCommandMax * voltage_for_thrust(thrust) / filtered_v_;
+  return firmware::kMotorCommandMax * voltage_for_thrust(thrust) / filtered_v_;
 }
 
 std::array<double, 4> PowerDistribution::duty(const std::array<double, 4>& mixer,
@@ -53,14 +53,16 @@ std::array<double, 4> PowerDistribution::duty(const std::array<double, 4>& mixer
   std::array<double, 4> d{};
   if (!cap_after_) {
     for (std::size_t i = 0; i < 4; ++i) {
-      d[i] = std::clamp(compensate(std::clamp(mixer[i], 0.0, model::kMotorCommandMax), battery_v),
-                        0.0, model::kMotorCommandMax);
+      d[i] =
+          std::clamp(compensate(std::clamp(mixer[i], 0.0, firmware::kMotorCommandMax), battery_v),
+                     0.0, firmware::kMotorCommandMax);
     }
     return d;
   }
   for (std::size_t i = 0; i < 4; ++i) d[i] = compensate(mixer[i], battery_v);
-  const double over = *std::max_element(d.begin(), d.end()) - model::kMotorCommandMax;
-  for (double& di : d) di = std::clamp(over > 0.0 ? di - over : di, 0.0, model::kMotorCommandMax);
+  const double over = *std::max_element(d.begin(), d.end()) - firmware::kMotorCommandMax;
+  for (double& di : d)
+    di = std::clamp(over > 0.0 ? di - over : di, 0.0, firmware::kMotorCommandMax);
   return d;
 }
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/model/thrust_map.hpp"
+#include "core/firmware/thrust_map.hpp"
 
 namespace hoop::flight {
 

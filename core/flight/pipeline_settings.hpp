@@ -14,10 +14,10 @@
 #include <cmath>
 
 #include "core/control/tracking_gains.hpp"
+#include "core/firmware/thrust_map.hpp"
 #include "core/flight/blind_descent.hpp"
 #include "core/flight/crossing_time.hpp"
 #include "core/model/quad_params.hpp"
-#include "core/model/thrust_map.hpp"
 #include "core/slq/slq_settings.hpp"
 #include "core/trial/state_machine.hpp"
 
@@ -30,7 +30,7 @@ struct PipelineSettings {
   model::QuadParams vehicle;  // vehicle.model
   // What a thrust command gives on the vehicle's power path (nominal; a scale is learned):
   // vehicle.power_path over vehicle.rotor.thrust_coefficients. Unset, it gives no thrust.
-  model::ThrustMap thrust_map{firmware::PowerPath::kRawDuty, kUnsetPoint};
+  firmware::ThrustMap thrust_map{firmware::PowerPath::kRawDuty, kUnsetPoint};
   slq::SlqSettings planner;                    // planner.*, by config::slq_settings()
   double replan_period = kUnset;               // s: planner.replan_period
   int commit_after_replans = 0;                // planner.commit.after_replans

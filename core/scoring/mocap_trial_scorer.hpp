@@ -1,6 +1,6 @@
 #pragma once
 // A real trial scored from what mocap saw (the daemon's score; the simulated world's own truth
-// is sim::CrossingScorer fed at 1 kHz). Mocap frames come at 100-240 Hz and either body may be
+// is CrossingScorer fed at 1 kHz). Mocap frames come at 100-240 Hz and either body may be
 // missing from a frame, most often the hoop, high up, just where the crossing is. A thrown hoop
 // is a projectile, so between its own frames it is carried on one from its last two valid
 // poses; a crossing measured against a hoop pose older than kHoopTrust is reported as
@@ -13,12 +13,12 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "core/sim/crossing_scorer.hpp"
+#include "core/scoring/crossing_scorer.hpp"
 
 namespace hoop::scoring {
 
 struct TrialScore {
-  sim::Score score;
+  Score score;
   bool scored = true;     // false: the hoop was not tracked when the quad met its plane, or
                           // (no crossing) at the trial's last quad frame
   double hoop_age = 0.0;  // s: the age of the hoop pose the verdict was measured against
@@ -39,7 +39,7 @@ class MocapTrialScorer {
   TrialScore score() const;
 
  private:
-  sim::CrossingScorer scorer_;
+  CrossingScorer scorer_;
   double gravity_;
   bool has_hoop_ = false, has_velocity_ = false;
   double hoop_t_ = 0.0;

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/firmware/thrust_map.hpp"
 #include "core/math/euler_zyx.hpp"
-#include "core/model/thrust_map.hpp"
 
 namespace hoop::sim {
 
@@ -67,7 +67,7 @@ void CrazyfliePlant::step() {
   const double blend = 1.0 - std::exp(-dt / rotors_.time_constant);
   double speed_sum = 0.0;
   for (std::size_t i = 0; i < 4; ++i) {
-    const double volts = duty[i] / model::kMotorCommandMax * battery_.voltage();
+    const double volts = duty[i] / firmware::kMotorCommandMax * battery_.voltage();
     const double target =
         duty[i] > 0.0 ? rotors_.thrust_scale * std::max(0.0, firmware::thrust_from_voltage(volts))
                       : 0.0;

@@ -7,14 +7,22 @@
 #include <limits>
 
 #include "core/flight/flight_pipeline.hpp"
+#include "core/scoring/crossing_scorer.hpp"
 #include "core/scoring/forecast_scorer.hpp"
-#include "core/sim/crossing_scorer.hpp"
 #include "core/sim/fault_injection.hpp"
 #include "core/sim/hoop.hpp"
 #include "core/sim/scenario.hpp"
 #include "core/sim/vehicle_truth.hpp"
 
 namespace hoop::sim {
+
+// A trial's score is the crossing scorer's (core/scoring: the daemon's mocap scoring uses the
+// same geometry); the world's results name it here too.
+using scoring::CrossingScorer;
+using scoring::MissReason;
+using scoring::Outcome;
+using scoring::Score;
+using scoring::to_string;
 
 struct TrialDraw {
   HoopThrow hoop;

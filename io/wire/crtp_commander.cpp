@@ -10,7 +10,8 @@ namespace hoop::io::wire {
 using detail::PayloadReader;
 using detail::PayloadWriter;
 
-firmware::LegacySetpoint to_legacy(const control::AttitudeCommand& c, const model::ThrustMap& map) {
+firmware::LegacySetpoint to_legacy(const control::AttitudeCommand& c,
+                                   const firmware::ThrustMap& map) {
   constexpr double kDeg = 180.0 / M_PI;
   firmware::LegacySetpoint s;
   s.roll_deg = static_cast<float>(c.roll * kDeg);

@@ -14,7 +14,7 @@
 
 #include "core/control/attitude_command.hpp"
 #include "core/firmware/legacy_setpoint.hpp"
-#include "core/model/thrust_map.hpp"
+#include "core/firmware/thrust_map.hpp"
 #include "io/wire/crtp_codec.hpp"
 
 namespace hoop::io::wire {
@@ -30,7 +30,7 @@ inline constexpr std::size_t kLegacySetpointSize = 14;
 // collective thrust shared equally by the four motors): degrees, the legacy pitch's and yaw
 // rate's signs, and the thrust command capped at 60000. No thrust is command 0.
 firmware::LegacySetpoint to_legacy(const control::AttitudeCommand& command,
-                                   const model::ThrustMap& map);
+                                   const firmware::ThrustMap& map);
 
 CrtpPacket encode_legacy_setpoint(const firmware::LegacySetpoint& setpoint);
 // The uplink packet as the Crazyflie reads it (the emulator's side): exactly 14 bytes on port 3

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/control/position_controller.hpp"
-#include "core/model/thrust_map.hpp"
+#include "core/firmware/thrust_map.hpp"
 #include "core/sim/crazyflie_plant.hpp"
 #include "io/wire/crtp_commander.hpp"
 
@@ -18,7 +18,7 @@ struct Loop {
   RotorParams rotors;
   CrazyfliePlant plant{body, rotors};
   // The current firmware's linear power path (0.120 N per motor at full scale).
-  model::ThrustMap map{firmware::PowerPath::kLinear120, {}};
+  firmware::ThrustMap map{firmware::PowerPath::kLinear120, {}};
   control::PositionController controller{control::TrackingGains{}, map.collective_max()};
 
   void hold(const Vector3d& target, double yaw, double seconds) {

@@ -37,7 +37,7 @@ Flown fly(double sigma, double attitude_deg, double thrust_truth = 1.0, bool lea
   s.planner = slq::testing::sim_settings();
   // The current firmware's power path, the plant's (2026.08): nominal is the truth unless the
   // test scales the rotors.
-  s.thrust_map = model::ThrustMap(firmware::PowerPath::kLinear120, {});
+  s.thrust_map = firmware::ThrustMap(firmware::PowerPath::kLinear120, {});
   s.learn_thrust_scale = learn;
   rotors.thrust_scale = thrust_truth;
   model::QuadParams body = s.vehicle;
@@ -140,7 +140,7 @@ TEST(NoisyMocap, EachTakeOffStartsTheThrustScaleAfresh) {
   rotors.thrust_scale = 0.88;
   PipelineSettings s = hoop::testing::shipped_settings();
   s.planner = slq::testing::sim_settings();
-  s.thrust_map = model::ThrustMap(firmware::PowerPath::kLinear120, {});
+  s.thrust_map = firmware::ThrustMap(firmware::PowerPath::kLinear120, {});
   sim::CrazyfliePlant plant(s.vehicle, rotors);
   plant.reset({-1, 0, 0});
   FlightPipeline pipeline(s);

@@ -4,9 +4,9 @@
 
 #include <random>
 
+#include "core/firmware/thrust_map.hpp"
 #include "core/math/euler_zyx.hpp"
 #include "core/model/quad_model.hpp"
-#include "core/model/thrust_map.hpp"
 
 namespace hoop::control {
 namespace {
@@ -183,13 +183,13 @@ TEST(ReferenceAt, InterpolatesThePlanAndHoldsItsEnds) {
 TEST(ThrustMap, MotorCommandInvertsTheMapWithinItsRange) {
   const Vector3d k(2.130295e-11, 1.032633e-6, 5.484560e-4);
   for (const double f : {0.01, 0.0785, 0.12}) {
-    const double p = model::motor_command(k, f);
-    EXPECT_NEAR(model::motor_thrust(k, p), f, 1e-12);
+    const double p = firmware::motor_command(k, f);
+    EXPECT_NEAR(firmware::motor_thrust(k, p), f, 1e-12);
   }
-  EXPECT_EQ(model::motor_command(k, 1e-4), 0.0) << "below the offset";
-  EXPECT_EQ(model::motor_command(k, 0.5), model::kLegacyThrustCommandMax);
+  EXPECT_EQ(firmware::motor_command(k, 1e-4), 0.0) << "below the offset";
+  EXPECT_EQ(firmware::motor_command(k, 0.5), firmware::kLegacyThrustCommandMax);
   // docs/protocols/crazyflie.md: hover near 36 300 at 27 g and 41 800 at 33 g; 32 g lies between.
-  EXPECT_NEAR(model::motor_command(k, 0.032 * 9.81 / 4), 36300 + (41800 - 36300) * 5.0 / 6, 150);
+  EXPECT_NEAR(firmware::motor_command(k, 0.032 * 9.81 / 4), 36300 + (41800 - 36300) * 5.0 / 6, 150);
 }
 
 }  // namespace

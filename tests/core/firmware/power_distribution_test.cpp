@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/model/thrust_map.hpp"
+#include "core/firmware/thrust_map.hpp"
 
 namespace hoop::firmware {
 namespace {
@@ -69,7 +69,7 @@ TEST(PowerPath, LinearThrustIsTheCommandsShareOfTheFullScaleAtAnyBattery) {
     const double thrust = thrust_from_voltage(d[0] / 65535.0 * volts);
     EXPECT_NEAR(thrust, 0.120 * hover_command / 65535.0, 1e-5) << volts << " V";
   }
-  const model::ThrustMap nominal(PowerPath::kLinear120, {});
+  const firmware::ThrustMap nominal(PowerPath::kLinear120, {});
   EXPECT_NEAR(nominal.command(0.032 * 9.81 / 4), hover_command, 100);
   // At the legacy cap of 60000: 0.110 N per motor, 0.439 N in all.
   EXPECT_NEAR(nominal.collective_max(), 0.4395, 1e-3);
@@ -83,7 +83,7 @@ TEST(PowerPath, TheLinearPathsHaveADeadZone) {
   PowerDistribution p1125(PowerPath::kLinear1125);
   EXPECT_EQ(settled(p1125, 11600, 3.9)[0], 0.0);
   EXPECT_GT(settled(p1125, 11700, 3.9)[0], 0.0);
-  const model::ThrustMap nominal(PowerPath::kLinear120, {});
+  const firmware::ThrustMap nominal(PowerPath::kLinear120, {});
   EXPECT_EQ(nominal.thrust(6900), 0.0);
   EXPECT_EQ(nominal.command(0.01), 0.0);
 }

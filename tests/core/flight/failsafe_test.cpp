@@ -8,9 +8,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/firmware/thrust_map.hpp"
 #include "core/flight/blind_descent.hpp"
 #include "core/flight/flight_pipeline.hpp"
-#include "core/model/thrust_map.hpp"
 #include "tests/core/slq/slq_fixtures.hpp"
 #include "tests/shipped_settings.hpp"
 

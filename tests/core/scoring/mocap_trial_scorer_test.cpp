@@ -30,7 +30,7 @@ TEST(MocapTrialScorer, ACleanCrossingWithTheHoopTracked) {
   const TrialScore s = fly(2.0, 2.0);
   EXPECT_TRUE(s.scored);
   EXPECT_TRUE(s.score.crossed);
-  EXPECT_EQ(s.score.outcome, sim::Outcome::kClean);
+  EXPECT_EQ(s.score.outcome, scoring::Outcome::kClean);
   EXPECT_LT(s.score.error, 0.005);
   EXPECT_LT(s.hoop_age, 1.0 / 120.0 + 1e-9);
 }
@@ -41,7 +41,7 @@ TEST(MocapTrialScorer, AFewMissingHoopFramesAreBridgedOnTheProjectile) {
   const TrialScore s = fly(0.45, 0.52);  // 8 frames, 70 ms
   EXPECT_TRUE(s.scored);
   EXPECT_TRUE(s.score.crossed);
-  EXPECT_EQ(s.score.outcome, sim::Outcome::kClean);
+  EXPECT_EQ(s.score.outcome, scoring::Outcome::kClean);
   EXPECT_LT(s.score.error, 0.01) << "the projectile carries the hoop to within a centimetre";
 }
 
@@ -64,7 +64,7 @@ TEST(MocapTrialScorer, NoHoopAtAllIsUnscoredAndAQuadThatStopsShortIsAMiss) {
     short_of_it.quad(t, {-1.0, 0, 2});
   }
   EXPECT_TRUE(short_of_it.score().scored);
-  EXPECT_EQ(short_of_it.score().score.outcome, sim::Outcome::kMiss);
+  EXPECT_EQ(short_of_it.score().score.outcome, scoring::Outcome::kMiss);
   EXPECT_FALSE(short_of_it.score().score.crossed);
 }
 
@@ -86,7 +86,7 @@ TEST(MocapTrialScorer, NoCrossingWithTheHoopLostAtTheEndIsUnscored) {
   EXPECT_FALSE(lost.score().score.crossed);
   EXPECT_GT(lost.score().hoop_age, 1.4);
   EXPECT_TRUE(seen.score().scored);
-  EXPECT_EQ(seen.score().score.outcome, sim::Outcome::kMiss);
+  EXPECT_EQ(seen.score().score.outcome, scoring::Outcome::kMiss);
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/model/thrust_map.hpp"
+#include "core/firmware/thrust_map.hpp"
 
 namespace hoop::sim {
 namespace {
@@ -22,7 +22,7 @@ class PlantTest : public ::testing::Test {
 
   // The current firmware's (2026.08) power path: thrust linear in the command, 0.120 N per
   // motor at full scale, battery-compensated.
-  model::ThrustMap map{firmware::PowerPath::kLinear120, {}};
+  firmware::ThrustMap map{firmware::PowerPath::kLinear120, {}};
   std::uint16_t hover_thrust() const {
     return static_cast<std::uint16_t>(std::lround(map.command(body.hover_thrust() / 4)));
   }

@@ -2,13 +2,17 @@
 
 #include <cmath>
 
-#include "core/sim/crossing_scorer.hpp"
+#include "core/scoring/crossing_scorer.hpp"
 #include "core/sim/hoop.hpp"
 
 namespace hoop::sim {
 namespace {
 
 using Eigen::Vector3d;
+using scoring::CrossingScorer;
+using scoring::MissReason;
+using scoring::Outcome;
+using scoring::Score;
 
 constexpr double kG = 9.81;
 

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "core/firmware/legacy_setpoint.hpp"
-#include "core/model/thrust_map.hpp"
+#include "core/firmware/thrust_map.hpp"
 #include "io/wire/crtp_commander.hpp"
 
 namespace hoop::io::wire {
@@ -15,8 +15,8 @@ using control::AttitudeCommand;
 using firmware::LegacySetpoint;
 
 const Eigen::Vector3d kDuty(2.130295e-11, 1.032633e-6, 5.484560e-4);
-const model::ThrustMap kMap(firmware::PowerPath::kRawDuty, kDuty);
-const model::ThrustMap kLinear(firmware::PowerPath::kLinear120, kDuty);
+const firmware::ThrustMap kMap(firmware::PowerPath::kRawDuty, kDuty);
+const firmware::ThrustMap kLinear(firmware::PowerPath::kLinear120, kDuty);
 
 TEST(LegacySetpoint, SignsFollowTheFirmware) {
   AttitudeCommand forward;  // +θ in the model: thrust tilts to +x

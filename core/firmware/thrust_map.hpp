@@ -12,7 +12,7 @@
 
 #include "core/firmware/release.hpp"
 
-namespace hoop::model {
+namespace hoop::firmware {
 
 // The legacy commander caps the thrust command at 60000 (docs/protocols/crtp.md "Setpoints").
 inline constexpr double kLegacyThrustCommandMax = 60000.0;
@@ -54,4 +54,4 @@ class ThrustMap {
   LinearScale linear_;
 };
 
-}  // namespace hoop::model
+}  // namespace hoop::firmware

@@ -1,11 +1,11 @@
-#include "core/sim/crossing_scorer.hpp"
+#include "core/scoring/crossing_scorer.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/util/check.hpp"
 
-namespace hoop::sim {
+namespace hoop::scoring {
 
 const char* to_string(Outcome o) {
   switch (o) {
@@ -91,4 +91,4 @@ Score CrossingScorer::score() const {
   return s;
 }
 
-}  // namespace hoop::sim
+}  // namespace hoop::scoring

@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace hoop::sim {
+namespace hoop::scoring {
 
 enum class Outcome { kClean, kClippedThrough, kClippedMiss, kMiss };
 const char* to_string(Outcome outcome);
@@ -51,4 +51,4 @@ class CrossingScorer {
   Score score_;
 };
 
-}  // namespace hoop::sim
+}  // namespace hoop::scoring

@@ -1,9 +1,9 @@
-#include "core/model/thrust_map.hpp"
+#include "core/firmware/thrust_map.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace hoop::model {
+namespace hoop::firmware {
 
 double motor_command(const Eigen::Vector3d& k, double thrust, double command_max) {
   if (!(thrust > k[2])) return 0.0;  // also catches NaN
@@ -42,4 +42,4 @@ double ThrustMap::command(double thrust) const {
   return std::clamp(thrust / linear_.full * kMotorCommandMax, 0.0, kLegacyThrustCommandMax);
 }
 
-}  // namespace hoop::model
+}  // namespace hoop::firmware
