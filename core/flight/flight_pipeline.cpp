@@ -232,6 +232,8 @@ void FlightPipeline::deliver(const PlanOutcome& o, const slq::Plan& plan) {
   ++plans_;
   waypoint_.emplace(o.waypoint);
   stats_.t_wp = o.waypoint.t_wp;
+  // What this plan predicts at its crossing, once per plan rather than once per tick.
+  predicted_centre_ = vec3(slq::ProjectileWaypoint::centre(o.waypoint, o.waypoint.t_wp));
   stats_.last_solve_ms = static_cast<double>(o.solve_ns) * 1e-6;
   if (stats_.replans < PipelineStats::kMaxSolves) {
     stats_.solve_ms[static_cast<std::size_t>(stats_.replans)] = stats_.last_solve_ms;
@@ -272,9 +274,8 @@ void FlightPipeline::record(double t, const control::AttitudeCommand& c) {
   // kept for the status, not for this trial's rows).
   const bool planned = flying_.valid && waypoint_;
   r.plan = flying_.valid ? plans_ : 0;
-  r.t_wp = planned ? waypoint_->crossing_time() : NAN;
-  r.predicted_centre =
-      planned ? vec3(slq::ProjectileWaypoint::centre(waypoint_->params(), r.t_wp)) : kUnknown;
+  r.t_wp = planned ? stats_.t_wp : NAN;
+  r.predicted_centre = planned ? predicted_centre_ : kUnknown;
   r.replans = stats_.replans;
   r.command = c;
   r.thrust_scale = thrust_scale_.scale();

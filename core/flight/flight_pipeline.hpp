@@ -158,7 +158,8 @@ class FlightPipeline final : private StateEntry {
   double waiting_since_ = -1.0;
   double goal_reached_at_ = -1.0;
   PipelineStats stats_;
-  std::uint64_t plans_ = 0;  // solved plans flown since construction: each plan's number
+  std::uint64_t plans_ = 0;           // solved plans flown since construction: each plan's number
+  Vec3 predicted_centre_ = kUnknown;  // the hoop's centre at the last plan's t_wp
   TickRecord record_;
 };
 
