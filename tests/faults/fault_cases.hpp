@@ -12,11 +12,19 @@ namespace hoop::testing {
 
 // Flies from the ground to `state`: TakingOff (airborne), Hovering, a trial state
 // (WaitingForThrow, Tracking, Committed, GoalHover) or Landing (1 s into a landing from hover).
+// Hovering is reached 1 s of world time after the daemon says so: the state is entered when the
+// climb arrives, while the thrust still swings through the take-off's overshoot (28000 to
+// 48000 in the second before), and a fault that freezes the last setpoint (a link blackout)
+// would freeze a sample of that swing rather than the hover's.
 inline bool reach(FaultRig& rig, const std::string& state) {
   if (!rig.start()) return false;
   if (state == "TakingOff") return rig.take_off("TakingOff");
   if (!rig.take_off("Hovering")) return false;
-  if (state == "Hovering") return true;
+  if (state == "Hovering") {
+    rig.mark();
+    rig.hold(1.0);
+    return rig.daemon().state() == "Hovering";
+  }
   if (state == "Landing") {
     if (rig.daemon().ctl("land").rc != 0) return false;
     if (!rig.daemon().wait_state("Landing")) return false;

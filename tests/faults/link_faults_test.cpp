@@ -75,7 +75,9 @@ TEST_P(LinkBlackout, IsALanding) {
   EXPECT_TRUE(records.whole);
   EXPECT_NE(rig.log_since_mark().find("fault: "), std::string::npos) << "the fault is said";
   rig.report("link blackout " + std::to_string(static_cast<int>(seconds * 1000)) + " ms",
-             "link fault: landing", latency, v, records_text(records));
+             "link fault: landing", latency, v,
+             records_text(records) + ", lowest " + std::to_string(std::lround(lowest * 100)) +
+                 " cm while out");
 }
 
 INSTANTIATE_TEST_SUITE_P(Faults, LinkBlackout, ::testing::Values(0.3, 1.0),
