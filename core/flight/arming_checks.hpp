@@ -6,6 +6,7 @@
 // virtual-time trials refuse the same arm for the same reason.
 
 #include <array>
+#include <cmath>
 #include <optional>
 #include <string_view>
 
@@ -35,10 +36,12 @@ struct ArmingFacts {
   VehicleHealth vehicle;
 };
 
+// The config's values; none of their own beside the schema's (a battery limit left unset, NaN,
+// refuses every arm whose battery is known).
 struct ArmingLimits {
-  double battery_arm_min = 3.8;  // V (failsafes.battery.arm_min)
+  double battery_arm_min = NAN;  // V (failsafes.battery.arm_min)
   // What a thrust command must mean on the vehicle (vehicle.power_path).
-  firmware::PowerPath power_path = firmware::PowerPath::kLinear120;
+  firmware::PowerPath power_path = firmware::PowerPath{};
 };
 
 // Whether `facts` pass `check`. An unknown battery passes (a link that reports none, sim://);

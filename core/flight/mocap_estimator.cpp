@@ -1,8 +1,10 @@
 #include "core/flight/mocap_estimator.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/math/euler_zyx.hpp"
+#include "core/util/check.hpp"
 
 namespace hoop::flight {
 
@@ -25,8 +27,21 @@ constexpr int kGateGiveUpAfter = 3;
 
 }  // namespace
 
+namespace {
+
+const MocapEstimatorSettings& checked(const MocapEstimatorSettings& s) {
+  HOOP_CHECK(std::isfinite(s.cutoff_hz) && s.cutoff_hz > 0.0, "cutoff_hz = " << s.cutoff_hz);
+  HOOP_CHECK(std::isfinite(s.max_gap) && s.max_gap > 0.0, "max_gap = " << s.max_gap << " s");
+  HOOP_CHECK(std::isfinite(s.mocap_stale) && s.mocap_stale > 0.0,
+             "mocap_stale = " << s.mocap_stale << " s");
+  HOOP_CHECK(std::isfinite(s.gravity) && s.gravity > 0.0, "gravity = " << s.gravity);
+  return s;
+}
+
+}  // namespace
+
 MocapEstimator::MocapEstimator(const MocapEstimatorSettings& s)
-    : settings_(s),
+    : settings_(checked(s)),
       quad_position_(s.cutoff_hz, s.max_gap),
       quad_angles_(s.cutoff_hz, s.max_gap, estimation::VelocityObserver::Kind::kAngles),
       hoop_position_(s.cutoff_hz, s.max_gap),

@@ -7,6 +7,7 @@
 // reads estimates and never the frames. Sized at construction; nothing here allocates.
 
 #include <Eigen/Core>
+#include <cmath>
 
 #include "core/estimation/motion_window.hpp"
 #include "core/estimation/outlier_gate.hpp"
@@ -16,11 +17,14 @@
 
 namespace hoop::flight {
 
+// The config's values (PipelineSettings); none of their own, so that no second default exists
+// beside the schema's. The estimator refuses one left unset (NaN), naming it.
 struct MocapEstimatorSettings {
-  double cutoff_hz = 10.0;    // the observers' low-pass (planner.observer_cutoff_hz)
-  double max_gap = 0.1;       // s: a gap longer than this resets an observer
-  double mocap_stale = 0.25;  // s: a position older than this is not flown on
-  double gravity = 9.81;      // m/s², taken out of the hoop's fit
+  double cutoff_hz = NAN;  // Hz: the observers' low-pass (estimation.cutoff_hz)
+  double max_gap = NAN;    // s: a gap longer than this resets an observer (estimation.max_gap)
+  double mocap_stale =
+      NAN;               // s: a position older than this is not flown on (failsafes.mocap_stale)
+  double gravity = NAN;  // m/s², taken out of the hoop's fit (vehicle.gravity)
 };
 
 class MocapEstimator {

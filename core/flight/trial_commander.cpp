@@ -2,13 +2,24 @@
 
 #include <cmath>
 
+#include "core/util/check.hpp"
+
 namespace hoop::flight {
 
 using trial::Event;
 using trial::State;
 
 TrialCommander::TrialCommander(const TrialCommanderSettings& settings, StateEntry& entry)
-    : settings_(settings), entry_(entry) {}
+    : settings_(settings), entry_(entry) {
+  HOOP_CHECK(std::isfinite(settings.arming.battery_arm_min),
+             "arming.battery_arm_min = " << settings.arming.battery_arm_min << " V");
+  HOOP_CHECK(std::isfinite(settings.battery_land),
+             "battery_land = " << settings.battery_land << " V");
+  HOOP_CHECK(settings.geofence_min.allFinite() && settings.geofence_max.allFinite() &&
+                 (settings.geofence_min.array() < settings.geofence_max.array()).all(),
+             "geofence min " << settings.geofence_min.transpose() << ", max "
+                             << settings.geofence_max.transpose() << " m");
+}
 
 Result<State, trial::Refusal> TrialCommander::command(Event e, const ArmingFacts& facts) {
   if (e == Event::kTakeOver) return trial::Refusal{state_, e, "take-over is not a command"};

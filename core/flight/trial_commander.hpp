@@ -6,7 +6,7 @@
 // facts and its faults one typed Fault; what entering a state takes (a reset loop, a landing's
 // start) is its owner's, told through StateEntry on every change, in order. Like PX4's
 // commander beside its controllers: the flight pipeline drives it, the virtual-time trials
-// and the real-time daemon fly the same one. Allocation-free; never throws.
+// and the real-time daemon fly the same one. Allocation-free; once built, never throws.
 // (Not the firmware's commander, core/firmware/commander.hpp: that one models how the
 // Crazyflie takes setpoints.)
 
@@ -21,12 +21,14 @@
 
 namespace hoop::flight {
 
+// The config's values (PipelineSettings), none of their own: the constructor refuses a number
+// left unset (NaN), naming it.
 struct TrialCommanderSettings {
-  trial::FailsafeAction failsafe = trial::FailsafeAction::kLand;  // failsafes.action
+  trial::FailsafeAction failsafe = trial::FailsafeAction{};  // failsafes.action
   ArmingLimits arming;
-  double battery_land = 0.0;  // V: in flight, below this is the failsafe (failsafes.battery.land)
-  Eigen::Vector3d geofence_min = Eigen::Vector3d::Zero();  // m
-  Eigen::Vector3d geofence_max = Eigen::Vector3d::Zero();  // m
+  double battery_land = NAN;  // V: in flight, below this is the failsafe (failsafes.battery.land)
+  Eigen::Vector3d geofence_min = Eigen::Vector3d::Constant(NAN);  // m (trial.geofence.min)
+  Eigen::Vector3d geofence_max = Eigen::Vector3d::Constant(NAN);  // m (trial.geofence.max)
 };
 
 // What the failsafes watch at a tick, besides the vehicle's health.

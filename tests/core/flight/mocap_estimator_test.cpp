@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
 namespace hoop::flight {
 namespace {
 
@@ -20,6 +24,23 @@ MocapFrame frame(double t, const Eigen::Vector3d& quad, bool hoop = true,
 }
 
 constexpr MocapEstimatorSettings kSettings{10.0, 0.1, 0.25, 9.81};
+
+// The settings carry no values of their own (the schema's are the defaults): unset is refused.
+TEST(MocapEstimator, ASettingLeftUnsetIsRefusedByName) {
+  EXPECT_THROW(MocapEstimator{MocapEstimatorSettings{}}, std::invalid_argument);
+  for (int i = 0; i < 4; ++i) {
+    MocapEstimatorSettings s = kSettings;
+    double* fields[] = {&s.cutoff_hz, &s.max_gap, &s.mocap_stale, &s.gravity};
+    const char* names[] = {"cutoff_hz", "max_gap", "mocap_stale", "gravity"};
+    *fields[i] = NAN;
+    try {
+      MocapEstimator e(s);
+      ADD_FAILURE() << names[i] << " unset was taken";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(names[i]), std::string::npos) << e.what();
+    }
+  }
+}
 
 TEST(MocapEstimator, AOneFrameMarkerSwapIsNotBelieved) {
   MocapEstimator e(kSettings);

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -71,6 +73,29 @@ TEST(TrialCommander, AnArmThatFailsACheckIsRefusedWithItsReason) {
   EXPECT_FALSE(c.last_arm_refusal());
   EXPECT_EQ(entries.seen,
             (std::vector<std::pair<State, State>>{{State::kDisarmed, State::kArmed}}));
+}
+
+// The settings carry no values of their own: each number the config fills is refused unset.
+TEST(TrialCommander, ANumberLeftUnsetIsRefusedByName) {
+  Entries entries;
+  auto refused = [&](TrialCommanderSettings s, const char* name) {
+    try {
+      TrialCommander c(s, entries);
+      ADD_FAILURE() << name << " unset was taken";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  };
+  refused(TrialCommanderSettings{}, "battery_arm_min");
+  TrialCommanderSettings s = settings();
+  s.battery_land = NAN;
+  refused(s, "battery_land");
+  s = settings();
+  s.geofence_max[2] = NAN;
+  refused(s, "geofence");
+  s = settings();
+  s.geofence_max = s.geofence_min;
+  refused(s, "geofence");
 }
 
 TEST(TrialCommander, TakeOverIsNotAnOperatorCommand) {
