@@ -18,4 +18,9 @@ inline flight::PipelineSettings shipped_settings() {
   return config::pipeline_settings(c);
 }
 
+// The simulated vehicle's nominal rotors, as the config's schema gives them.
+inline sim::RotorParams shipped_rotors() {
+  return config::rotor_params(config::VehicleConfig{});
+}
+
 }  // namespace hoop::testing

@@ -5,6 +5,7 @@
 
 #include "core/firmware/thrust_map.hpp"
 #include "core/math/euler_zyx.hpp"
+#include "core/util/check.hpp"
 
 namespace hoop::sim {
 
@@ -23,6 +24,13 @@ CrazyfliePlant::CrazyfliePlant(const model::QuadParams& body, const RotorParams&
       firmware_(firmware),
       battery_(battery),
       inertia_inv_(body.inertia.cwiseInverse()) {
+  // A lag of 0 is a motor without lag (a scenario may draw one); below 0 or unset is not a motor.
+  HOOP_CHECK(std::isfinite(rotors.time_constant) && rotors.time_constant >= 0.0,
+             "rotors.time_constant = " << rotors.time_constant << " s");
+  HOOP_CHECK(std::isfinite(rotors.yaw_torque_per_thrust),
+             "rotors.yaw_torque_per_thrust = " << rotors.yaw_torque_per_thrust << " m");
+  HOOP_CHECK(std::isfinite(rotors.arm_length) && rotors.arm_length > 0.0,
+             "rotors.arm_length = " << rotors.arm_length << " m");
   reset(Eigen::Vector3d::Zero());
 }
 

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <cmath>
 
 #include "core/firmware/crazyflie_firmware.hpp"
 #include "core/firmware/external_pose.hpp"
@@ -25,16 +26,18 @@
 
 namespace hoop::sim {
 
+// The rotors' nominal figures come from the config (config::rotor_params over vehicle.rotor,
+// whose schema holds their defaults and sources: a 62.5 ms lag, Förster's and the firmware's
+// INDI model); they are NaN here until it fills them, and the plant refuses them unset. The
+// drag has no config key: it is the plant's own (Förster's rotor drag).
 struct RotorParams {
   Eigen::Vector3d drag{9.1785e-7, 9.1785e-7, 10.311e-7};  // F = −K (Σω) v_body
-  double yaw_torque_per_thrust = 0.006;                   // m
-  // First-order command-to-thrust lag: Förster's identified poles (64.7 / 77.5 ms) and the
-  // firmware's INDI actuator model (62.5 ms) agree on about 62 ms.
-  double time_constant = 0.0625;  // s
+  double yaw_torque_per_thrust = NAN;                     // m (vehicle.rotor.…)
+  double time_constant = NAN;  // s, first-order command-to-thrust lag (vehicle.rotor.…)
   // The true thrust over the nominal (battery, propeller wear, a heavier motor): the scenario's
   // vehicle section draws it per trial; the flight software never sees it.
   double thrust_scale = 1.0;
-  double arm_length = 0.046;  // m, motor to centre
+  double arm_length = NAN;  // m, motor to centre (vehicle.rotor.arm_length)
 };
 
 class CrazyfliePlant {

@@ -7,6 +7,7 @@
 #include "core/firmware/thrust_map.hpp"
 #include "core/sim/crazyflie_plant.hpp"
 #include "io/wire/crtp_commander.hpp"
+#include "tests/shipped_settings.hpp"
 
 namespace hoop::sim {
 namespace {
@@ -15,7 +16,7 @@ using Eigen::Vector3d;
 
 struct Loop {
   model::QuadParams body;
-  RotorParams rotors;
+  RotorParams rotors = hoop::testing::shipped_rotors();
   CrazyfliePlant plant{body, rotors};
   // The current firmware's linear power path (0.120 N per motor at full scale).
   firmware::ThrustMap map{firmware::PowerPath::kLinear120, {}};

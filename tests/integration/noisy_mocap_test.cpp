@@ -32,7 +32,7 @@ struct Flown {
 
 Flown fly(double sigma, double attitude_deg, double thrust_truth = 1.0, bool learn = true,
           double mass_factor = 1.0) {
-  sim::RotorParams rotors;
+  sim::RotorParams rotors = hoop::testing::shipped_rotors();
   PipelineSettings s = hoop::testing::shipped_settings();
   s.planner = slq::testing::sim_settings();
   // The current firmware's power path, the plant's (2026.08): nominal is the truth unless the
@@ -136,7 +136,7 @@ TEST(NoisyMocap, TheThrustScaleIsLearnedInTheHoverBeforeTheThrow) {
 // flight's battery and payload (the scale learned on a weak vehicle, then the vehicle landed,
 // armed and taken off again).
 TEST(NoisyMocap, EachTakeOffStartsTheThrustScaleAfresh) {
-  sim::RotorParams rotors;
+  sim::RotorParams rotors = hoop::testing::shipped_rotors();
   rotors.thrust_scale = 0.88;
   PipelineSettings s = hoop::testing::shipped_settings();
   s.planner = slq::testing::sim_settings();

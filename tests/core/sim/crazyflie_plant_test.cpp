@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "core/firmware/thrust_map.hpp"
+#include "tests/shipped_settings.hpp"
 
 namespace hoop::sim {
 namespace {
@@ -14,10 +17,24 @@ using firmware::LegacySetpoint;
 
 constexpr double kDeg = M_PI / 180.0;
 
+// The rotors' nominal figures are the config's: unset, the plant is not built.
+TEST(Plant, RotorsLeftUnsetAreRefusedByName) {
+  const model::QuadParams body;
+  try {
+    CrazyfliePlant plant(body, RotorParams{});
+    ADD_FAILURE() << "unset rotors were taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("time_constant"), std::string::npos) << e.what();
+  }
+  RotorParams no_arm = hoop::testing::shipped_rotors();
+  no_arm.arm_length = NAN;
+  EXPECT_THROW(CrazyfliePlant(body, no_arm), std::invalid_argument);
+}
+
 class PlantTest : public ::testing::Test {
  protected:
   model::QuadParams body;
-  RotorParams rotors;
+  RotorParams rotors = hoop::testing::shipped_rotors();
   CrazyfliePlant plant{body, rotors};
 
   // The current firmware's (2026.08) power path: thrust linear in the command, 0.120 N per

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "core/sim/sim_world.hpp"
+#include "tests/shipped_settings.hpp"
 
 namespace hoop::sim {
 namespace {
@@ -25,7 +26,7 @@ Scenario throwing_scenario() {
 
 TEST(VehicleTruth, TheDefaultSectionIsTheNominalVehicleAndDrawsNothing) {
   const model::QuadParams nominal;
-  const RotorParams rotors;
+  const RotorParams rotors = hoop::testing::shipped_rotors();
   Rng rng(7);
   const Rng before = rng;
   const VehicleTruth t = draw_vehicle_truth(Scenario::Vehicle{}, nominal, rotors, rng);
@@ -50,7 +51,7 @@ TEST(VehicleTruth, EachFactorActsOnItsNominal) {
   v.battery_charge = Distribution::fixed(0.6);
   model::QuadParams nominal;
   nominal.mass = 0.030;
-  RotorParams rotors;
+  RotorParams rotors = hoop::testing::shipped_rotors();
   rotors.time_constant = 0.05;
   Rng rng(1);
   const VehicleTruth t = draw_vehicle_truth(v, nominal, rotors, rng);
@@ -118,8 +119,8 @@ TEST(VehicleTruth, TheWorldDrawsItLastAndFliesIt) {
   mismatched.vehicle.motor_lag_s = Distribution::uniform(0.04, 0.09);
   const model::QuadParams nominal;
   for (int i = 0; i < 5; ++i) {
-    const SimWorld a(plain, nominal, RotorParams{}, trial_rng(1, i));
-    const SimWorld b(mismatched, nominal, RotorParams{}, trial_rng(1, i));
+    const SimWorld a(plain, nominal, hoop::testing::shipped_rotors(), trial_rng(1, i));
+    const SimWorld b(mismatched, nominal, hoop::testing::shipped_rotors(), trial_rng(1, i));
     EXPECT_EQ(a.draw().hoop.position, b.draw().hoop.position);
     EXPECT_EQ(a.draw().hoop.apex_height, b.draw().hoop.apex_height);
     EXPECT_EQ(a.draw().mocap_latency, b.draw().mocap_latency);
@@ -135,7 +136,7 @@ TEST(VehicleTruth, MocapReportsTheMarkerBodyNotTheCentreOfMass) {
   sc.mocap.latency_s = Distribution::fixed(0.0);
   sc.vehicle.marker_offset = {Distribution::fixed(0.01), Distribution::fixed(0.0),
                               Distribution::fixed(0.02)};
-  SimWorld world(sc, {}, RotorParams{}, trial_rng(1, 0));
+  SimWorld world(sc, {}, hoop::testing::shipped_rotors(), trial_rng(1, 0));
   std::optional<flight::MocapFrame> last;
   world.advance(
       0.05, [&](const flight::MocapFrame& f) { last = f; }, [] {});
