@@ -99,6 +99,8 @@ tracking:                         # the 100 Hz position loop
 
 trial:
   hoop_radius: 0.44               # m, radius of the hoop's centre line
+  hoop_tube_radius: 0.01          # m, radius of the hoop's tube: a real trial's crossing is
+                                  # scored for contact against it
   start_threshold: 1.5            # m; the quad reacts once the rising hoop passes this height
   passage_height: 2               # m, target crossing height on the hoop's way down
   throw_timeout: 30               # s waiting for a throw before hovering again
@@ -126,6 +128,8 @@ failsafes:
   link_loss: 0.25                 # s without an ack from the vehicle
   takeoff_timeout: 10             # s after the take-off's climb reached the hover point, still
                                   # not settled there: a fault
+  startup_hold: 0.3               # s, 0.05..0.45: a started hoopd sends nothing while it learns
+                                  # whether the vehicle stands or flies (docs/failsafes.md)
   battery:
     arm_min: 3.8                  # V; arming is refused below this
     land: 3.4                     # V; in flight, the failsafe action is taken below this

@@ -117,7 +117,9 @@ struct Geofence {
 };
 
 struct TrialConfig {
-  double hoop_radius = 0.44;     // m
+  double hoop_radius = 0.44;  // m
+  // m, the radius of the hoop's tube: a real trial's crossing is scored for contact against it
+  double hoop_tube_radius = 0.01;
   double start_threshold = 1.5;  // m; replanning starts once the rising hoop passes this
   double passage_height = 2.0;   // m; the crossing, on the hoop's way down
   double throw_timeout = 30.0;   // s waiting for a throw before hovering again
@@ -157,6 +159,9 @@ struct FailsafeConfig {
   double mocap_stale = 0.25;    // s: the quad's position older than this is not flown on
   double link_loss = 0.25;      // s without an ack from the vehicle
   double takeoff_timeout = 10;  // s after the climb (at 0.6 m/s) reached the hover point, unsettled
+  // s a (re)started hoopd sends nothing while it learns whether the vehicle stands or flies
+  // (core/flight/startup.hpp): inside the firmware's 500 ms level-out
+  double startup_hold = 0.3;
   BatteryLimits battery;
   FailsafeAction action = FailsafeAction::kLand;
   bool operator==(const FailsafeConfig&) const = default;

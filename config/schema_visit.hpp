@@ -171,6 +171,7 @@ void visit(V& v, Geofence& c) {
 template <class V>
 void visit(V& v, TrialConfig& c) {
   v.number("hoop_radius", c.hoop_radius, positive_up_to(5.0), "m", kOptional);
+  v.number("hoop_tube_radius", c.hoop_tube_radius, positive_up_to(0.2), "m", kOptional);
   v.number("start_threshold", c.start_threshold, between(0.0, 20.0), "m", kOptional);
   v.number("passage_height", c.passage_height, positive_up_to(20.0), "m", kOptional);
   v.number("throw_timeout", c.throw_timeout, positive_up_to(3600.0), "s", kOptional);
@@ -202,6 +203,7 @@ void visit(V& v, FailsafeConfig& c) {
   v.number("mocap_stale", c.mocap_stale, positive_up_to(2.0), "s", kOptional);
   v.number("link_loss", c.link_loss, positive_up_to(2.0), "s", kOptional);
   v.number("takeoff_timeout", c.takeoff_timeout, between(4.0, 120.0), "s", kOptional);
+  v.number("startup_hold", c.startup_hold, between(0.05, 0.45), "s", kOptional);
   v.section("battery", c.battery, kOptional);
   v.choice("action", c.action, kFailsafeActions);
 }

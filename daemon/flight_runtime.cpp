@@ -67,6 +67,8 @@ FlightRuntime::FlightRuntime(const flight::PipelineSettings& settings, const Run
       forecasts_(settings.passage_height) {
   HOOP_CHECK(std::isfinite(limits.body_fresh) && limits.body_fresh > 0.0,
              "body_fresh = " << limits.body_fresh << " s (runtime_limits() fills it)");
+  HOOP_CHECK(std::isfinite(limits.tube_radius) && limits.tube_radius > 0.0,
+             "tube_radius = " << limits.tube_radius << " m (runtime_limits() fills it)");
 }
 
 void FlightRuntime::seed_last_trial(const TrialRecord& trial) {
@@ -177,19 +179,13 @@ void FlightRuntime::before_tick(double now) {
     pipeline_.on_mocap(frame);
     observe(frame);
   }
-  if (!started_) decide_startup(now, link.alive);
-}
-
-void FlightRuntime::decide_startup(double now, bool link_alive) {
-  if (first_tick_ < 0.0) first_tick_ = now;
-  const bool quad_fresh = quad_seen_ >= 0.0 && now - quad_seen_ <= limits_.body_fresh;
-  if (quad_fresh && pipeline_.quad_on_ground()) {
-    started_ = true;  // standing on the ground: the usual zero-thrust setpoints
-  } else if (quad_fresh && link_alive && pipeline_.take_over(now)) {
-    airborne_pending_.store(true, std::memory_order_release);
-    started_ = true;
-  } else if (now - first_tick_ >= limits_.startup_hold) {
-    started_ = true;  // nothing known: as on the ground (a vehicle in the air falls either way)
+  if (!started_) {
+    // Nothing is sent until the pipeline knows whether the vehicle stands or flies.
+    const flight::Startup found = pipeline_.start_up(now);
+    if (found == flight::Startup::kInTheAir) {
+      airborne_pending_.store(true, std::memory_order_release);
+    }
+    started_ = found != flight::Startup::kWaiting;
   }
 }
 

@@ -120,18 +120,12 @@ struct TelemetryRow {
 struct RuntimeLimits {
   double body_fresh = NAN;   // s: a body is tracked when its last pose is younger (mocap_stale)
   double hoop_radius = NAN;  // m: trial.hoop_radius
-  // m: the hoop's tube, for scoring a crossing from mocap (no config key: the paper's hoop)
-  double tube_radius = 0.01;
+  double tube_radius = NAN;  // m: trial.hoop_tube_radius, for scoring a crossing from mocap
   double quad_radius = NAN;  // m: vehicle.radius
   int telemetry_every = 0;   // control ticks per telemetry row; 0 = none (logging.*)
   // Tick on every mocap frame (the control period is then the longest wait), or only on the
   // control period's timer (scheduler.tick_on_mocap).
   bool tick_on_mocap = false;
-  // s at start-up during which no setpoint is sent until the vehicle is known to stand on the
-  // ground or is found flying and taken over (docs/failsafes.md "A restarted hoopd"): a
-  // thrust-0 setpoint to a vehicle in the air drops it. Well inside the firmware's 500 ms
-  // level-out, so that a vehicle whose daemon died is caught before it levels out.
-  double startup_hold = 0.3;
   // The quad's mocap pose streamed to the vehicle's estimator (transports.pose_rate_hz).
   PoseStreamSettings pose_stream{};
 };
@@ -270,8 +264,6 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
   CommandAck apply(const CommandMsg& m, double now, const io::LinkStatus& link);
   void observe(const flight::MocapFrame& frame);
   void follow_trial(double now);
-  // At start-up: ground, air (take it over) or, once the hold has passed, unknown (as ground).
-  void decide_startup(double now, bool link_alive);
 
   const rt::TimeSource& time_;
   flight::PipelineSettings settings_;
@@ -313,8 +305,7 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
   // The control thread's own.
   ControlSnapshot view_;
   double quad_seen_ = -1.0, hoop_seen_ = -1.0;
-  double first_tick_ = -1.0;
-  bool started_ = false;  // the start-up decision is made: setpoints go out
+  bool started_ = false;  // the pipeline's start_up() has decided: setpoints go out
   std::int64_t newest_received_ns_ = 0, consumed_received_ns_ = 0;
   scoring::MocapTrialScorer scorer_;
   scoring::ForecastScorer forecasts_;

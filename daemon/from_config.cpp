@@ -16,6 +16,7 @@ RuntimeLimits runtime_limits(const config::Config& c) {
   RuntimeLimits limits;
   limits.body_fresh = c.failsafes.mocap_stale;
   limits.hoop_radius = c.trial.hoop_radius;
+  limits.tube_radius = c.trial.hoop_tube_radius;
   limits.quad_radius = c.vehicle.radius;
   limits.tick_on_mocap = c.scheduler.tick_on_mocap;
   limits.pose_stream = pose_stream_settings(c);

@@ -27,6 +27,7 @@ if(HOOP_BUILD_TESTS)
     core/flight/crossing_time_test.cpp
     core/flight/arming_checks_test.cpp
     core/flight/trial_commander_test.cpp
+    core/flight/startup_test.cpp
     core/flight/reference_generator_test.cpp
     core/flight/replan_schedule_test.cpp
     core/flight/failsafe_test.cpp

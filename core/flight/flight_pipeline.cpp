@@ -88,6 +88,20 @@ bool FlightPipeline::quad_on_ground() const {
          estimator_.quad_position().value()[2] < kGroundHeight;
 }
 
+Startup FlightPipeline::start_up(double t) {
+  if (startup_ != Startup::kWaiting) return startup_;
+  if (startup_since_ < 0.0) startup_since_ = t;
+  StartupFacts f{t - startup_since_, estimator_.quad_fresh(t), quad_on_ground(),
+                 commander_.vehicle().link_alive};
+  Startup s = startup_verdict(f, settings_.startup_hold);
+  if (s == Startup::kInTheAir && !take_over(t)) {
+    f.quad_fresh = false;  // not taken (an operator's command got there first): as unknown
+    s = startup_verdict(f, settings_.startup_hold);
+  }
+  startup_ = s;
+  return s;
+}
+
 Result<State, trial::Refusal> FlightPipeline::take_over(double t) {
   if (!estimator_.quad_fresh(t) || quad_on_ground()) {
     return trial::Refusal{state(), Event::kTakeOver, "the quad is not known to be in the air"};

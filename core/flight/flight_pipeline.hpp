@@ -32,6 +32,7 @@
 #include "core/flight/plan_request.hpp"
 #include "core/flight/reference_generator.hpp"
 #include "core/flight/replan_schedule.hpp"
+#include "core/flight/startup.hpp"
 #include "core/flight/tick_record.hpp"
 #include "core/flight/trial_commander.hpp"
 #include "core/flight/vehicle_health.hpp"
@@ -73,8 +74,14 @@ class FlightPipeline final : private StateEntry {
   // The vehicle's link, battery and firmware, as its link last reported them: what arming
   // checks and what the link and battery failsafes watch. Reported before every tick.
   void on_vehicle(const VehicleHealth& health) { commander_.on_vehicle(health); }
-  // At start-up, a vehicle found in the air (fresh mocap above the ground, its link up):
-  // taken over and landed from where it is (Disarmed → Landing). Refused otherwise.
+  // At start-up, before the first tick that may send (core/flight/startup.hpp): what is known
+  // of the vehicle at t, from the mocap and the link reported so far. A vehicle found in the
+  // air is taken over here (Disarmed → Landing, landed from where it is). Once it is decided
+  // (not kWaiting, which lasts at most settings.startup_hold from the first call), every later
+  // call returns the same.
+  Startup start_up(double t);
+  // A vehicle found in the air (fresh mocap above the ground, its link up): taken over and
+  // landed from where it is (Disarmed → Landing). Refused otherwise. start_up() calls it.
   Result<trial::State, trial::Refusal> take_over(double t);
   // Whether the quad's last position is on the ground (below kGroundHeight): what arming
   // needs, and what a start-up takes as "not airborne".
@@ -156,6 +163,8 @@ class FlightPipeline final : private StateEntry {
   } coast_;
   bool coasting(double t) const;
   double waiting_since_ = -1.0;
+  double startup_since_ = -1.0;  // the first start_up() call
+  Startup startup_ = Startup::kWaiting;
   double goal_reached_at_ = -1.0;
   PipelineStats stats_;
   std::uint64_t plans_ = 0;           // solved plans flown since construction: each plan's number

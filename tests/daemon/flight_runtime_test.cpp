@@ -276,7 +276,7 @@ TEST(FlightRuntime, AtStartUpWithNothingKnownSetpointsWaitForTheHold) {
   FakeLink link;
   Rig rig(link);
   double t = 0.0;
-  const double hold = RuntimeLimits{}.startup_hold;
+  const double hold = settings().startup_hold;
   while (t + 0.01 < hold - 1e-9) {
     rig.tick(t += 0.01);  // no mocap at all
     EXPECT_TRUE(link.sent.empty()) << "at " << t << " s";
