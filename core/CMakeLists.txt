@@ -32,6 +32,7 @@ add_library(hoop_core STATIC
   sim/crazyflie_plant.cpp
   scoring/forecast_scorer.cpp
   scoring/mocap_trial_scorer.cpp
+  scoring/trial_follower.cpp
   scoring/crossing_scorer.cpp
   sim/distribution.cpp
   sim/hoop.cpp

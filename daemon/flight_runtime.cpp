@@ -14,11 +14,6 @@ namespace {
 using trial::Event;
 using trial::State;
 
-bool in_trial(State s) {
-  return s == State::kWaitingForThrow || s == State::kTracking || s == State::kCommitted ||
-         s == State::kGoalHover;
-}
-
 // How often command() looks for its answer while it waits.
 constexpr std::int64_t kAnswerPollNs = 200'000;
 
@@ -63,8 +58,8 @@ FlightRuntime::FlightRuntime(const flight::PipelineSettings& settings, const Run
       // Real time has already passed when the answer is posted: no modelled delay.
       planner_(replanner_, channel_, ComputeDelay{0.0, false}, kPlannerPoll, this),
       radio_(*this, limits.pose_stream),
-      scorer_(limits.hoop_radius, limits.tube_radius, limits.quad_radius, settings.vehicle.gravity),
-      forecasts_(settings.passage_height) {
+      trials_({limits.hoop_radius, limits.tube_radius, limits.quad_radius, settings.vehicle.gravity,
+               settings.passage_height}) {
   HOOP_CHECK(std::isfinite(limits.body_fresh) && limits.body_fresh > 0.0,
              "body_fresh = " << limits.body_fresh << " s (runtime_limits() fills it)");
   HOOP_CHECK(std::isfinite(limits.tube_radius) && limits.tube_radius > 0.0,
@@ -206,12 +201,7 @@ CommandAck FlightRuntime::apply(const CommandMsg& m, double now, const io::LinkS
   }
   if (!next) return refuse(next.error().reason);
   if (event == Event::kTrigger) {
-    scorer_ = scoring::MocapTrialScorer(limits_.hoop_radius, limits_.tube_radius,
-                                        limits_.quad_radius, settings_.vehicle.gravity);
-    forecasts_ = scoring::ForecastScorer(settings_.passage_height);
-    trial_active_ = true;
-    trial_flew_ = false;
-    trial_dry_ = m.dry;
+    trials_.begin(m.dry);
     if (hooks_) hooks_->on_trigger(now);
     trigger_pending_.store(true, std::memory_order_release);
   }
@@ -232,13 +222,10 @@ void FlightRuntime::observe(const flight::MocapFrame& f) {
     hoop_seen_ = f.capture_time;
     keep(view_.hoop, f.hoop);
   }
-  if (trial_active_) {
-    if (f.hoop.valid) {
-      scorer_.hoop(f.capture_time, f.hoop.position, f.hoop.attitude * Eigen::Vector3d::UnitX());
-      forecasts_.hoop(f.capture_time, f.hoop.position);
-    }
-    if (f.quad.valid) scorer_.quad(f.capture_time, f.quad.position);
+  if (f.hoop.valid) {
+    trials_.hoop(f.capture_time, f.hoop.position, f.hoop.attitude * Eigen::Vector3d::UnitX());
   }
+  if (f.quad.valid) trials_.quad(f.capture_time, f.quad.position);
 }
 
 void FlightRuntime::send(double t, const firmware::LegacySetpoint& setpoint) {
@@ -252,10 +239,10 @@ void FlightRuntime::send(double t, const firmware::LegacySetpoint& setpoint) {
 
 void FlightRuntime::on_plan(const slq::Plan& plan) {
   if (!plan.valid || plan.knots() <= 0) return;
-  if (trial_active_ && pipeline_.waypoint()) {
+  if (trials_.active() && pipeline_.waypoint()) {
     const slq::ProjectileWaypoint& w = *pipeline_.waypoint();
-    forecasts_.forecast(plan.t0, w.passage_time(),
-                        slq::ProjectileWaypoint::centre(w.params(), w.passage_time()));
+    trials_.forecast(plan.t0, w.passage_time(),
+                     slq::ProjectileWaypoint::centre(w.params(), w.passage_time()));
   }
   const int knots = plan.knots();
   const int stride = (knots + PlanPath::kPoints - 2) / (PlanPath::kPoints - 1);
@@ -271,41 +258,9 @@ void FlightRuntime::on_plan(const slq::Plan& plan) {
   plan_path_.store(path_);
 }
 
-// A trial runs from an accepted trigger until the crossing is behind the quad (GoalHover) or
-// the pipeline left the trial's states; it is recorded then, when the quad flew for the hoop
-// (a throw that never came is not a trial), so that `hoopctl trial` has it at once.
-void FlightRuntime::follow_trial(double now) {
-  const State s = pipeline_.state();
-  if (s == State::kTracking || s == State::kCommitted) trial_flew_ = true;
-  // A dry run waits for the hoop's passage (or the trial's end) to score the forecasts.
-  const bool done = s == State::kGoalHover && (!trial_dry_ || forecasts_.passed());
-  if (!trial_active_ || (in_trial(s) && !done)) return;
-  trial_active_ = false;
-  if (!trial_flew_) return;
-  const scoring::TrialScore score = scorer_.score();
-  TrialRecord& t = view_.last_trial;
-  ++t.number;
-  t.outcome = static_cast<int>(score.score.outcome);
-  t.error = score.score.error;
-  t.crossed = score.score.crossed;
-  t.contact = score.score.contact;
-  t.scored = score.scored;
-  t.hoop_age = score.hoop_age;
-  t.replans = pipeline_.stats().replans;
-  t.ended_at = now;
-  t.crossing_time = score.score.time;
-  t.dry = trial_dry_;
-  t.passed = forecasts_.passed();
-  t.passage_time = forecasts_.passage_time();
-  t.forecasts = forecasts_.count();
-  for (int i = 0; i < forecasts_.count(); ++i) {
-    const scoring::Forecast& f = forecasts_.at(i);
-    t.forecast[i] = {f.asked_at, f.time_error, f.position_error};
-  }
-}
-
 void FlightRuntime::after_tick(double now, const firmware::LegacySetpoint& setpoint) {
-  follow_trial(now);
+  // A trial that ended is recorded at once, so that `hoopctl trial` has it.
+  (void)trials_.follow(pipeline_.state(), now, pipeline_.stats().replans, view_.last_trial);
 
   auto body = [&](BodyStatus& b, double seen) {
     b.age = seen < 0.0 ? -1.0 : now - seen;

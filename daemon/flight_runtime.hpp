@@ -15,8 +15,7 @@
 
 #include "core/flight/flight_pipeline.hpp"
 #include "core/flight/replanner.hpp"
-#include "core/scoring/forecast_scorer.hpp"
-#include "core/scoring/mocap_trial_scorer.hpp"
+#include "core/scoring/trial_follower.hpp"
 #include "daemon/ack_reason.hpp"
 #include "daemon/flight_tasks.hpp"
 #include "daemon/frame_record.hpp"
@@ -52,30 +51,8 @@ struct PlanPath {
   double xyz[kPoints][3] = {};
 };
 
-// The last trial's result by the daemon's own scoring: the crossing seen by mocap.
-struct TrialRecord {
-  std::uint64_t number = 0;  // 0 = no trial yet
-  int outcome = 3;           // sim::Outcome
-  double error = 0.0;        // m from the hoop's centre, in its plane
-  bool crossed = false;
-  bool contact = false;
-  bool scored = true;     // false: the hoop was not tracked when the quad met its plane
-  double hoop_age = 0.0;  // s: the age of the hoop pose the crossing was measured against
-  int replans = 0;
-  double ended_at = 0.0;       // s (daemon clock)
-  double crossing_time = 0.0;  // s (daemon clock) the quad met the hoop's plane, if it did
-  // A dry run: the vehicle held its hover; each replan's forecast of the hoop's passage is
-  // scored against the passage the hoop made (passed: it was seen coming down through it).
-  bool dry = false;
-  bool passed = false;
-  double passage_time = 0.0;  // s (daemon clock)
-  struct Forecast {
-    double asked_at = 0.0, time_error = 0.0, position_error = 0.0;  // s, s, m
-  };
-  static constexpr int kMaxForecasts = scoring::ForecastScorer::kMaxForecasts;
-  int forecasts = 0;
-  Forecast forecast[kMaxForecasts] = {};
-};
+// The last trial's result by the daemon's own scoring (core/scoring/trial_follower.hpp).
+using scoring::TrialRecord;
 
 struct ControlSnapshot {
   double t = 0.0;
@@ -263,7 +240,6 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
   void on_exception(const char* task, double now, const char* what, bool stopped) noexcept override;
   CommandAck apply(const CommandMsg& m, double now, const io::LinkStatus& link);
   void observe(const flight::MocapFrame& frame);
-  void follow_trial(double now);
 
   const rt::TimeSource& time_;
   flight::PipelineSettings settings_;
@@ -307,9 +283,7 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
   double quad_seen_ = -1.0, hoop_seen_ = -1.0;
   bool started_ = false;  // the pipeline's start_up() has decided: setpoints go out
   std::int64_t newest_received_ns_ = 0, consumed_received_ns_ = 0;
-  scoring::MocapTrialScorer scorer_;
-  scoring::ForecastScorer forecasts_;
-  bool trial_active_ = false, trial_flew_ = false, trial_dry_ = false;
+  scoring::TrialFollower trials_;
 };
 
 }  // namespace hoop::daemon

@@ -44,6 +44,7 @@ if(HOOP_BUILD_TESTS)
     core/firmware/power_distribution_test.cpp
     core/scoring/forecast_scorer_test.cpp
     core/scoring/mocap_trial_scorer_test.cpp
+    core/scoring/trial_follower_test.cpp
     core/sim/distribution_test.cpp
     core/sim/hoop_and_scoring_test.cpp
     core/sim/vehicle_truth_test.cpp
