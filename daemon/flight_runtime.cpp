@@ -19,30 +19,6 @@ constexpr std::int64_t kAnswerPollNs = 200'000;
 
 }  // namespace
 
-flight::VehicleHealth vehicle_health(const io::LinkStatus& link) {
-  flight::VehicleHealth h;
-  h.link_alive = link.alive;
-  h.battery_v = link.battery_v;
-  h.firmware.pending = link.firmware.query == io::FirmwareQuery::kPending;
-  h.firmware.release = link.firmware.known_release();
-  return h;
-}
-
-AckReason power_path_refusal(const io::FirmwareInfo& fw, firmware::PowerPath configured) {
-  const auto release = fw.known_release();
-  if (!release) return {};
-  const firmware::PowerPath runs = firmware::power_path_of(*release);
-  // Made here, on the control thread: snprintf into a fixed buffer does not allocate.
-  std::array<char, AckReason::kMax + 1> text{};
-  const std::string_view found = firmware::power_path_name(runs);
-  const std::string_view says = firmware::power_path_name(configured);
-  const int n = std::snprintf(
-      text.data(), text.size(), "firmware %.*s runs %.*s; vehicle.power_path says %.*s",
-      static_cast<int>(fw.version().size()), fw.version().data(), static_cast<int>(found.size()),
-      found.data(), static_cast<int>(says.size()), says.data());
-  return std::string_view(text.data(), static_cast<std::size_t>(std::clamp(n, 0, 127)));
-}
-
 FlightRuntime::FlightRuntime(const flight::PipelineSettings& settings, const RuntimeLimits& limits,
                              io::VehicleLink& link, TrialHooks* hooks, const rt::TimeSource& time)
     : time_(time),
@@ -153,11 +129,11 @@ void FlightRuntime::before_tick(double now) {
   // The link's newest report, once a tick: what the arming checks and the link and battery
   // failsafes (in the pipeline) watch, and what a refusal is worded from.
   const io::LinkStatus link = link_status_.load();
-  pipeline_.on_vehicle(vehicle_health(link));
+  pipeline_.on_vehicle(io::vehicle_health(link));
   CommandMsg m;
   while (commands_.pop(m)) {
     try {
-      acks_.push(apply(m, now, link));
+      acks_.push(apply(m, now));
     } catch (...) {
       // Answered, so that the operator hears why rather than a timeout; the tick's failsafe
       // (ControlTask::run) follows. The command may have taken effect before the throw.
@@ -184,7 +160,7 @@ void FlightRuntime::before_tick(double now) {
   }
 }
 
-CommandAck FlightRuntime::apply(const CommandMsg& m, double now, const io::LinkStatus& link) {
+CommandAck FlightRuntime::apply(const CommandMsg& m, double now) {
   const std::uint64_t seq = m.seq;
   const Event event = m.event;
   const State state = pipeline_.state();
@@ -194,11 +170,6 @@ CommandAck FlightRuntime::apply(const CommandMsg& m, double now, const io::LinkS
     if (!why.empty()) return refuse(why);
   }
   const auto next = pipeline_.command(event, m.dry);
-  if (!next && event == Event::kArm &&
-      pipeline_.last_arm_refusal() == flight::ArmCheck::kFirmwarePowerPath) {
-    return CommandAck{seq, false, state,
-                      power_path_refusal(link.firmware, settings_.thrust_map.path())};
-  }
   if (!next) return refuse(next.error().reason);
   if (event == Event::kTrigger) {
     trials_.begin(m.dry);

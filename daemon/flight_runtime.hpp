@@ -107,14 +107,6 @@ struct RuntimeLimits {
   PoseStreamSettings pose_stream{};
 };
 
-// What the pipeline's arming checks and failsafes need of the link's status.
-flight::VehicleHealth vehicle_health(const io::LinkStatus& link);
-
-// The operator's words for ArmCheck::kFirmwarePowerPath, with the release found and what the
-// config says: "firmware 2025.02 runs battery_scaled; vehicle.power_path says linear_0.120".
-// Empty when the link found no release.
-AckReason power_path_refusal(const io::FirmwareInfo& firmware, firmware::PowerPath configured);
-
 // The last exception one thread of the runtime caught (ExceptionSink), for the log.
 struct ExceptionNote {
   std::uint64_t count = 0;  // caught so far on this thread
@@ -238,7 +230,7 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
   void send(double t, const firmware::LegacySetpoint& setpoint) override;
   void on_plan(const slq::Plan& plan) override;
   void on_exception(const char* task, double now, const char* what, bool stopped) noexcept override;
-  CommandAck apply(const CommandMsg& m, double now, const io::LinkStatus& link);
+  CommandAck apply(const CommandMsg& m, double now);
   void observe(const flight::MocapFrame& frame);
 
   const rt::TimeSource& time_;

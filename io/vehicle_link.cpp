@@ -1,4 +1,5 @@
-// The link's view of the vehicle's firmware (io/vehicle_link.hpp).
+// The link's view of the vehicle's firmware, and what the flight software takes from its
+// status (io/vehicle_link.hpp).
 
 #include "io/vehicle_link.hpp"
 
@@ -32,6 +33,15 @@ FirmwareInfo firmware_answered(std::string_view version) {
     f.release = *r;
   }
   return f;
+}
+
+flight::VehicleHealth vehicle_health(const LinkStatus& link) {
+  flight::VehicleHealth h;
+  h.link_alive = link.alive;
+  h.battery_v = link.battery_v;
+  h.firmware.pending = link.firmware.query == FirmwareQuery::kPending;
+  h.firmware.release = link.firmware.known_release();
+  return h;
 }
 
 }  // namespace hoop::io

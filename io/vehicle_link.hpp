@@ -12,6 +12,7 @@
 #include "core/firmware/external_pose.hpp"
 #include "core/firmware/legacy_setpoint.hpp"
 #include "core/firmware/release.hpp"
+#include "core/flight/vehicle_health.hpp"
 
 namespace hoop::io {
 
@@ -56,6 +57,10 @@ struct LinkStatus {
   std::uint64_t poses = 0;  // external poses sent
   bool operator==(const LinkStatus&) const = default;
 };
+
+// What the flight software's arming checks and failsafes know of the vehicle from its link's
+// status (core/flight/vehicle_health.hpp): the link, the battery and the release found.
+flight::VehicleHealth vehicle_health(const LinkStatus& link);
 
 class VehicleLink {
  public:

@@ -1,6 +1,8 @@
 #include "core/flight/arming_checks.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace hoop::flight {
 
@@ -55,6 +57,19 @@ std::string_view describe(ArmCheck check) {
       return "the vehicle's firmware runs another power path than vehicle.power_path";
   }
   return "?";
+}
+
+std::string_view word_refusal(ArmCheck check, const ArmingFacts& facts, const ArmingLimits& limits,
+                              std::span<char> out) {
+  const auto& release = facts.vehicle.firmware.release;
+  if (check != ArmCheck::kFirmwarePowerPath || !release || out.empty()) return describe(check);
+  const std::string_view runs = firmware::power_path_name(firmware::power_path_of(*release));
+  const std::string_view says = firmware::power_path_name(limits.power_path);
+  const int n = std::snprintf(out.data(), out.size(),
+                              "firmware %04d.%02d runs %.*s; vehicle.power_path says %.*s",
+                              release->year, release->month, static_cast<int>(runs.size()),
+                              runs.data(), static_cast<int>(says.size()), says.data());
+  return {out.data(), static_cast<std::size_t>(std::clamp<int>(n, 0, int(out.size()) - 1))};
 }
 
 }  // namespace hoop::flight

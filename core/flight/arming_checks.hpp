@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <span>
 #include <string_view>
 
 #include "core/firmware/release.hpp"
@@ -53,7 +54,13 @@ bool passes(ArmCheck check, const ArmingFacts& facts, const ArmingLimits& limits
 std::optional<ArmCheck> first_failed(const ArmingFacts& facts, const ArmingLimits& limits);
 
 // Why an arm is refused, for the operator: "the hoop is not tracked by mocap", ...
-// (the firmware's power path is worded with the versions by the daemon, which has them).
 std::string_view describe(ArmCheck check);
+
+// The refusal by `check` on `facts` as the operator reads it: describe(check), but for
+// kFirmwarePowerPath with the release found and what the config says, "firmware 2025.02 runs
+// battery_scaled; vehicle.power_path says linear_0.120", written into `out` (cut to its size;
+// the view points into it). Allocation-free: an arm is taken on the control thread.
+std::string_view word_refusal(ArmCheck check, const ArmingFacts& facts, const ArmingLimits& limits,
+                              std::span<char> out);
 
 }  // namespace hoop::flight

@@ -28,7 +28,10 @@ Result<State, trial::Refusal> TrialCommander::command(Event e, const ArmingFacts
     last_arm_refusal_.reset();
     if (trial::transition(state_, e, settings_.failsafe)) {
       last_arm_refusal_ = first_failed(facts, settings_.arming);
-      if (last_arm_refusal_) return trial::Refusal{state_, e, describe(*last_arm_refusal_)};
+      if (last_arm_refusal_) {
+        return trial::Refusal{
+            state_, e, word_refusal(*last_arm_refusal_, facts, settings_.arming, refusal_words_)};
+      }
     }
   }
   return event(e);

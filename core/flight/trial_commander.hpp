@@ -11,6 +11,7 @@
 // Crazyflie takes setpoints.)
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 
 #include "core/flight/arming_checks.hpp"
@@ -59,7 +60,8 @@ class TrialCommander {
   trial::State state() const { return state_; }
 
   // An operator's command. An arm that the state machine would take must pass every arming
-  // check on `facts`; the one it failed is last_arm_refusal(). Take-over is not a command.
+  // check on `facts`; the one it failed is last_arm_refusal(), and the refusal's reason
+  // (word_refusal) stays valid until the next command. Take-over is not a command.
   Result<trial::State, trial::Refusal> command(trial::Event event, const ArmingFacts& facts);
   std::optional<ArmCheck> last_arm_refusal() const { return last_arm_refusal_; }
 
@@ -95,6 +97,7 @@ class TrialCommander {
   trial::State state_ = trial::State::kDisarmed;
   VehicleHealth vehicle_;
   std::optional<ArmCheck> last_arm_refusal_;
+  std::array<char, 128> refusal_words_{};  // the last arm refusal's reason, when worded
   int faults_ = 0;
   Fault last_fault_ = Fault::kNone;
 };

@@ -1,9 +1,10 @@
-// The vehicle's firmware release at arming (core/flight/arming_checks.hpp, worded by
-// daemon/flight_runtime.hpp power_path_refusal)
-// against the packet-level Crazyflie, and the external-pose stream through the runtime's
-// ingest and radio threads (daemon/pose_stream.hpp).
+// The vehicle's firmware release at arming (core/flight/arming_checks.hpp, worded by its
+// word_refusal) against the packet-level Crazyflie, and the external-pose stream through the
+// runtime's ingest and radio threads (daemon/pose_stream.hpp).
 
 #include <gtest/gtest.h>
+
+#include <array>
 
 #include "io/link/crtp_link.hpp"
 #include "tests/daemon/runtime_rig.hpp"
@@ -34,7 +35,7 @@ io::LinkStatus connected_to(std::string_view version) {
 bool arms(const io::LinkStatus& link, firmware::PowerPath configured) {
   io::LinkStatus up = link;
   up.alive = true;
-  const flight::ArmingFacts facts{true, true, true, vehicle_health(up)};
+  const flight::ArmingFacts facts{true, true, true, io::vehicle_health(up)};
   const auto failed = flight::first_failed(facts, {3.8, configured});
   EXPECT_TRUE(!failed || *failed == flight::ArmCheck::kFirmwareKnown ||
               *failed == flight::ArmCheck::kFirmwarePowerPath)
@@ -47,7 +48,10 @@ TEST(FirmwareCheck, AReleaseOfAnotherPowerPathIsRefusedByName) {
   ASSERT_EQ(old.firmware.query, io::FirmwareQuery::kAnswered);
   EXPECT_EQ(old.firmware.version(), "2025.02");
   EXPECT_FALSE(arms(old, firmware::PowerPath::kLinear120));
-  EXPECT_EQ(power_path_refusal(old.firmware, firmware::PowerPath::kLinear120),
+  std::array<char, 128> words{};
+  const flight::ArmingFacts old_facts{true, true, true, io::vehicle_health(old)};
+  EXPECT_EQ(flight::word_refusal(flight::ArmCheck::kFirmwarePowerPath, old_facts,
+                                 {3.8, firmware::PowerPath::kLinear120}, words),
             "firmware 2025.02 runs battery_scaled; vehicle.power_path says linear_0.120");
   // The config that says what that release does arms.
   EXPECT_TRUE(arms(old, firmware::PowerPath::kBatteryScaled));
@@ -63,7 +67,12 @@ TEST(FirmwareCheck, UnknownReleasesArmButAPendingQueryDoesNot) {
   EXPECT_EQ(dev.firmware.query, io::FirmwareQuery::kAnswered);
   EXPECT_FALSE(dev.firmware.known_release());
   EXPECT_TRUE(arms(dev, firmware::PowerPath::kLinear120));
-  EXPECT_TRUE(power_path_refusal(dev.firmware, firmware::PowerPath::kLinear120).empty());
+  std::array<char, 128> words{};
+  const flight::ArmingFacts dev_facts{true, true, true, io::vehicle_health(dev)};
+  EXPECT_EQ(flight::word_refusal(flight::ArmCheck::kFirmwarePowerPath, dev_facts,
+                                 {3.8, firmware::PowerPath::kLinear120}, words),
+            flight::describe(flight::ArmCheck::kFirmwarePowerPath))
+      << "no release to name";
 
   io::LinkStatus silent;
   silent.firmware.query = io::FirmwareQuery::kNoAnswer;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 namespace hoop::flight {
@@ -18,6 +19,21 @@ constexpr ArmingLimits kLimits{3.8, firmware::PowerPath::kLinear120};
 TEST(ArmingChecks, FactsThatAreAllRightArm) {
   EXPECT_FALSE(first_failed(ready(), kLimits));
   for (const ArmCheck c : kArmChecks) EXPECT_TRUE(passes(c, ready(), kLimits));
+}
+
+// The power path's refusal names the release found and the config's path; the others are
+// their fixed text. A short buffer cuts the words rather than overrunning.
+TEST(ArmingChecks, APowerPathRefusalNamesTheReleaseAndTheConfig) {
+  ArmingFacts f = ready();
+  f.vehicle.firmware.release = firmware::Release{2025, 2};
+  ASSERT_EQ(first_failed(f, kLimits), ArmCheck::kFirmwarePowerPath);
+  std::array<char, 128> words{};
+  EXPECT_EQ(word_refusal(ArmCheck::kFirmwarePowerPath, f, kLimits, words),
+            "firmware 2025.02 runs battery_scaled; vehicle.power_path says linear_0.120");
+  std::array<char, 12> few{};
+  EXPECT_EQ(word_refusal(ArmCheck::kFirmwarePowerPath, f, kLimits, few), "firmware 20");
+  EXPECT_EQ(word_refusal(ArmCheck::kHoopTracked, f, kLimits, words),
+            describe(ArmCheck::kHoopTracked));
 }
 
 TEST(ArmingChecks, TheQuadMustBeTracked) {
