@@ -116,8 +116,8 @@ struct ExceptionNote {
   char what[160] = {};      // its text, cut to fit
 };
 // The threads that report exceptions, in the order of FlightRuntime::exceptions().
-inline constexpr std::array<const char*, 4> kExceptionThreads{"control", "planner", "radio",
-                                                              "ingest"};
+inline constexpr std::array<const char*, 5> kExceptionThreads{"control", "planner", "radio",
+                                                              "ingest", "world"};
 
 // The newest frame's quad pose as plain words (ingest → radio thread).
 struct QuadPoseRecord {
@@ -150,6 +150,9 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
   Task& control_task() { return control_; }
   Task& planner_task() { return planner_; }
   Task& radio_task() { return radio_; }
+  // Where the scheduler reports an exception that left a task's body, and the simulated
+  // world its own: each on the thread it happened on, onto that thread's board.
+  ExceptionSink& exception_sink() { return *this; }
   // The ingest thread's body: every frame from `source` into the control task's ring. An
   // exception from the source is reported (exceptions()), the loop waits as a receive would and
   // goes on: a source that keeps failing is stale mocap, which the pipeline's failsafe handles.

@@ -158,12 +158,16 @@ Result<bool> Session::open(const std::string& socket) {
   if (options_.last_trial.number > 0) runtime_->seed_last_trial(options_.last_trial);
 
   scheduler_ = std::make_unique<rt::RealtimeScheduler>(clock_, rt_.fifo_permitted);
-  scheduler_->add(runtime_->control_task(), policy(sc.control));
-  scheduler_->add(runtime_->planner_task(), policy(sc.planner));
-  scheduler_->add(runtime_->radio_task(), policy(sc.radio));
+  ExceptionSink& sink = runtime_->exception_sink();
+  scheduler_->add(runtime_->control_task(), policy(sc.control), &sink);
+  scheduler_->add(runtime_->planner_task(), policy(sc.planner), &sink);
+  scheduler_->add(runtime_->radio_task(), policy(sc.radio), &sink);
   // The world stands in for the room: it runs beside the flight threads, below the control
   // task, and its lateness is the world's own (it catches up in physics steps).
-  if (world_) scheduler_->add(*world_, policy(sc.ingest));
+  if (world_) {
+    world_->report_exceptions_to(&sink);
+    scheduler_->add(*world_, policy(sc.ingest), &sink);
+  }
 
   DaemonFacts facts;
   facts.config = options_.config_name;

@@ -13,6 +13,13 @@ SimWorldTask::SimWorldTask(const sim::Scenario& scenario, const model::QuadParam
     : world_(scenario, vehicle, rotors, sim::trial_rng(seed, 0)) {}
 
 void SimWorldTask::run(double now) {
+  if (ended()) return;
+  if (!run_guarded([&] { step(now); }, name(), now, sink_)) {
+    ended_.store(true, std::memory_order_release);
+  }
+}
+
+void SimWorldTask::step(double now) {
   Sent s;
   while (setpoints_.pop(s)) world_.send(s.t, s.setpoint);
   SentPose p;

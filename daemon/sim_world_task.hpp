@@ -42,7 +42,14 @@ class SimWorldTask final : public Task {
                const sim::RotorParams& rotors, std::uint64_t seed);
   const char* name() const override { return "world"; }
   double period() const override { return kPeriod; }
+  // One physics step's worth of the world. An exception in it (a bug in the simulation) ends
+  // the world, not the process: the room goes dark, so no frame comes again and the daemon
+  // takes its stale-mocap failsafe as it would on hardware; the exception goes to the sink.
   void run(double now) override;
+  // Before the threads start: where the world reports an exception of its own.
+  void report_exceptions_to(ExceptionSink* sink) { sink_ = sink; }
+  // The world has stopped on an exception (any thread).
+  bool ended() const { return ended_.load(std::memory_order_acquire); }
 
   // The vehicle's stabilizer.estimator set to the Kalman filter (before the threads start).
   void select_kalman() {
@@ -61,6 +68,8 @@ class SimWorldTask final : public Task {
   std::uint64_t frames_dropped() const { return frames_.dropped(); }
 
  private:
+  void step(double now);
+
   struct Sent {
     double t;
     firmware::LegacySetpoint setpoint;
@@ -79,6 +88,8 @@ class SimWorldTask final : public Task {
   std::atomic<double> throw_at_{-1.0};
   std::atomic<bool> throw_requested_{false};
   rt::LatestValue<SimTruth> truth_;
+  ExceptionSink* sink_ = nullptr;
+  std::atomic<bool> ended_{false};
 };
 
 // sim:// mocap: the world's frames, in order.

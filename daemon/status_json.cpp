@@ -47,6 +47,7 @@ io::Json task_json(const rt::TaskStatsSummary& s) {
   j[K("tasks[].runs")] = s.runs;
   j[K("tasks[].overruns")] = s.overruns;
   j[K("tasks[].woken")] = s.woken;
+  j[K("tasks[].exceptions")] = s.exceptions;
   j[K("tasks[].run_us")] = summary_json(s.run, 1.0);
   j[K("tasks[].wake_us")] = summary_json(s.wake, 1.0);
   j[K("tasks[].interval_ms")] = summary_json(s.interval, 1e-3);

@@ -80,6 +80,7 @@ inline constexpr std::array kKeys{
     Key{"tasks[].runs", "", "runs so far"},
     Key{"tasks[].overruns", "", "runs that ended past the next period's start"},
     Key{"tasks[].woken", "", "runs woken early by their wake word (a mocap frame, a setpoint)"},
+    Key{"tasks[].exceptions", "", "exceptions that left the task's body (caught by the scheduler)"},
     Key{"tasks[].run_us.min", "µs", "a run's duration: least"},
     Key{"tasks[].run_us.mean", "µs", "the same: mean"},
     Key{"tasks[].run_us.p50", "µs", "the same: median"},

@@ -16,7 +16,7 @@ RealtimeScheduler::~RealtimeScheduler() {
   stop();
 }
 
-void RealtimeScheduler::add(Task& task, ThreadPolicy policy) {
+void RealtimeScheduler::add(Task& task, ThreadPolicy policy, ExceptionSink* sink) {
   HOOP_CHECK(!started_, "task " << task.name() << " added after start()");
   const double p = task.period();
   HOOP_CHECK(std::isfinite(p) && p > 0.0, "task " << task.name() << " has period " << p);
@@ -26,6 +26,7 @@ void RealtimeScheduler::add(Task& task, ThreadPolicy policy) {
   entry->task = &task;
   entry->policy = policy;
   entry->period_ns = period_ns;
+  entry->sink = sink;
   if (const auto* word = task.wake_word()) entry->wake_seen = word->load(std::memory_order_acquire);
   TaskStatsSummary initial;
   std::strncpy(initial.name, task.name(), sizeof initial.name - 1);
@@ -75,6 +76,7 @@ void RealtimeScheduler::loop(Entry& entry) {
   // This thread's alone; only the summaries leave it.
   TaskTimer timer(clock_.epoch_ns(), entry.period_ns, entry.stats.load());
   std::uint32_t seen = entry.wake_seen;
+  std::uint64_t escaped = 0;
 
   std::int64_t target = timer.first_target(time.now_ns());
   for (;;) {
@@ -88,9 +90,14 @@ void RealtimeScheduler::loop(Entry& entry) {
 
     const std::int64_t start = time.now_ns();
     if (word) seen = word->load(std::memory_order_acquire);
-    entry.task->run(clock_.seconds(start));
+    const double now = clock_.seconds(start);
+    if (!run_guarded([&] { entry.task->run(now); }, entry.task->name(), now, entry.sink)) {
+      ++escaped;  // caught rather than std::terminate; the task runs again at its next point
+    }
     target = timer.after_run(target, start, time.now_ns(), woken);
-    entry.stats.store(timer.summary());
+    TaskStatsSummary summary = timer.summary();
+    summary.exceptions = escaped;
+    entry.stats.store(summary);
   }
 }
 

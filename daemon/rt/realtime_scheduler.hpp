@@ -7,7 +7,10 @@
 // its statistics after every run; stats() reads them lock-free from any thread.
 //
 // After start() a task's thread allocates nothing, takes no lock and does no I/O of its own.
-// A body that throws ends the process (std::terminate): a task handles its own errors.
+// A task handles its own errors (the flight tasks' failsafes, daemon/flight_tasks.hpp); an
+// exception that still leaves a body is caught here rather than ending the process
+// (std::terminate, mid-flight): it is counted in the task's statistics, reported to the
+// task's ExceptionSink when it has one, and the task runs again at its next grid point.
 
 #include <atomic>
 #include <cstddef>
@@ -35,9 +38,10 @@ class RealtimeScheduler {
   RealtimeScheduler(const RealtimeScheduler&) = delete;
   RealtimeScheduler& operator=(const RealtimeScheduler&) = delete;
 
-  // Before start() only. The task must outlive the scheduler. Throws std::invalid_argument
-  // for a period that is not positive and finite, as VirtualScheduler::add does.
-  void add(Task& task, ThreadPolicy policy = {});
+  // Before start() only. The task (and `sink`, when given) must outlive the scheduler. Throws
+  // std::invalid_argument for a period that is not positive and finite, as
+  // VirtualScheduler::add does. `sink` hears of an exception that left the task's body.
+  void add(Task& task, ThreadPolicy policy = {}, ExceptionSink* sink = nullptr);
 
   // Starts one thread per task, once per scheduler. The value: one warning per thread whose
   // SCHED_FIFO priority the kernel refused (it runs under SCHED_OTHER). An Error, with no
@@ -61,6 +65,7 @@ class RealtimeScheduler {
     // The wake word as add() found it: a wake-up between add() and the thread's first wait
     // is not lost.
     std::uint32_t wake_seen = 0;
+    ExceptionSink* sink = nullptr;
     LatestValue<TaskStatsSummary> stats;
   };
   void loop(Entry& entry);

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <exception>
 
 namespace hoop::daemon {
 
@@ -35,5 +36,21 @@ class ExceptionSink {
   virtual void on_exception(const char* task, double now, const char* what,
                             bool stopped) noexcept = 0;
 };
+
+// Runs `body`, catching whatever it throws; the text goes to `sink` (when given) as `task`'s
+// at `now`. False when it threw. For bodies whose exception has no failsafe of its own to take
+// (the scheduler's last resort, the simulated world).
+template <class Body>
+bool run_guarded(Body&& body, const char* task, double now, ExceptionSink* sink) noexcept {
+  try {
+    body();
+    return true;
+  } catch (const std::exception& e) {
+    if (sink) sink->on_exception(task, now, e.what(), false);
+  } catch (...) {
+    if (sink) sink->on_exception(task, now, "an exception that is not a std::exception", false);
+  }
+  return false;
+}
 
 }  // namespace hoop::daemon

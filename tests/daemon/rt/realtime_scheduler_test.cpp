@@ -267,5 +267,59 @@ TEST(RealtimeScheduler, NamesThreadsAfterTasksAndFollowsThePolicyWherePermitted)
   EXPECT_EQ(unprivileged.policy(), SCHED_OTHER);
 }
 
+// A body that lets an exception out would end the process (std::terminate) on a real-time
+// thread, mid-flight. The scheduler catches it, counts it, tells the task's sink, and runs the
+// task again at its next grid point.
+class ThrowingTask final : public Task {
+ public:
+  const char* name() const override { return "thrower"; }
+  double period() const override { return 0.010; }
+  void run(double) override {
+    const int n = runs_.fetch_add(1, std::memory_order_relaxed) + 1;
+    if (n == 2) throw std::runtime_error("run 2 failed");
+    if (n == 3) throw 42;  // not a std::exception
+  }
+  int runs() const { return runs_.load(std::memory_order_relaxed); }
+
+ private:
+  std::atomic<int> runs_{0};
+};
+
+struct HeardExceptions final : ExceptionSink {
+  void on_exception(const char* task, double now, const char* what,
+                    bool stopped) noexcept override {
+    if (count.load() < 2) {
+      tasks[count.load()] = task;
+      texts[count.load()] = what;
+      times[count.load()] = now;
+    }
+    stopped_any = stopped_any || stopped;
+    count.fetch_add(1);
+  }
+  std::atomic<int> count{0};
+  std::string tasks[2], texts[2];
+  double times[2] = {};
+  bool stopped_any = false;
+};
+
+TEST(RealtimeScheduler, AnExceptionThatLeavesABodyIsCaughtCountedAndReported) {
+  VirtualTime time;
+  const DaemonClock clock(time);
+  ThrowingTask task;
+  HeardExceptions heard;
+  RealtimeScheduler scheduler(clock, false);
+  scheduler.add(task, {}, &heard);
+  ASSERT_TRUE(scheduler.start().ok());
+  ASSERT_TRUE(wait_until([&] { return task.runs() >= 10; })) << "the task runs on";
+  scheduler.stop();
+  EXPECT_EQ(scheduler.stats(0).exceptions, 2u);
+  ASSERT_EQ(heard.count.load(), 2);
+  EXPECT_EQ(heard.tasks[0], "thrower");
+  EXPECT_EQ(heard.texts[0], "run 2 failed");
+  EXPECT_NEAR(heard.times[0], 0.020, 1e-9) << "the run's own time";
+  EXPECT_EQ(heard.texts[1], "an exception that is not a std::exception");
+  EXPECT_FALSE(heard.stopped_any);
+}
+
 }  // namespace
 }  // namespace hoop::daemon::rt
