@@ -122,6 +122,11 @@ void check_planner(const PlannerConfig& p, Reporter& report) {
            "commit window " + format_number(p.commit.window) +
                " s must be shorter than the horizon " + format_number(p.horizon) + " s");
   }
+  if (p.solver.regularization_max < p.solver.regularization_min) {
+    report({"planner.solver.regularization_max", "planner.solver.regularization_min"},
+           "regularization_max " + format_number(p.solver.regularization_max) +
+               " is below regularization_min " + format_number(p.solver.regularization_min));
+  }
 }
 
 void check_trial(const TrialConfig& t, Reporter& report) {

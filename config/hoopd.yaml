@@ -69,6 +69,13 @@ planner:
   commit:                         # when to stop replanning and fly the last plan
     after_replans: 20             # after this many replans (the paper: 3 to 4)
     window: 0.05                  # s, or once the crossing is closer than this
+  solver:                         # the SLQ solver's own knobs (core/slq/slq_settings.hpp)
+    seed_position_error_limit: 1  # m per axis the cold seed's LQR sees of the position error
+    line_search_steps: 10         # line-search tries: alpha = 1, then times the factor
+    line_search_factor: 0.5       # 0.01..0.99
+    regularization_min: 1e-08     # the backward pass's regularization (a fraction of the input
+    regularization_growth: 10     # Hessian's largest diagonal entry): from min, times growth
+    regularization_max: 1000000   # after each failure; past max the solve stops
 
 tracking:                         # the 100 Hz position loop
   altitude:                       # PID on height, output in N of thrust

@@ -38,6 +38,7 @@ slq::SlqSettings slq_settings(const PlannerConfig& p) {
   s.weights.h = state_weights(p.weights.h);
   s.weights.w_p = state_weights(p.weights.w_p);
   s.weights.rho = p.rho;
+  s.solver = p.solver;
   return s;
 }
 

@@ -101,7 +101,8 @@ struct PlannerConfig {
   flight::CrossingRule crossing = flight::CrossingRule::kReachable;
   PlannerWeights weights;
   CommitRule commit;
-  int knots() const;  // round(horizon / step)
+  slq::SolverKnobs solver;  // the seed's limit, the line search, the regularization
+  int knots() const;        // round(horizon / step)
   bool operator==(const PlannerConfig&) const = default;
 };
 

@@ -122,6 +122,17 @@ void visit(V& v, CommitRule& c) {
 }
 
 template <class V>
+void visit(V& v, slq::SolverKnobs& c) {
+  v.number("seed_position_error_limit", c.seed_position_error_limit, between(0.01, 100.0), "m",
+           kOptional);
+  v.integer("line_search_steps", c.line_search_steps, between(1, 100), kOptional);
+  v.number("line_search_factor", c.line_search_factor, between(0.01, 0.99), "", kOptional);
+  v.number("regularization_min", c.regularization_min, between(1e-15, 1.0), "", kOptional);
+  v.number("regularization_growth", c.regularization_growth, between(1.1, 1000.0), "", kOptional);
+  v.number("regularization_max", c.regularization_max, between(1e-6, 1e15), "", kOptional);
+}
+
+template <class V>
 void visit(V& v, PlannerConfig& c) {
   v.number("horizon", c.horizon, positive_up_to(20.0), "s", kOptional);
   v.number("step", c.step, between(0.001, 0.1), "s", kOptional);
@@ -136,6 +147,7 @@ void visit(V& v, PlannerConfig& c) {
   v.choice("crossing", c.crossing, kCrossingRules);
   v.section("weights", c.weights, kOptional);
   v.section("commit", c.commit, kOptional);
+  v.section("solver", c.solver, kOptional);
 }
 
 template <class V>

@@ -2,9 +2,9 @@
 // What the SLQ solver is asked to do: the horizon, the cost weights, the iteration's knobs.
 // The horizon, step, iterations, tolerance, integrator and weights are the config's
 // (planner.*, filled by config::slq_settings: the schema declares their defaults once); here
-// they are unset (0, NaN) and the solver refuses them so. The solver's own knobs below
-// (the seed's limit, the line search, the regularization) have no config key and are declared
-// here only.
+// they are unset (0, NaN) and the solver refuses them so. The solver's own knobs (the seed's
+// limit, the line search, the regularization) are SolverKnobs, which the schema embeds as
+// planner.solver (as it embeds model::QuadParams): their defaults are declared there once.
 #include <cmath>
 
 #include "core/model/quad_model.hpp"
@@ -22,13 +22,7 @@ struct SlqWeights {
   double rho = NAN;                         // 1/s², waypoint time window sharpness
 };
 
-struct SlqSettings {
-  int knots = 0;           // N: inputs u_0..u_{N-1}, states x_0..x_N (planner.horizon / step)
-  double dt = NAN;         // s (planner.step)
-  int max_iterations = 0;  // planner.iterations
-  double tolerance = NAN;  // stop when |ΔJ| / J falls below this (planner.tolerance)
-  Integrator integrator = Integrator{};  // planner.integrator
-  SlqWeights weights;
+struct SolverKnobs {
   // The cold seed's LQR acts on the position error saturated to this many metres per axis:
   // LQR about hover is only meaningful near hover, and a far goal must not make it flip.
   double seed_position_error_limit = 1.0;
@@ -42,6 +36,17 @@ struct SlqSettings {
   double regularization_min = 1e-8;
   double regularization_growth = 10.0;
   double regularization_max = 1e6;
+  bool operator==(const SolverKnobs&) const = default;
+};
+
+struct SlqSettings {
+  int knots = 0;           // N: inputs u_0..u_{N-1}, states x_0..x_N (planner.horizon / step)
+  double dt = NAN;         // s (planner.step)
+  int max_iterations = 0;  // planner.iterations
+  double tolerance = NAN;  // stop when |ΔJ| / J falls below this (planner.tolerance)
+  Integrator integrator = Integrator{};  // planner.integrator
+  SlqWeights weights;
+  SolverKnobs solver;  // planner.solver
 };
 
 }  // namespace hoop::slq

@@ -101,17 +101,19 @@ SlqSolver::SlqSolver(const model::QuadParams& params, const SlqSettings& setting
   HOOP_CHECK(settings.tolerance >= 0.0, "tolerance = " << settings.tolerance);
   HOOP_CHECK(std::isfinite(settings.weights.rho) && settings.weights.rho > 0.0,
              "rho = " << settings.weights.rho);
-  HOOP_CHECK(settings.line_search_steps >= 1, "line_search_steps = " << settings.line_search_steps);
-  HOOP_CHECK(settings.line_search_factor > 0.0 && settings.line_search_factor < 1.0,
-             "line_search_factor = " << settings.line_search_factor);
-  HOOP_CHECK(settings.seed_position_error_limit > 0.0,
-             "seed_position_error_limit = " << settings.seed_position_error_limit);
-  HOOP_CHECK(settings.regularization_min > 0.0 &&
-                 settings.regularization_max >= settings.regularization_min,
-             "regularization_min = " << settings.regularization_min
-                                     << ", regularization_max = " << settings.regularization_max);
-  HOOP_CHECK(settings.regularization_growth > 1.0,
-             "regularization_growth = " << settings.regularization_growth);
+  HOOP_CHECK(settings.solver.line_search_steps >= 1,
+             "line_search_steps = " << settings.solver.line_search_steps);
+  HOOP_CHECK(settings.solver.line_search_factor > 0.0 && settings.solver.line_search_factor < 1.0,
+             "line_search_factor = " << settings.solver.line_search_factor);
+  HOOP_CHECK(settings.solver.seed_position_error_limit > 0.0,
+             "seed_position_error_limit = " << settings.solver.seed_position_error_limit);
+  HOOP_CHECK(
+      settings.solver.regularization_min > 0.0 &&
+          settings.solver.regularization_max >= settings.solver.regularization_min,
+      "regularization_min = " << settings.solver.regularization_min
+                              << ", regularization_max = " << settings.solver.regularization_max);
+  HOOP_CHECK(settings.solver.regularization_growth > 1.0,
+             "regularization_growth = " << settings.solver.regularization_growth);
   if (const auto e = validate_weights(settings.weights)) {
     HOOP_CHECK(false, e->describe());
   }
@@ -290,7 +292,7 @@ double SlqSolver::rollout(double alpha) {
     const State& x = x_cand_[i];
     State dx = x - x_nom_[i];
     if (cold_seed_) {
-      const double limit = settings_.seed_position_error_limit;
+      const double limit = settings_.solver.seed_position_error_limit;
       dx.segment<3>(model::kPos) = dx.segment<3>(model::kPos).cwiseMax(-limit).cwiseMin(limit);
     }
     const Input u = clamp(u_nom_[i] + alpha * gains_.l[i] + gains_.k[i] * dx);
@@ -397,9 +399,9 @@ bool SlqSolver::backward() {
       expected_second_order_ = d2;
       return true;
     }
-    regularization_ =
-        std::max(regularization_ * settings_.regularization_growth, settings_.regularization_min);
-    if (regularization_ > settings_.regularization_max) return false;
+    regularization_ = std::max(regularization_ * settings_.solver.regularization_growth,
+                               settings_.solver.regularization_min);
+    if (regularization_ > settings_.solver.regularization_max) return false;
   }
 }
 
@@ -430,7 +432,8 @@ Result<SolveReport, SolveError> SlqSolver::solve(const SlqProblem& problem, Star
     }
     double alpha = 1.0;
     bool accepted = false;
-    for (int s = 0; s < settings_.line_search_steps; ++s, alpha *= settings_.line_search_factor) {
+    for (int s = 0; s < settings_.solver.line_search_steps;
+         ++s, alpha *= settings_.solver.line_search_factor) {
       const double candidate = rollout(alpha);
       if (candidate < cost) {
         accept();
@@ -447,16 +450,16 @@ Result<SolveReport, SolveError> SlqSolver::solve(const SlqProblem& problem, Star
     t_mark = t;
     if (it < SolveReport::kMaxRecorded) report.cost[at(it)] = cost;
     if (accepted) {
-      regularization_ /= settings_.regularization_growth;
-      if (regularization_ < settings_.regularization_min) regularization_ = 0.0;
+      regularization_ /= settings_.solver.regularization_growth;
+      if (regularization_ < settings_.solver.regularization_min) regularization_ = 0.0;
       if (report.status == SolveStatus::kConverged) break;
     } else {
       // No lower cost along this direction: the nominal is (locally) optimal for the model, or
       // the quadratic model is poor; a larger shift takes a shorter, more careful step.
       ++report.rejected_line_searches;
-      regularization_ =
-          std::max(regularization_ * settings_.regularization_growth, settings_.regularization_min);
-      if (regularization_ > settings_.regularization_max) {
+      regularization_ = std::max(regularization_ * settings_.solver.regularization_growth,
+                                 settings_.solver.regularization_min);
+      if (regularization_ > settings_.solver.regularization_max) {
         report.status = SolveStatus::kNoProgress;
         break;
       }

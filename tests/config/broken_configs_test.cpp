@@ -141,6 +141,14 @@ const BrokenConfig kCases[] = {
     {"HorizonNotWholeSteps",
      kBase + "planner:\n  step: 0.007\n",
      {"t.yaml:9:3: planner.step: horizon 3 s is not a whole number of steps of 0.007 s"}},
+    {"SolverFactorOutOfRange",
+     kBase + "planner:\n  solver:\n    line_search_factor: 1.5\n",
+     {"t.yaml:10:25: planner.solver.line_search_factor: expected a number in [0.01, 0.99], "
+      "found 1.5"}},
+    {"RegularizationMaxBelowMin",
+     kBase + "planner:\n  solver:\n    regularization_min: 0.01\n    regularization_max: 0.001\n",
+     {"t.yaml:11:5: planner.solver.regularization_max: regularization_max 0.001 is below "
+      "regularization_min 0.01"}},
     {"TooManyKnots",
      kBase + "planner:\n  horizon: 12\n  step: 0.01\n",
      {"t.yaml:9:3: planner.horizon: horizon / step gives 1200 knots; expected 10..1000"}},

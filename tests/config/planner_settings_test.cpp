@@ -30,6 +30,17 @@ TEST(PlannerSettings, SimYamlMapsOntoTheSolversDiagonals) {
   EXPECT_EQ(slq::testing::sim_settings().weights.w_p, s.weights.w_p);
 }
 
+// The solver's own knobs are config keys too (planner.solver), and reach the solver.
+TEST(PlannerSettings, TheSolversKnobsReachTheSolver) {
+  PlannerConfig p;
+  p.solver.line_search_steps = 4;
+  p.solver.regularization_growth = 3.0;
+  const slq::SlqSettings s = slq_settings(p);
+  EXPECT_EQ(s.solver.line_search_steps, 4);
+  EXPECT_EQ(s.solver.regularization_growth, 3.0);
+  EXPECT_EQ(s.solver.seed_position_error_limit, slq::SolverKnobs{}.seed_position_error_limit);
+}
+
 TEST(PlannerSettings, TheCrossingRuleReachesThePipeline) {
   const LoadResult shipped = load_config_file(std::string(HOOP_SOURCE_DIR) + "/config/sim.yaml");
   ASSERT_TRUE(shipped);
