@@ -176,6 +176,14 @@ void check_consistency(const Config& c, const std::string& file,
   check_vehicle(c.vehicle, report);
   check_planner(c.planner, report);
   check_trial(c.trial, report);
+  // The quad's centre passes clean inside hoop_radius − tube − quad radius: none is left.
+  if (c.trial.hoop_tube_radius + c.vehicle.radius >= c.trial.hoop_radius) {
+    report({"trial.hoop_tube_radius", "vehicle.radius", "trial.hoop_radius"},
+           "hoop_tube_radius " + format_number(c.trial.hoop_tube_radius) +
+               " m and vehicle.radius " + format_number(c.vehicle.radius) +
+               " m leave no clean passage inside hoop_radius " +
+               format_number(c.trial.hoop_radius) + " m");
+  }
   if (c.transports.quad_body == c.transports.hoop_body) {
     report({"transports.hoop_body", "transports.quad_body"},
            "quad_body and hoop_body are both '" + c.transports.quad_body +

@@ -161,7 +161,7 @@ struct FailsafeConfig {
   double link_loss = 0.25;      // s without an ack from the vehicle
   double takeoff_timeout = 10;  // s after the climb (at 0.6 m/s) reached the hover point, unsettled
   // s a (re)started hoopd sends nothing while it learns whether the vehicle stands or flies
-  // (core/flight/startup.hpp): inside the firmware's 500 ms level-out
+  // (core/flight/startup.hpp): with the unit's 100 ms restart, inside the 500 ms level-out
   double startup_hold = 0.3;
   BatteryLimits battery;
   FailsafeAction action = FailsafeAction::kLand;

@@ -121,7 +121,7 @@ failsafes:
   link_loss: 0.25                 # s without an ack from the vehicle
   takeoff_timeout: 10             # s after the take-off's climb reached the hover point, still
                                   # not settled there: a fault
-  startup_hold: 0.3               # s, 0.05..0.45: a started hoopd sends nothing while it learns
+  startup_hold: 0.3               # s, 0.05..0.35: a started hoopd sends nothing while it learns
                                   # whether the vehicle stands or flies (docs/failsafes.md)
   battery:
     arm_min: 3.8                  # V; arming is refused below this

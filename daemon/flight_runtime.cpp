@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 
 #include "core/util/check.hpp"
@@ -38,8 +37,6 @@ FlightRuntime::FlightRuntime(const flight::PipelineSettings& settings, const Run
                settings.passage_height}) {
   HOOP_CHECK(std::isfinite(limits.body_fresh) && limits.body_fresh > 0.0,
              "body_fresh = " << limits.body_fresh << " s (runtime_limits() fills it)");
-  HOOP_CHECK(std::isfinite(limits.tube_radius) && limits.tube_radius > 0.0,
-             "tube_radius = " << limits.tube_radius << " m (runtime_limits() fills it)");
 }
 
 void FlightRuntime::seed_last_trial(const TrialRecord& trial) {
@@ -49,6 +46,8 @@ void FlightRuntime::seed_last_trial(const TrialRecord& trial) {
 
 void FlightRuntime::on_exception(const char* task, double now, const char* what,
                                  bool stopped) noexcept {
+  // Every task given this sink has a board (Session checks has_exception_board); the last one
+  // takes a name that is not listed rather than none.
   std::size_t i = 0;
   while (i + 1 < kExceptionThreads.size() && std::strcmp(kExceptionThreads[i], task) != 0) ++i;
   ExceptionNote note;
@@ -59,6 +58,11 @@ void FlightRuntime::on_exception(const char* task, double now, const char* what,
   std::strncpy(note.what, what ? what : "", sizeof note.what - 1);
   exception_boards_[i].store(note);
   if (stopped) kill();  // the radio's stop: it does not need the control loop
+}
+
+bool FlightRuntime::has_exception_board(std::string_view task) {
+  return std::find(kExceptionThreads.begin(), kExceptionThreads.end(), task) !=
+         kExceptionThreads.end();
 }
 
 std::array<ExceptionNote, kExceptionThreads.size()> FlightRuntime::exceptions() const {

@@ -151,8 +151,10 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
   Task& planner_task() { return planner_; }
   Task& radio_task() { return radio_; }
   // Where the scheduler reports an exception that left a task's body, and the simulated
-  // world its own: each on the thread it happened on, onto that thread's board.
+  // world its own: each on the thread it happened on, onto that thread's board. Only for the
+  // tasks named in kExceptionThreads (has_exception_board): a board has one writer.
   ExceptionSink& exception_sink() { return *this; }
+  static bool has_exception_board(std::string_view task);
   // The ingest thread's body: every frame from `source` into the control task's ring. An
   // exception from the source is reported (exceptions()), the loop waits as a receive would and
   // goes on: a source that keeps failing is stale mocap, which the pipeline's failsafe handles.

@@ -14,7 +14,8 @@ namespace hoop::daemon {
 
 // transports.pose_rate_hz and transports.stream_pose.
 PoseStreamSettings pose_stream_settings(const config::Config& config);
-// failsafes.mocap_stale (a body is tracked while younger), trial.hoop_radius, vehicle.radius,
+// failsafes.mocap_stale (a body is tracked while younger), trial.hoop_radius,
+// trial.hoop_tube_radius, vehicle.radius,
 // scheduler.tick_on_mocap, the pose stream, and a telemetry row every round(control rate /
 // logging.telemetry_rate_hz) ticks (none without logging.directory or with a rate of 0).
 RuntimeLimits runtime_limits(const config::Config& config);

@@ -8,6 +8,7 @@
 #include "config/planner_settings.hpp"
 #include "config/scenario_loader.hpp"
 #include "core/uri/endpoint.hpp"
+#include "core/util/check.hpp"
 #include "daemon/from_config.hpp"
 #include "daemon/rt/rt_setup.hpp"
 #include "daemon/status_json.hpp"
@@ -74,6 +75,7 @@ Result<sim::Scenario> sim_world_scenario(const config::Config& c) {
   s.quad.goal = c.trial.goal;
   s.quad.radius = c.vehicle.radius;
   s.hoop.radius = c.trial.hoop_radius;
+  s.hoop.tube_radius = c.trial.hoop_tube_radius;
   s.task.start_threshold = c.trial.start_threshold;
   s.task.passage_height = c.trial.passage_height;
   return s;
@@ -159,14 +161,19 @@ Result<bool> Session::open(const std::string& socket) {
 
   scheduler_ = std::make_unique<rt::RealtimeScheduler>(clock_, rt_.fifo_permitted);
   ExceptionSink& sink = runtime_->exception_sink();
-  scheduler_->add(runtime_->control_task(), policy(sc.control), &sink);
-  scheduler_->add(runtime_->planner_task(), policy(sc.planner), &sink);
-  scheduler_->add(runtime_->radio_task(), policy(sc.radio), &sink);
+  auto add = [&](Task& task, const config::TaskSchedule& schedule) {
+    HOOP_CHECK(FlightRuntime::has_exception_board(task.name()),
+               "task " << task.name() << " has no exception board (kExceptionThreads)");
+    scheduler_->add(task, policy(schedule), &sink);
+  };
+  add(runtime_->control_task(), sc.control);
+  add(runtime_->planner_task(), sc.planner);
+  add(runtime_->radio_task(), sc.radio);
   // The world stands in for the room: it runs beside the flight threads, below the control
   // task, and its lateness is the world's own (it catches up in physics steps).
   if (world_) {
     world_->report_exceptions_to(&sink);
-    scheduler_->add(*world_, policy(sc.ingest), &sink);
+    add(*world_, sc.ingest);
   }
 
   DaemonFacts facts;

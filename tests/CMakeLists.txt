@@ -142,6 +142,7 @@ if(HOOP_BUILD_TESTS)
     daemon/pose_stream_test.cpp
     daemon/firmware_check_test.cpp
     daemon/virtual_scheduler_test.cpp
+    daemon/sim_world_task_test.cpp
   )
   target_link_libraries(hoop_daemon_tests PRIVATE hoop_daemon)
   # The runtime's own threads: the tsan preset runs these under ThreadSanitizer.

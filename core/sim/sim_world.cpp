@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/util/check.hpp"
+
 namespace hoop::sim {
 
 namespace {
@@ -72,6 +74,10 @@ SimWorld::SimWorld(const Scenario& sc, const model::QuadParams& vehicle, const R
 }
 
 void SimWorld::step(double t) {
+  // A driver whose clock went back (or a NaN) would replay physics out of order.
+  HOOP_CHECK(t >= stepped_to_,
+             "the world stepped to t = " << t << " s after " << stepped_to_ << " s");
+  stepped_to_ = t;
   while (!radio_.empty() && radio_.front().at <= t + 1e-12) {
     plant_.receive(radio_.front().setpoint);
     radio_.pop_front();

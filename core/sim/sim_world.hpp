@@ -6,6 +6,7 @@
 // (scenario, seed, index). The flight software is not here: daemon/virtual_trial.cpp runs it
 // against this world through mocap frames in and setpoints out.
 
+#include <cmath>
 #include <deque>
 #include <optional>
 
@@ -93,6 +94,7 @@ class SimWorld {
   double release_ = -1.0;
   double hoop_down_ = 1e9;
   long next_frame_ = 0;
+  double stepped_to_ = -INFINITY;  // the last step's t: a world never steps back in time
   std::deque<Delivery> mocap_;
   std::deque<Radioed> radio_;
   std::deque<RadioedPose> poses_;

@@ -141,6 +141,13 @@ const BrokenConfig kCases[] = {
     {"HorizonNotWholeSteps",
      kBase + "planner:\n  step: 0.007\n",
      {"t.yaml:9:3: planner.step: horizon 3 s is not a whole number of steps of 0.007 s"}},
+    {"TubeAndQuadFillTheHoop",
+     kBase + "  hoop_radius: 0.07\n",
+     {"t.yaml:8:3: trial.hoop_radius: hoop_tube_radius 0.01 m and vehicle.radius 0.065 m leave "
+      "no clean passage inside hoop_radius 0.07 m"}},
+    {"StartupHoldPastTheLevelOut",
+     kBase + "failsafes:\n  startup_hold: 0.45\n",
+     {"t.yaml:9:17: failsafes.startup_hold: expected a number in [0.05, 0.35] s, found 0.45"}},
     {"SolverFactorOutOfRange",
      kBase + "planner:\n  solver:\n    line_search_factor: 1.5\n",
      {"t.yaml:10:25: planner.solver.line_search_factor: expected a number in [0.01, 0.99], "

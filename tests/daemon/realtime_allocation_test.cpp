@@ -99,6 +99,7 @@ TEST(RealtimeAllocation, AWholeTrialAllocatesNothingInTheFlightThreads) {
   stop = true;
   ingest.join();
   scheduler.stop();
+  EXPECT_FALSE(world.ended()) << "the world threw: the trial above flew in a dark room";
 
   ASSERT_EQ(s.last_trial.number, 1u)
       << "the trial did not finish; state " << trial::to_string(s.state);

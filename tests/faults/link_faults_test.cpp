@@ -67,9 +67,14 @@ TEST_P(LinkBlackout, IsALanding) {
   const Verdict v = rig.verdict();
   EXPECT_EQ(v.outcome, "landed") << v.to_string() << "\n" << rig.log_since_mark();
   double lowest = INFINITY;  // while the link was out
+  int rows = 0;
   for (const TruthRow& r : rig.truth()) {
-    if (r.t >= rig.mark_t() && r.t <= rig.mark_t() + seconds) lowest = std::min(lowest, r.z);
+    if (r.t >= rig.mark_t() && r.t <= rig.mark_t() + seconds) {
+      lowest = std::min(lowest, r.z);
+      ++rows;
+    }
   }
+  ASSERT_GT(rows, 0) << "the world's truth has no row while the link was out";
   EXPECT_GT(lowest, 1.8) << "the firmware held the hover while the link was out";
   const auto records = rig.records();
   EXPECT_TRUE(records.whole);

@@ -69,6 +69,13 @@ planner:
   commit:                         # when to stop replanning and fly the last plan
     after_replans: 20             # after this many replans (the paper: 3 to 4)
     window: 0.05                  # s, or once the crossing is closer than this
+  solver:                         # the SLQ solver's own knobs (core/slq/slq_settings.hpp)
+    seed_position_error_limit: 1  # m per axis the cold seed's LQR sees of the position error
+    line_search_steps: 10         # line-search tries: alpha = 1, then times the factor
+    line_search_factor: 0.5       # 0.01..0.99
+    regularization_min: 1e-08     # the backward pass's regularization (a fraction of the input
+    regularization_growth: 10     # Hessian's largest diagonal entry): from min, times growth
+    regularization_max: 1000000   # after each failure; past max the solve stops
 
 tracking:                         # the 100 Hz position loop
   altitude:                       # PID on height, output in N of thrust
@@ -86,6 +93,8 @@ tracking:                         # the 100 Hz position loop
 
 trial:
   hoop_radius: 0.44               # m, radius of the hoop's centre line
+  hoop_tube_radius: 0.01          # m, radius of the hoop's tube: a real trial's crossing is
+                                  # scored for contact against it
   start_threshold: 1.5            # m; the quad reacts once the rising hoop passes this height
   passage_height: 2               # m, target crossing height on the hoop's way down
   throw_timeout: 30               # s waiting for a throw before hovering again
@@ -112,6 +121,8 @@ failsafes:
   link_loss: 0.25                 # s without an ack from the vehicle
   takeoff_timeout: 10             # s after the take-off's climb reached the hover point, still
                                   # not settled there: a fault
+  startup_hold: 0.3               # s, 0.05..0.35: a started hoopd sends nothing while it learns
+                                  # whether the vehicle stands or flies (docs/failsafes.md)
   battery:
     arm_min: 3.8                  # V; arming is refused below this
     land: 3.4                     # V; in flight, the failsafe action is taken below this
