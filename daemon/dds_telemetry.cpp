@@ -3,10 +3,14 @@
 #include <time.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "core/scoring/crossing_scorer.hpp"
+#include "daemon/control/status_keys.hpp"
 #include "daemon/rt/clock.hpp"
+#include "daemon/status_json.hpp"
 
 namespace hoop::daemon {
 
@@ -20,7 +24,52 @@ flight::BodyPose pose_of(const BodyStatus& b) {
   return p;
 }
 
+// The value at a described key's path (objects joined by '.'), or nullptr.
+const io::Json* at_path(const io::Json& root, std::string_view path) {
+  const io::Json* v = &root;
+  while (v && !path.empty()) {
+    const std::size_t dot = path.find('.');
+    v = io::find_member(*v, path.substr(0, dot));
+    path = dot == std::string_view::npos ? std::string_view() : path.substr(dot + 1);
+  }
+  return v;
+}
+
+// A status value as a number: null (not known) is NaN.
+double number_of(const io::Json& v) {
+  return v.is_number() ? v.get<double>() : NAN;
+}
+
 }  // namespace
+
+io::StateSample state_sample(const ControlSnapshot& s, const io::LinkStatus& link) {
+  const io::Json status = status_json({}, 0.0, s, link, {}, -1.0, {}, std::nullopt);
+  io::StateSample st;
+  st.time_s = s.t;
+  st.armed = s.state != trial::State::kDisarmed;
+  st.flying = trial::is_flying(s.state);
+  for (const status::Key& k : status::kKeys) {
+    if (k.dds.empty()) continue;
+    const io::Json* v = at_path(status, k.path);
+    if (!v) throw std::logic_error("status key " + std::string(k.path) + " is not in the answer");
+    if (k.dds == "state") {
+      st.state = v->get<std::string>();
+    } else if (k.dds == "mocap_fresh") {
+      st.mocap_fresh = v->get<bool>();
+    } else if (k.dds == "mocap_age") {
+      st.mocap_age_s = number_of(*v) * 1e-3;  // the answer's ms
+    } else if (k.dds == "link_alive") {
+      st.link_alive = v->get<bool>();
+    } else if (k.dds == "link_quality") {
+      st.link_quality = number_of(*v);
+    } else if (k.dds == "battery_voltage") {
+      st.battery_v = number_of(*v);
+    } else {
+      throw std::logic_error("the DDS State field " + std::string(k.dds) + " is not filled");
+    }
+  }
+  return st;
+}
 
 DdsTelemetry::DdsTelemetry(const FlightRuntime& runtime, const rt::DaemonClock& clock,
                            std::unique_ptr<io::TelemetryPublisher> publisher, double pose_rate_hz)
@@ -52,17 +101,7 @@ void DdsTelemetry::publish(double now) {
   }
 
   if (!state_sent_ || s.state != last_state_ || now - state_sent_at_ >= kStateEvery) {
-    const io::LinkStatus link = runtime_.link_status();
-    io::StateSample st;
-    st.time_s = s.t;
-    st.state = std::string(trial::to_string(s.state));
-    st.armed = s.state != trial::State::kDisarmed;
-    st.flying = trial::is_flying(s.state);
-    st.link_alive = link.alive;
-    st.link_quality = link.quality;
-    st.battery_v = link.battery_v;
-    st.mocap_fresh = s.quad.tracked;
-    st.mocap_age_s = s.quad.age < 0.0 ? NAN : s.quad.age;
+    const io::StateSample st = state_sample(s, runtime_.link_status());
     if (publisher_->publish_state(st)) {
       state_sent_ = true;
       last_state_ = s.state;

@@ -6,7 +6,8 @@
 // key through status_key(), which does not compile for a key this table lacks; the tests hold
 // the other directions: every key a status carries is here, every key here that is always
 // present is in it, the docs' table is this table, and the IDL's State fields are the ones
-// named here, in order (tests/daemon/status_keys_test.cpp).
+// named here, in order (tests/daemon/status_keys_test.cpp). The DDS State sample takes each
+// field's value from the answer's key named here (daemon/dds_telemetry.hpp state_sample).
 //
 // A path names a key from the answer's root: objects joined by '.', an array's elements by
 // "[]" (tasks[].runs). A trial object is described under `last_trial`, where `status` has it;

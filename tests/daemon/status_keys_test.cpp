@@ -1,17 +1,20 @@
 // The status description (daemon/control/status_keys.hpp) against what it describes: every key
 // a status, stats or trial answer carries is in it, every key it says is always there is, the
-// docs' table is the table, and the DDS State message's fields are the ones it names. (That
+// docs' table is the table, the DDS State message's fields are the ones it names and carry the
+// answer's values. (That
 // the writer and hoopctl name only described keys, the compiler holds.)
 
 #include "daemon/control/status_keys.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <set>
 #include <string>
 
+#include "daemon/dds_telemetry.hpp"
 #include "daemon/status_json.hpp"
 #include "tests/doc_table.hpp"
 
@@ -157,6 +160,43 @@ TEST(StatusKeys, TheDdsStateFieldsAreTheDescribedOnes) {
   for (const auto& k : status::kDdsOnly) described.insert(std::string(k.dds));
   EXPECT_EQ(idl.size(), 9u);
   EXPECT_EQ(idl, described);
+}
+
+// The DDS State is made from the status answer (daemon/dds_telemetry.hpp state_sample), field by
+// described key: it says what `hoopctl status` says, in its own units.
+TEST(StatusKeys, TheDdsStateSaysWhatTheStatusSays) {
+  ControlSnapshot snap;
+  snap.t = 12.5;
+  snap.state = trial::State::kHovering;
+  snap.quad.tracked = true;
+  snap.quad.age = 0.0125;
+  io::LinkStatus link;
+  link.alive = true;
+  link.quality = 0.75;
+  link.battery_v = 3.91;
+  const io::StateSample st = state_sample(snap, link);
+  EXPECT_DOUBLE_EQ(st.time_s, 12.5);
+  EXPECT_EQ(st.state, "Hovering");
+  EXPECT_TRUE(st.armed);
+  EXPECT_TRUE(st.flying);
+  EXPECT_TRUE(st.mocap_fresh);
+  EXPECT_NEAR(st.mocap_age_s, 0.0125, 1e-12) << "the answer's ms as s";
+  EXPECT_TRUE(st.link_alive);
+  EXPECT_DOUBLE_EQ(st.link_quality, 0.75);
+  EXPECT_DOUBLE_EQ(st.battery_v, 3.91);
+
+  // Nothing known yet: what the answer prints as null is NaN.
+  ControlSnapshot empty;
+  empty.quad.age = -1.0;
+  io::LinkStatus none;  // quality 0, battery NaN
+  const io::StateSample unknown = state_sample(empty, none);
+  EXPECT_EQ(unknown.state, "Disarmed");
+  EXPECT_FALSE(unknown.armed);
+  EXPECT_FALSE(unknown.flying);
+  EXPECT_FALSE(unknown.mocap_fresh);
+  EXPECT_TRUE(std::isnan(unknown.mocap_age_s));
+  EXPECT_FALSE(unknown.link_alive);
+  EXPECT_TRUE(std::isnan(unknown.battery_v));
 }
 
 }  // namespace
