@@ -206,7 +206,16 @@ std::string tasks_table(const Json& tasks, std::string_view indent) {
                 {K("tasks[].interval_ms.min"), K("tasks[].interval_ms.p99"),
                  K("tasks[].interval_ms.max")})});
   }
-  return table(rows, indent);
+  std::string out = table(rows, indent);
+  // Rare and serious: a line of its own rather than a column that is almost always 0.
+  for (const Json& task : tasks) {
+    const Json* caught =
+        task.is_object() ? io::find_member(task, K("tasks[].exceptions")) : nullptr;
+    if (!caught || !caught->is_number() || caught->get<double>() <= 0) continue;
+    out += std::string(indent) + text(task, K("tasks[].name")).value_or("?") + ": " +
+           format_number(caught) + " exception(s) caught by the scheduler (the log has them)\n";
+  }
+  return out;
 }
 
 }  // namespace

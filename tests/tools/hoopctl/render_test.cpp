@@ -111,6 +111,12 @@ TEST(HoopctlRender, TheStatsTable) {
   const std::string table = render_tasks(data.at("tasks"));
   EXPECT_EQ(table.substr(0, table.find('\n')),
             "task     period  runs  overruns         run µs      wake µs    interval ms");
+  EXPECT_EQ(table.find("exception"), std::string::npos) << "none caught: no line";
+  io::Json caught = data.at("tasks");
+  caught[1]["exceptions"] = 2;
+  const std::string with = render_tasks(caught);
+  EXPECT_EQ(with.substr(with.rfind('\n', with.size() - 2) + 1),
+            "planner: 2 exception(s) caught by the scheduler (the log has them)\n");
   EXPECT_EQ(render_tasks(io::Json::array()), "no tasks\n");
   EXPECT_EQ(render_tasks(io::Json()), "no tasks\n");
 }
