@@ -171,10 +171,7 @@ Result<bool> Session::open(const std::string& socket) {
   add(runtime_->radio_task(), sc.radio);
   // The world stands in for the room: it runs beside the flight threads, below the control
   // task, and its lateness is the world's own (it catches up in physics steps).
-  if (world_) {
-    world_->report_exceptions_to(&sink);
-    add(*world_, sc.ingest);
-  }
+  if (world_) add(*world_, sc.ingest);
 
   DaemonFacts facts;
   facts.config = options_.config_name;

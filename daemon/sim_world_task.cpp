@@ -14,8 +14,11 @@ SimWorldTask::SimWorldTask(const sim::Scenario& scenario, const model::QuadParam
 
 void SimWorldTask::run(double now) {
   if (ended()) return;
-  if (!run_guarded([&] { step(now); }, name(), now, sink_)) {
+  try {
+    step(now);
+  } catch (...) {
     ended_.store(true, std::memory_order_release);
+    throw;  // to the scheduler, which reports it like any task's (run_guarded)
   }
 }
 

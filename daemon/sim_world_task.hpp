@@ -43,11 +43,10 @@ class SimWorldTask final : public Task {
   const char* name() const override { return "world"; }
   double period() const override { return kPeriod; }
   // One physics step's worth of the world. An exception in it (a bug in the simulation) ends
-  // the world, not the process: the room goes dark, so no frame comes again and the daemon
-  // takes its stale-mocap failsafe as it would on hardware; the exception goes to the sink.
+  // the world: the room goes dark, so no frame comes again and the daemon takes its
+  // stale-mocap failsafe as it would on hardware. The exception goes on to the scheduler, which
+  // catches and reports it as it does any task's (run_guarded), so the process goes on.
   void run(double now) override;
-  // Before the threads start: where the world reports an exception of its own.
-  void report_exceptions_to(ExceptionSink* sink) { sink_ = sink; }
   // The world has stopped on an exception (any thread).
   bool ended() const { return ended_.load(std::memory_order_acquire); }
 
@@ -88,7 +87,6 @@ class SimWorldTask final : public Task {
   std::atomic<double> throw_at_{-1.0};
   std::atomic<bool> throw_requested_{false};
   rt::LatestValue<SimTruth> truth_;
-  ExceptionSink* sink_ = nullptr;
   std::atomic<bool> ended_{false};
 };
 

@@ -1,6 +1,7 @@
 // The sim:// world's task (daemon/sim_world_task.hpp): it stands in for the room, so an
 // exception in its step ends the world (no frame comes again: the daemon's stale-mocap
-// failsafe follows, as when cameras go dark) and is reported, and never ends the process.
+// failsafe follows, as when cameras go dark), and goes on to the scheduler, which reports it
+// (run_guarded, as RealtimeScheduler runs every body).
 
 #include "daemon/sim_world_task.hpp"
 
@@ -37,15 +38,15 @@ TEST(SimWorldTask, AnExceptionInTheWorldEndsItAndIsReported) {
   ASSERT_TRUE(scenario) << scenario.error().message;
   SimWorldTask world(*scenario, config->vehicle.model, config::rotor_params(config->vehicle), 1);
   Heard heard;
-  world.report_exceptions_to(&heard);
+  auto run = [&](double t) { return run_guarded([&] { world.run(t); }, world.name(), t, &heard); };
   FrameRecord frame;
-  for (int ms = 1; ms <= 100; ++ms) world.run(ms * 1e-3);
+  for (int ms = 1; ms <= 100; ++ms) EXPECT_TRUE(run(ms * 1e-3));
   EXPECT_FALSE(world.ended());
   int frames = 0;
   while (world.take_frame(frame)) ++frames;
   EXPECT_GT(frames, 5) << "the cameras run at 120 Hz";
 
-  world.run(0.05);  // a clock that went back: the world's own check throws in its step
+  EXPECT_FALSE(run(0.05)) << "a clock that went back: the world's own check throws in its step";
   EXPECT_TRUE(world.ended());
   ASSERT_EQ(heard.count, 1);
   EXPECT_EQ(heard.last_task, "world");
@@ -53,7 +54,7 @@ TEST(SimWorldTask, AnExceptionInTheWorldEndsItAndIsReported) {
   EXPECT_DOUBLE_EQ(heard.last_t, 0.05);
   EXPECT_FALSE(heard.stopped_any);
 
-  for (int ms = 101; ms <= 300; ++ms) world.run(ms * 1e-3);
+  for (int ms = 101; ms <= 300; ++ms) EXPECT_TRUE(run(ms * 1e-3));
   EXPECT_FALSE(world.take_frame(frame)) << "the room is dark: no frame comes again";
   EXPECT_EQ(heard.count, 1) << "an ended world is not stepped again";
 }
