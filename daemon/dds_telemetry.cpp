@@ -2,6 +2,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -24,15 +25,11 @@ flight::BodyPose pose_of(const BodyStatus& b) {
   return p;
 }
 
-// The value at a described key's path (objects joined by '.'), or nullptr.
-const io::Json* at_path(const io::Json& root, std::string_view path) {
-  const io::Json* v = &root;
-  while (v && !path.empty()) {
-    const std::size_t dot = path.find('.');
-    v = io::find_member(*v, path.substr(0, dot));
-    path = dot == std::string_view::npos ? std::string_view() : path.substr(dot + 1);
-  }
-  return v;
+// A described key's path (objects joined by '.') as a JSON pointer (RFC 6901: "/quad/age_ms").
+io::Json::json_pointer pointer_to(std::string_view path) {
+  std::string p = "/" + std::string(path);
+  std::replace(p.begin(), p.end(), '.', '/');
+  return io::Json::json_pointer(p);
 }
 
 // A status value as a number: null (not known) is NaN.
@@ -50,20 +47,19 @@ io::StateSample state_sample(const ControlSnapshot& s, const io::LinkStatus& lin
   st.flying = trial::is_flying(s.state);
   for (const status::Key& k : status::kKeys) {
     if (k.dds.empty()) continue;
-    const io::Json* v = at_path(status, k.path);
-    if (!v) throw std::logic_error("status key " + std::string(k.path) + " is not in the answer");
+    const io::Json& v = status.at(pointer_to(k.path));  // throws for a key the answer lacks
     if (k.dds == "state") {
-      st.state = v->get<std::string>();
+      st.state = v.get<std::string>();
     } else if (k.dds == "mocap_fresh") {
-      st.mocap_fresh = v->get<bool>();
+      st.mocap_fresh = v.get<bool>();
     } else if (k.dds == "mocap_age") {
-      st.mocap_age_s = number_of(*v) * 1e-3;  // the answer's ms
+      st.mocap_age_s = number_of(v) * 1e-3;  // the answer's ms
     } else if (k.dds == "link_alive") {
-      st.link_alive = v->get<bool>();
+      st.link_alive = v.get<bool>();
     } else if (k.dds == "link_quality") {
-      st.link_quality = number_of(*v);
+      st.link_quality = number_of(v);
     } else if (k.dds == "battery_voltage") {
-      st.battery_v = number_of(*v);
+      st.battery_v = number_of(v);
     } else {
       throw std::logic_error("the DDS State field " + std::string(k.dds) + " is not filled");
     }

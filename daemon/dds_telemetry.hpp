@@ -18,9 +18,9 @@ namespace hoop::daemon {
 // The hoopd/msg/State sample of `snapshot` and `link`, made from the status answer: each State
 // field that daemon/control/status_keys.hpp says a status key feeds takes that key's value in
 // status_json() (ms as s), so the DDS State and `hoopctl status` cannot say different things;
-// the DDS-only fields (daemon_time, armed, flying) come from the snapshot. Throws
-// std::logic_error for a described DDS field this does not fill (a field added to the
-// description and the IDL but not here).
+// the DDS-only fields (daemon_time, armed, flying) come from the snapshot. Throws for a
+// described key the answer lacks, or a described DDS field this does not fill (one added to
+// the description and the IDL but not here): StatusKeys tests would.
 io::StateSample state_sample(const ControlSnapshot& snapshot, const io::LinkStatus& link);
 
 class DdsTelemetry {

@@ -69,7 +69,8 @@ std::string_view word_refusal(ArmCheck check, const ArmingFacts& facts, const Ar
                               "firmware %04d.%02d runs %.*s; vehicle.power_path says %.*s",
                               release->year, release->month, static_cast<int>(runs.size()),
                               runs.data(), static_cast<int>(says.size()), says.data());
-  return {out.data(), static_cast<std::size_t>(std::clamp<int>(n, 0, int(out.size()) - 1))};
+  return {out.data(),
+          static_cast<std::size_t>(std::clamp<int>(n, 0, static_cast<int>(out.size()) - 1))};
 }
 
 }  // namespace hoop::flight

@@ -20,11 +20,10 @@ namespace hoop::flight {
 // The config's values (PipelineSettings); none of their own, so that no second default exists
 // beside the schema's. The estimator refuses one left unset (NaN), naming it.
 struct MocapEstimatorSettings {
-  double cutoff_hz = NAN;  // Hz: the observers' low-pass (estimation.cutoff_hz)
-  double max_gap = NAN;    // s: a gap longer than this resets an observer (estimation.max_gap)
-  double mocap_stale =
-      NAN;               // s: a position older than this is not flown on (failsafes.mocap_stale)
-  double gravity = NAN;  // m/s², taken out of the hoop's fit (vehicle.gravity)
+  double cutoff_hz = NAN;    // Hz: the observers' low-pass (estimation.cutoff_hz)
+  double max_gap = NAN;      // s: a gap longer than this resets an observer (estimation.max_gap)
+  double mocap_stale = NAN;  // s: an older position is not flown on (failsafes.mocap_stale)
+  double gravity = NAN;      // m/s², taken out of the hoop's fit (vehicle.gravity)
 };
 
 class MocapEstimator {

@@ -17,7 +17,7 @@ enum class Startup {
 };
 
 struct StartupFacts {
-  double waited = 0.0;      // s since the first tick
+  double waited = 0.0;      // s since the decision was first asked for
   bool quad_fresh = false;  // the quad's position is younger than failsafes.mocap_stale
   bool quad_on_ground = false;
   bool link_alive = false;

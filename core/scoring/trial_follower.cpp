@@ -18,9 +18,9 @@ const TrialFollowerSettings& checked(const TrialFollowerSettings& s) {
   return s;
 }
 
+// From the accepted trigger to the goal: waiting for the throw, then the trial's flight.
 bool in_trial(State s) {
-  return s == State::kWaitingForThrow || s == State::kTracking || s == State::kCommitted ||
-         s == State::kGoalHover;
+  return s == State::kWaitingForThrow || trial::is_trial_flight(s);
 }
 
 }  // namespace
