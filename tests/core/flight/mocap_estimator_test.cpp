@@ -3,11 +3,11 @@
 
 #include "core/flight/mocap_estimator.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
-#include <string>
 
 namespace hoop::flight {
 namespace {
@@ -33,12 +33,8 @@ TEST(MocapEstimator, ASettingLeftUnsetIsRefusedByName) {
     double* fields[] = {&s.cutoff_hz, &s.max_gap, &s.mocap_stale, &s.gravity};
     const char* names[] = {"cutoff_hz", "max_gap", "mocap_stale", "gravity"};
     *fields[i] = NAN;
-    try {
-      MocapEstimator e(s);
-      ADD_FAILURE() << names[i] << " unset was taken";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find(names[i]), std::string::npos) << e.what();
-    }
+    EXPECT_THAT([&] { MocapEstimator e(s); },
+                ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr(names[i])));
   }
 }
 

@@ -4,11 +4,11 @@
 #include "core/flight/trial_commander.hpp"
 #include "tests/core/flight/arming_fixtures.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
-#include <string>
 #include <utility>
 #include <vector>
 
@@ -78,13 +78,9 @@ TEST(TrialCommander, AnArmThatFailsACheckIsRefusedWithItsReason) {
 // The settings carry no values of their own: each number the config fills is refused unset.
 TEST(TrialCommander, ANumberLeftUnsetIsRefusedByName) {
   Entries entries;
-  auto refused = [&](TrialCommanderSettings s, const char* name) {
-    try {
-      TrialCommander c(s, entries);
-      ADD_FAILURE() << name << " unset was taken";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
-    }
+  auto refused = [&](const TrialCommanderSettings& s, const char* name) {
+    EXPECT_THAT([&] { TrialCommander c(s, entries); },
+                ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr(name)));
   };
   refused(TrialCommanderSettings{}, "battery_arm_min");
   TrialCommanderSettings s = settings();

@@ -4,11 +4,11 @@
 
 #include "core/scoring/trial_follower.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
-#include <string>
 
 namespace hoop::scoring {
 namespace {
@@ -102,12 +102,8 @@ TEST(TrialFollower, ASettingLeftUnsetIsRefusedByName) {
     double* fields[] = {&s.hoop_radius, &s.tube_radius, &s.quad_radius, &s.gravity,
                         &s.passage_height};
     *fields[i] = NAN;
-    try {
-      TrialFollower f(s);
-      ADD_FAILURE() << names[i] << " unset was taken";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find(names[i]), std::string::npos) << e.what();
-    }
+    EXPECT_THAT([&] { TrialFollower f(s); },
+                ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr(names[i])));
   }
 }
 

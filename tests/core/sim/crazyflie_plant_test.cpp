@@ -1,10 +1,10 @@
 #include "core/sim/crazyflie_plant.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
-#include <string>
 
 #include "core/firmware/thrust_map.hpp"
 #include "tests/shipped_settings.hpp"
@@ -20,15 +20,14 @@ constexpr double kDeg = M_PI / 180.0;
 // The rotors' nominal figures are the config's: unset, the plant is not built.
 TEST(Plant, RotorsLeftUnsetAreRefusedByName) {
   const model::QuadParams body;
-  try {
-    CrazyfliePlant plant(body, RotorParams{});
-    ADD_FAILURE() << "unset rotors were taken";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("time_constant"), std::string::npos) << e.what();
-  }
+  using ::testing::HasSubstr;
+  using ::testing::ThrowsMessage;
+  EXPECT_THAT([&] { CrazyfliePlant plant(body, RotorParams{}); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("time_constant")));
   RotorParams no_arm = hoop::testing::shipped_rotors();
   no_arm.arm_length = NAN;
-  EXPECT_THROW(CrazyfliePlant(body, no_arm), std::invalid_argument);
+  EXPECT_THAT([&] { CrazyfliePlant plant(body, no_arm); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("arm_length")));
 }
 
 class PlantTest : public ::testing::Test {
