@@ -15,6 +15,14 @@ MotionWindow::MotionWindow(double window, double max_gap, int min_samples,
   HOOP_CHECK(acceleration.allFinite(), "acceleration = " << acceleration.transpose());
 }
 
+void MotionWindow::restart_on_departure(double residual, int count) {
+  HOOP_CHECK(std::isfinite(residual) && residual > 0.0, "residual = " << residual << " m");
+  HOOP_CHECK(count >= 1 && count <= min_samples_,
+             "count = " << count << " (min_samples = " << min_samples_ << ")");
+  restart_residual_ = residual;
+  restart_count_ = count;
+}
+
 double MotionWindow::last_time() const {
   return count_ > 0 ? ring_[head_].t : 0.0;
 }
@@ -24,11 +32,22 @@ void MotionWindow::update(double t, const Eigen::Vector3d& p) {
   if (count_ > 0) {
     const double dt = t - ring_[head_].t;
     if (dt <= 0.0) return;
-    if (dt > max_gap_) count_ = 0;
+    if (dt > max_gap_) {
+      count_ = 0;
+      departures_ = 0;
+    }
+    if (restart_residual_ > 0.0 && valid()) {
+      const Eigen::Vector3d expected = position_ + velocity_ * dt + 0.5 * dt * dt * acceleration_;
+      departures_ = (p - expected).norm() > restart_residual_ ? departures_ + 1 : 0;
+    }
   }
   head_ = (head_ + 1) % kCapacity;
   ring_[head_] = {t, p};
   if (count_ < kCapacity) ++count_;
+  if (restart_count_ > 0 && departures_ >= restart_count_) {
+    count_ = restart_count_;
+    departures_ = 0;
+  }
   // Keep what is inside the window, but never fewer than the fit needs.
   while (count_ > min_samples_) {
     const int oldest = (head_ - count_ + 1 + kCapacity) % kCapacity;

@@ -22,10 +22,19 @@ class MotionWindow {
   MotionWindow(double window, double max_gap, int min_samples,
                const Eigen::Vector3d& acceleration = Eigen::Vector3d::Zero());
 
+  // Start the window again when the motion changes: once `count` samples in a row land more
+  // than `residual` (m) from where the fit said they would be, only those are kept. Off until
+  // set. Throws std::invalid_argument for a residual that is not positive and finite, or a
+  // count outside 1..min_samples.
+  void restart_on_departure(double residual, int count);
+
   // A sample at t (s). Older or equal ones are ignored; after a gap longer than max_gap the
   // window starts again from this sample.
   void update(double t, const Eigen::Vector3d& p);
-  void reset() { count_ = 0; }
+  void reset() {
+    count_ = 0;
+    departures_ = 0;
+  }
 
   // At least min_samples in the window.
   bool valid() const { return count_ >= min_samples_; }
@@ -49,6 +58,9 @@ class MotionWindow {
   std::array<Sample, kCapacity> ring_{};
   int head_ = 0;  // index of the newest
   int count_ = 0;
+  double restart_residual_ = 0.0;  // 0: never
+  int restart_count_ = 0;
+  int departures_ = 0;  // samples in a row off the fit
   Eigen::Vector3d position_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();
 };

@@ -17,6 +17,15 @@ constexpr double kQuadWindow = 0.25;  // s
 constexpr int kQuadWindowMin = 8;
 constexpr double kHoopWindow = 0.1;  // s
 constexpr int kHoopWindowMin = 5;
+// The hoop's fit starts again when it leaves the hand: a ballistic line through the still
+// samples before the release and the flying ones after it reads the throw late and slow (the
+// rising hoop seen above the threshold about 80 ms after it passed, its apex low). Two
+// samples in a row 3 cm off the fit: a hoop released at 4 m/s is 3.3 cm off one 120 Hz frame
+// later, while a still one under 3 mm of noise per axis (the suite's worst) is 3 cm off only
+// at ten standard deviations. This took descent.yaml from 90.8 to 97.5 % clean (1000 trials, seed
+// 1; docs/design.md "Seeing the throw").
+constexpr double kHoopDeparture = 0.03;  // m
+constexpr int kHoopDepartures = 2;
 // The outlier gate (core/estimation/outlier_gate.hpp): a sample more than 10 cm plus 2 m/s
 // times its age from where the body's velocity said it would be is not believed; three in a
 // row and it is. 2 m/s per second of age covers 20 m/s² of manoeuvre over a 0.2 s gap; mocap
@@ -48,7 +57,9 @@ MocapEstimator::MocapEstimator(const MocapEstimatorSettings& s)
       quad_gate_(kGateBase, kGateGrowth, kGateGiveUpAfter),
       hoop_gate_(kGateBase, kGateGrowth, kGateGiveUpAfter),
       quad_motion_(kQuadWindow, s.max_gap, kQuadWindowMin),
-      hoop_motion_(kHoopWindow, s.max_gap, kHoopWindowMin, {0, 0, -s.gravity}) {}
+      hoop_motion_(kHoopWindow, s.max_gap, kHoopWindowMin, {0, 0, -s.gravity}) {
+  hoop_motion_.restart_on_departure(kHoopDeparture, kHoopDepartures);
+}
 
 // Whether a body's sample is believed: `predicted` is where its observer says it is at t.
 bool MocapEstimator::believe(estimation::OutlierGate& gate, estimation::VelocityObserver& observer,

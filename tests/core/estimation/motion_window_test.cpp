@@ -12,6 +12,8 @@ namespace {
 
 using Eigen::Vector3d;
 
+constexpr double kDeparture = 0.03;  // m, the hoop's (core/flight/mocap_estimator.cpp)
+
 TEST(MotionWindow, AProjectileIsFittedExactlyWithJitteredSpacing) {
   const Vector3d g(0, 0, -9.81), p0(0.1, -0.2, 1.1), v0(0.3, 0.1, 5.0);
   MotionWindow w(0.1, 0.1, 5, g);
@@ -76,6 +78,74 @@ TEST(MotionWindow, AGapStartsAgain) {
   w.update(0.52, Vector3d(5, 0, 0));
   ASSERT_TRUE(w.valid());
   EXPECT_NEAR(w.velocity().norm(), 0.0, 1e-9);
+}
+
+// A hoop held still, then released at 4.5 m/s up (120 Hz frames, 1 mm of noise). Without the
+// restart the fit five frames after the release still mixes in the hand's samples and reads
+// the throw slow and low; with it, it has only the flight's.
+TEST(MotionWindow, ARestartOnDepartureSeesTheReleaseAtOnce) {
+  const Vector3d g(0, 0, -9.81), hand(0, 0, 1.0), v0(0.1, 0.0, 4.5);
+  const double release = 1.0;
+  const auto truth = [&](double t) -> Vector3d {
+    const double s = std::max(0.0, t - release);
+    return hand + v0 * s + 0.5 * s * s * g;
+  };
+  double plain_error = 0, restarted_error = 0, restarted_lag = 0;
+  for (const bool restart : {false, true}) {
+    std::mt19937 rng(5);
+    std::normal_distribution<double> noise(0.0, 0.001);
+    MotionWindow w(0.1, 0.1, 5, g);
+    if (restart) w.restart_on_departure(kDeparture, 2);
+    int frames_after = 0;
+    for (int i = 0; frames_after < 5; ++i) {
+      const double t = i / 120.0;
+      w.update(t, truth(t) + Vector3d(noise(rng), noise(rng), noise(rng)));
+      if (t > release) ++frames_after;
+      if (t < release) {
+        ASSERT_TRUE(i < 5 || w.valid()) << "still samples keep the fit valid, t = " << t;
+      }
+    }
+    const double t = w.last_time();
+    const double error = (w.velocity() - (v0 + g * (t - release))).norm();
+    (restart ? restarted_error : plain_error) = error;
+    if (restart) restarted_lag = (w.position() - truth(t)).norm();
+    if (restart) {
+      EXPECT_TRUE(w.valid());
+      EXPECT_EQ(w.samples(), 5) << "only the flight's samples";
+    }
+  }
+  EXPECT_LT(restarted_error, 0.3) << "m/s";
+  EXPECT_LT(restarted_lag, 0.005) << "m";
+  EXPECT_GT(plain_error, 1.0) << "m/s: the hand's samples drag the plain fit";
+}
+
+// The restart must not fire on noise: 3 mm per axis, on a still hoop and on a flying one, keeps
+// the whole window through 10 s of jittered frames.
+TEST(MotionWindow, NoiseDoesNotRestartIt) {
+  for (const double vz : {0.0, 5.0}) {
+    const Vector3d g = vz > 0 ? Vector3d(0, 0, -9.81) : Vector3d::Zero();
+    std::mt19937 rng(9);
+    std::normal_distribution<double> noise(0.0, 0.003);
+    std::uniform_real_distribution<double> jitter(-0.002, 0.002);
+    MotionWindow w(0.1, 0.1, 5, g);
+    w.restart_on_departure(kDeparture, 2);
+    int smallest = MotionWindow::kCapacity;
+    for (int i = 0; i < 1200; ++i) {
+      const double t = i / 120.0 + jitter(rng);
+      w.update(t, Vector3d(0, 0, 1 + vz * t) + 0.5 * t * t * g +
+                      Vector3d(noise(rng), noise(rng), noise(rng)));
+      if (i >= 20) smallest = std::min(smallest, w.samples());
+    }
+    EXPECT_GE(smallest, 11) << "vz " << vz << ": 0.1 s of 120 Hz frames, jittered";
+  }
+}
+
+TEST(MotionWindow, RefusesANonsenseRestart) {
+  MotionWindow w(0.1, 0.1, 5);
+  EXPECT_THROW(w.restart_on_departure(0.0, 2), std::invalid_argument);
+  EXPECT_THROW(w.restart_on_departure(NAN, 2), std::invalid_argument);
+  EXPECT_THROW(w.restart_on_departure(0.03, 0), std::invalid_argument);
+  EXPECT_THROW(w.restart_on_departure(0.03, 6), std::invalid_argument);
 }
 
 TEST(MotionWindow, RefusesANonsenseWindow) {

@@ -90,5 +90,30 @@ TEST(MocapEstimator, AHoopIsSeenLongerThanItCanBePlannedOn) {
   EXPECT_FALSE(e.hoop_seen(last + 0.3));
 }
 
+// A hoop held still at 1.0 m, then thrown up at 4.5 m/s (120 Hz): its fit passes a threshold
+// 0.2 m above the hand within two frames of the truth, at the throw's speed. A fit that kept
+// the hand's samples saw it about 80 ms late (docs/design.md "Seeing the throw").
+TEST(MocapEstimator, TheThrowIsSeenAsItLeavesTheHand) {
+  MocapEstimator e(kSettings);
+  const double release = 1.0, threshold = 1.2, vz = 4.5, g = kSettings.gravity;
+  const auto height = [&](double t) {
+    const double s = std::max(0.0, t - release);
+    return 1.0 + vz * s - 0.5 * g * s * s;
+  };
+  double passed = NAN, seen = NAN;
+  for (int i = 0; i < 240 && std::isnan(seen); ++i) {
+    const double t = i / 120.0;
+    e.on_mocap(frame(t, {-1, 0, 2}, true, {0, 0, height(t)}));
+    if (std::isnan(passed) && height(t) > threshold) passed = t;
+    const auto& fit = e.hoop_motion();
+    if (fit.valid() && fit.position()[2] > threshold && fit.velocity()[2] > 0) {
+      seen = t;
+      EXPECT_NEAR(fit.velocity()[2], vz - g * (t - release), 0.01);
+    }
+  }
+  ASSERT_FALSE(std::isnan(seen));
+  EXPECT_LE(seen - passed, 2.5 / 120.0) << "s after the hoop passed the threshold";
+}
+
 }  // namespace
 }  // namespace hoop::flight
