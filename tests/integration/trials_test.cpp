@@ -109,7 +109,7 @@ TEST_F(Trials, TheLowestHeightIsThatOfTheDashAndTheGoalHover) {
 }
 
 // On the faithful vehicle (current firmware, pose streamed) 1000 trials measured the figures in
-// docs/performance.md "The faithful vehicle" (99.9 % clean, 3.4 cm); this guards them with
+// docs/performance.md "The faithful vehicle" (99.9 % clean, 3.1 cm); this guards them with
 // room for a 50-trial sample: 95 % clean and a 7 cm mean. The paper's schedule flown by the
 // same pipeline (config/paper_baseline.yaml) must do worse.
 TEST_F(Trials, FiftyPaperTrialsBeatThePapersOwnSchedule) {
