@@ -34,10 +34,7 @@ FlightRuntime::FlightRuntime(const flight::PipelineSettings& settings, const Run
       planner_(replanner_, channel_, ComputeDelay{0.0, false}, kPlannerPoll, this),
       radio_(*this, limits.pose_stream),
       trials_({limits.hoop_radius, limits.tube_radius, limits.quad_radius, settings.vehicle.gravity,
-               settings.passage_height}) {
-  HOOP_CHECK(std::isfinite(limits.body_fresh) && limits.body_fresh > 0.0,
-             "body_fresh = " << limits.body_fresh << " s (runtime_limits() fills it)");
-}
+               settings.passage_height}) {}
 
 void FlightRuntime::seed_last_trial(const TrialRecord& trial) {
   view_.last_trial = trial;
@@ -189,14 +186,10 @@ void FlightRuntime::observe(const flight::MocapFrame& f) {
     const Eigen::Vector4d q = pose.attitude.coeffs();  // x, y, z, w
     for (int i = 0; i < 4; ++i) b.attitude[i] = q[i];
   };
-  if (f.quad.valid) {
-    quad_seen_ = f.capture_time;
-    keep(view_.quad, f.quad);
-  }
-  if (f.hoop.valid) {
-    hoop_seen_ = f.capture_time;
-    keep(view_.hoop, f.hoop);
-  }
+  // Only a pose the pipeline believed (its outlier gate's verdict), as age and tracked are.
+  const flight::MocapEstimator& seen = pipeline_.estimator();
+  if (f.quad.valid && seen.quad_position().last_time() == f.capture_time) keep(view_.quad, f.quad);
+  if (f.hoop.valid && seen.hoop_position().last_time() == f.capture_time) keep(view_.hoop, f.hoop);
   if (f.hoop.valid) {
     trials_.hoop(f.capture_time, f.hoop.position, f.hoop.attitude * Eigen::Vector3d::UnitX());
   }
@@ -237,12 +230,13 @@ void FlightRuntime::after_tick(double now, const firmware::LegacySetpoint& setpo
   // A trial that ended is recorded at once, so that `hoopctl trial` has it.
   (void)trials_.follow(pipeline_.state(), now, pipeline_.stats().replans, view_.last_trial);
 
-  auto body = [&](BodyStatus& b, double seen) {
-    b.age = seen < 0.0 ? -1.0 : now - seen;
-    b.tracked = seen >= 0.0 && now - seen <= limits_.body_fresh;
+  const flight::MocapEstimator& seen = pipeline_.estimator();
+  auto body = [&](BodyStatus& b, const estimation::VelocityObserver& o, bool tracked) {
+    b.age = o.has_sample() ? now - o.last_time() : -1.0;
+    b.tracked = tracked;
   };
-  body(view_.quad, quad_seen_);
-  body(view_.hoop, hoop_seen_);
+  body(view_.quad, seen.quad_position(), seen.quad_fresh(now));
+  body(view_.hoop, seen.hoop_position(), seen.hoop_seen(now));
   const bool changed = pipeline_.state() != view_.state;
   if (changed) {
     if (view_.state == State::kDisarmed) ++view_.flight;  // armed, or taken over

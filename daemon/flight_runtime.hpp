@@ -34,8 +34,10 @@
 namespace hoop::daemon {
 
 struct BodyStatus {
-  bool tracked = false;  // a valid pose within RuntimeLimits::body_fresh
-  double age = -1.0;     // s since the last valid pose was captured; -1 = never seen
+  // What the pipeline believes (flight::MocapEstimator), not the raw frames: a pose its
+  // outlier gate refused changes none of these.
+  bool tracked = false;  // its last believed pose within failsafes.mocap_stale
+  double age = -1.0;     // s since that pose was captured; -1 = never seen
   double position[3] = {0, 0, 0};
   double attitude[4] = {0, 0, 0, 1};  // x, y, z, w: body to world
 };
@@ -95,7 +97,6 @@ struct TelemetryRow {
 // count or a flag reads 0 or false (no rows, the timer's ticks only), which is no claim about
 // the config's default.
 struct RuntimeLimits {
-  double body_fresh = NAN;   // s: a body is tracked when its last pose is younger (mocap_stale)
   double hoop_radius = NAN;  // m: trial.hoop_radius
   double tube_radius = NAN;  // m: trial.hoop_tube_radius, for scoring a crossing from mocap
   double quad_radius = NAN;  // m: vehicle.radius
@@ -277,7 +278,6 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
 
   // The control thread's own.
   ControlSnapshot view_;
-  double quad_seen_ = -1.0, hoop_seen_ = -1.0;
   bool started_ = false;  // the pipeline's start_up() has decided: setpoints go out
   std::int64_t newest_received_ns_ = 0, consumed_received_ns_ = 0;
   scoring::TrialFollower trials_;

@@ -14,7 +14,6 @@ PoseStreamSettings pose_stream_settings(const config::Config& c) {
 
 RuntimeLimits runtime_limits(const config::Config& c) {
   RuntimeLimits limits;
-  limits.body_fresh = c.failsafes.mocap_stale;
   limits.hoop_radius = c.trial.hoop_radius;
   limits.tube_radius = c.trial.hoop_tube_radius;
   limits.quad_radius = c.vehicle.radius;

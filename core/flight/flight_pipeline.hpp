@@ -114,6 +114,8 @@ class FlightPipeline final : private StateEntry {
   const std::optional<slq::ProjectileWaypoint>& waypoint() const { return waypoint_; }
   bool has_plan() const { return flying_.valid; }
   const PipelineSettings& settings() const { return settings_; }
+  // What the pipeline believes of the bodies (the runtime's status reports the same).
+  const MocapEstimator& estimator() const { return estimator_; }
 
  private:
   // What entering a state takes: the loop reset, a take-off's or a landing's start, ... The
