@@ -59,17 +59,17 @@ std::vector<FlightLogColumn> build() {
       [](std::string& o, const TelemetryRow& r) { integer(o, static_cast<long long>(r.flight)); });
   t.add("state", "", "the trial state after the tick",
         [](std::string& o, const TelemetryRow& r) { o += trial::to_string(r.state); });
-  // The inputs: the last mocap sample of each body.
-  t.add("quad_tracked", "", "the quad's last mocap pose is fresh",
+  // The inputs: the last mocap sample of each body that the outlier gate believed.
+  t.add("quad_tracked", "", "the quad's last believed mocap pose is fresh",
         [](std::string& o, const TelemetryRow& r) { flag(o, r.quad_valid); });
   t.axes(
-      "quad", "m", "the quad's last mocap position", [](const TelemetryRow& r) { return r.quad; },
-      4);
-  t.add("hoop_tracked", "", "the hoop's last mocap pose is fresh",
+      "quad", "m", "the quad's last believed mocap position",
+      [](const TelemetryRow& r) { return r.quad; }, 4);
+  t.add("hoop_tracked", "", "the hoop's last believed mocap pose is fresh",
         [](std::string& o, const TelemetryRow& r) { flag(o, r.hoop_valid); });
   t.axes(
-      "hoop", "m", "the hoop's last mocap position", [](const TelemetryRow& r) { return r.hoop; },
-      4);
+      "hoop", "m", "the hoop's last believed mocap position",
+      [](const TelemetryRow& r) { return r.hoop; }, 4);
   // What went to the vehicle, in its own terms.
   t.real(
       "roll_deg", "deg", "the legacy setpoint's roll, as sent",
