@@ -5,6 +5,8 @@
 #include <cmath>
 #include <iterator>
 
+#include "daemon/control/status_keys.hpp"
+
 namespace hoop::daemon {
 
 namespace {
@@ -28,8 +30,15 @@ struct Table {
   std::vector<FlightLogColumn> columns;
 
   void add(std::string name, std::string unit, std::string meaning,
+           std::function<void(std::string&, const TelemetryRow&)> write, std::string status = "") {
+    columns.push_back({std::move(name), std::move(unit), std::move(meaning), std::move(status),
+                       std::move(write)});
+  }
+  // A column of a fact the status reports: its unit and meaning are the status key's.
+  void add(const status::Key& key, std::string name,
            std::function<void(std::string&, const TelemetryRow&)> write) {
-    columns.push_back({std::move(name), std::move(unit), std::move(meaning), std::move(write)});
+    add(std::move(name), std::string(key.unit), std::string(key.meaning), std::move(write),
+        std::string(key.path));
   }
   void real(std::string name, std::string unit, std::string meaning, Scalar get, int digits) {
     add(std::move(name), std::move(unit), std::move(meaning),
@@ -39,13 +48,21 @@ struct Table {
   }
   // NAME_x, NAME_y, NAME_z.
   void axes(const std::string& name, const std::string& unit, const std::string& meaning,
-            const Vector& get, int digits) {
+            const Vector& get, int digits, const std::string& status = "") {
     static constexpr const char* kAxis[] = {"x", "y", "z"};
     for (int i = 0; i < 3; ++i) {
-      real(
+      add(
           name + "_" + kAxis[i], unit, meaning + " (" + kAxis[i] + ")",
-          [get, i](const TelemetryRow& r) { return get(r)[i]; }, digits);
+          [get, i, digits](std::string& o, const TelemetryRow& r) { number(o, get(r)[i], digits); },
+          status);
     }
+  }
+  // The same of a status key whose value is an [x, y, z] array.
+  void axes(const status::Key& key, const std::string& name, const Vector& get, int digits) {
+    std::string meaning(key.meaning);
+    const std::string array = " [x, y, z]";
+    if (meaning.ends_with(array)) meaning.resize(meaning.size() - array.size());
+    axes(name, std::string(key.unit), meaning, get, digits, std::string(key.path));
   }
 };
 
@@ -57,19 +74,17 @@ std::vector<FlightLogColumn> build() {
   t.add(
       "flight", "", "flights begun this session (arms and take-overs); each has its own file",
       [](std::string& o, const TelemetryRow& r) { integer(o, static_cast<long long>(r.flight)); });
-  t.add("state", "", "the trial state after the tick",
+  t.add(status::key("state"), "state",
         [](std::string& o, const TelemetryRow& r) { o += trial::to_string(r.state); });
   // The inputs: the last mocap sample of each body that the outlier gate believed.
-  t.add("quad_tracked", "", "the quad's last believed mocap pose is fresh",
+  t.add(status::key("quad.tracked"), "quad_tracked",
         [](std::string& o, const TelemetryRow& r) { flag(o, r.quad_valid); });
   t.axes(
-      "quad", "m", "the quad's last believed mocap position",
-      [](const TelemetryRow& r) { return r.quad; }, 4);
-  t.add("hoop_tracked", "", "the hoop's last believed mocap pose is fresh",
+      status::key("quad.position"), "quad", [](const TelemetryRow& r) { return r.quad; }, 4);
+  t.add(status::key("hoop.tracked"), "hoop_tracked",
         [](std::string& o, const TelemetryRow& r) { flag(o, r.hoop_valid); });
   t.axes(
-      "hoop", "m", "the hoop's last believed mocap position",
-      [](const TelemetryRow& r) { return r.hoop; }, 4);
+      status::key("hoop.position"), "hoop", [](const TelemetryRow& r) { return r.hoop; }, 4);
   // What went to the vehicle, in its own terms.
   t.real(
       "roll_deg", "deg", "the legacy setpoint's roll, as sent",
@@ -82,7 +97,7 @@ std::vector<FlightLogColumn> build() {
       [](const TelemetryRow& r) { return r.setpoint.yaw_rate_deg_s; }, 3);
   t.add("thrust", "", "the legacy setpoint's thrust command, as sent (0 to 60000)",
         [](std::string& o, const TelemetryRow& r) { integer(o, r.setpoint.thrust); });
-  t.add("replans", "", "solved replans of the trial under way",
+  t.add(status::key("replans"), "replans",
         [d](std::string& o, const TelemetryRow& r) { integer(o, d(r).replans); });
   t.add("plan", "", "the number of the plan in flight (plans flown since start-up; 0: none)",
         [d](std::string& o, const TelemetryRow& r) {
@@ -140,11 +155,10 @@ std::vector<FlightLogColumn> build() {
   t.real(
       "thrust_scale", "", "the thrust scale learned in hover (the vehicle's need over nominal)",
       [d](const TelemetryRow& r) { return d(r).thrust_scale; }, 4);
-  t.add("link_alive", "", "the vehicle's link was up",
+  t.add(status::key("link.alive"), "link_alive",
         [d](std::string& o, const TelemetryRow& r) { flag(o, d(r).link_alive); });
-  t.real(
-      "battery_v", "V", "the vehicle's battery, as its link reported it",
-      [d](const TelemetryRow& r) { return d(r).battery_v; }, 3);
+  t.add(status::key("link.battery_v"), "battery_v",
+        [d](std::string& o, const TelemetryRow& r) { number(o, d(r).battery_v, 3); });
   t.add("fault", "", "the last fault raised (none before the first)",
         [d](std::string& o, const TelemetryRow& r) { o += flight::to_string(d(r).last_fault); });
   t.add("outliers", "", "mocap samples of either body not believed so far",

@@ -3,7 +3,9 @@
 // value is written. The CSV header and every row are made from this table, and
 // docs/flight_log.md's column table is checked against it
 // (tests/daemon/flight_log_columns_test.cpp), so the file, its reader and its documentation cannot
-// drift apart. A value that is not known (NaN: no sample yet, not flying) is an empty field.
+// drift apart. A column that the status also reports is described by the status's key, so
+// the two cannot say different things of one fact. A value that is not known (NaN: no sample yet,
+// not flying) is an empty field.
 
 #include <functional>
 #include <span>
@@ -19,6 +21,9 @@ struct FlightLogColumn {
   std::string name;
   std::string unit;     // "" for a count, a flag or a name
   std::string meaning;  // one line, for the docs
+  // The status key that reports the same fact (daemon/control/status_keys.hpp), whose unit and
+  // meaning the column takes; "" when the status has none.
+  std::string status;
   std::function<void(std::string& out, const TelemetryRow& row)> write;
 };
 

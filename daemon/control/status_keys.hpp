@@ -55,7 +55,8 @@ inline constexpr std::array kKeys{
         "link_quality"},
     Key{"link.sent", "", "setpoints sent"},
     Key{"link.lost", "", "setpoints the link knows were lost"},
-    Key{"link.battery_v", "V", "the vehicle's battery (null: not known)", true, "battery_voltage"},
+    Key{"link.battery_v", "V", "the vehicle's battery as its link reported it (unknown until then)",
+        true, "battery_voltage"},
     Key{"link.received", "", "packets received from the vehicle"},
     Key{"link.retries", "", "radio retransmissions"},
     Key{"link.up_per_s", "1/s", "packets up to the vehicle, per second"},
@@ -155,6 +156,15 @@ consteval std::string_view status_key(std::string_view path) {
     throw "not a key of the status description (daemon/control/status_keys.hpp)";
   const auto dot = path.rfind('.');
   return dot == std::string_view::npos ? path : path.substr(dot + 1);
+}
+
+// The described key at `path` itself, for another description of the same fact (a flight
+// log column takes its unit and meaning from here). Does not compile for a path the table lacks.
+consteval Key key(std::string_view path) {
+  for (const Key& k : kKeys) {
+    if (k.path == path) return k;
+  }
+  throw "not a key of the status description (daemon/control/status_keys.hpp)";
 }
 
 }  // namespace hoop::daemon::status

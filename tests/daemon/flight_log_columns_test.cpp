@@ -3,6 +3,7 @@
 // decided, in the units the table names, and leaves what is unknown empty.
 
 #include "daemon/flight_log_columns.hpp"
+#include "daemon/control/status_keys.hpp"
 #include "tests/doc_table.hpp"
 
 #include <gtest/gtest.h>
@@ -80,6 +81,30 @@ TEST(FlightLogColumns, ARowWritesTheDecisionsInTheTableUnits) {
 
 // docs/flight_log.md's table is the description's, row for row: the file and its reader's
 // guide cannot drift apart. On a mismatch the expected table is printed, to paste.
+// The facts the status also reports (the state, each body's believed pose, the replans, the
+// link and the battery) are described by the status's keys: the same unit, the same meaning.
+TEST(FlightLogColumns, AFactTheStatusReportsIsDescribedByItsKey) {
+  std::set<std::string> keys;
+  for (const auto& c : flight_log_columns()) {
+    if (c.status.empty()) continue;
+    keys.insert(c.status);
+    const status::Key* key = nullptr;
+    for (const auto& k : status::kKeys) {
+      if (k.path == c.status) key = &k;
+    }
+    ASSERT_NE(key, nullptr) << c.name << " names " << c.status;
+    EXPECT_EQ(c.unit, key->unit) << c.name;
+    // An [x, y, z] key is three columns, each its meaning with the axis.
+    std::string want(key->meaning);
+    if (want.ends_with(" [x, y, z]")) want.resize(want.size() - 10);
+    EXPECT_TRUE(c.meaning == want || c.meaning.starts_with(want + " ("))
+        << c.name << ": " << c.meaning;
+  }
+  EXPECT_EQ(keys,
+            (std::set<std::string>{"state", "quad.tracked", "quad.position", "hoop.tracked",
+                                   "hoop.position", "replans", "link.alive", "link.battery_v"}));
+}
+
 TEST(FlightLogColumns, TheDocsListEveryColumnInOrder) {
   std::string expected;
   for (const auto& c : flight_log_columns()) {
