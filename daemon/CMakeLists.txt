@@ -16,6 +16,7 @@ add_library(hoop_daemon STATIC
   flight_tasks.cpp
   dds_telemetry.cpp
   flight_log_columns.cpp
+  flight_log_reader.cpp
   log_writer.cpp
   logging.cpp
   pose_stream.cpp

@@ -90,7 +90,7 @@ if(HOOP_BUILD_TESTS)
   hoop_test(hoop_daemon_process_tests
     integration/daemon_process_test.cpp
   )
-  target_link_libraries(hoop_daemon_process_tests PRIVATE hoop_control hoop_io)
+  target_link_libraries(hoop_daemon_process_tests PRIVATE hoop_control hoop_io hoop_tools_report)
   target_compile_definitions(hoop_daemon_process_tests PRIVATE HOOPD="$<TARGET_FILE:hoopd>"
                                                                HOOPCTL="$<TARGET_FILE:hoopctl>")
   add_dependencies(hoop_daemon_process_tests hoopd hoopctl)
@@ -113,6 +113,7 @@ if(HOOP_BUILD_TESTS)
     tools/plot/figures_test.cpp
     tools/plot/raster.cpp
     tools/plot/text_test.cpp
+    tools/flight_replay_test.cpp
     tools/sweep_test.cpp
     tools/trial_report_test.cpp
     LABELS scenario
@@ -137,6 +138,7 @@ if(HOOP_BUILD_TESTS)
     daemon/flight_runtime_test.cpp
     daemon/log_writer_test.cpp
     daemon/flight_log_columns_test.cpp
+    daemon/flight_log_reader_test.cpp
     daemon/status_keys_test.cpp
     daemon/flight_tasks_test.cpp
     daemon/pose_stream_test.cpp

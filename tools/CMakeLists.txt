@@ -4,8 +4,9 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
-add_library(hoop_tools_report STATIC hoopsim/sweep.cpp hoopsim/trial_report.cpp)
-target_link_libraries(hoop_tools_report PUBLIC hoop_core hoop_wire PRIVATE fmt::fmt)
+add_library(hoop_tools_report STATIC hoopsim/flight_replay.cpp hoopsim/sweep.cpp
+                                     hoopsim/trial_report.cpp)
+target_link_libraries(hoop_tools_report PUBLIC hoop_core hoop_wire hoop_daemon PRIVATE fmt::fmt)
 
 add_executable(hoopsim hoopsim/main.cpp)
 target_link_libraries(hoopsim PRIVATE hoop_tools_report hoop_daemon CLI11::CLI11 Threads::Threads)

@@ -23,8 +23,10 @@
 #include <vector>
 
 #include "daemon/control/protocol.hpp"
+#include "daemon/flight_log_reader.hpp"
 #include "io/wire/json.hpp"
 #include "tests/integration/process_rig.hpp"
+#include "tools/hoopsim/flight_replay.hpp"
 
 namespace {
 
@@ -126,6 +128,23 @@ TEST(DaemonProcess, FliesAWholeTrialThroughHoopctl) {
   EXPECT_GT(tracking, 5);
   EXPECT_NE(first.find(",Armed,"), std::string::npos) << first;
   EXPECT_NE(last.find(",Disarmed,"), std::string::npos) << last;
+
+  // The log plays back (hoopsim replay): the flight's states in order and the plans it flew.
+  const auto log = hoop::daemon::FlightLog::read(logs[0]);
+  ASSERT_TRUE(log) << log.error().message;
+  const hoop::tools::FlightReplay played = hoop::tools::replay(*log, 9.81);
+  std::vector<std::string> states;
+  for (const auto& s : played.states) states.push_back(s.state);
+  EXPECT_EQ(states, (std::vector<std::string>{"Armed", "TakingOff", "Hovering", "WaitingForThrow",
+                                              "Tracking", "Committed", "GoalHover", "Landing",
+                                              "Disarmed"}));
+  EXPECT_GT(played.plans.size(), 3u);
+  for (const auto& p : played.plans) {
+    if (p.seen.allFinite()) {
+      EXPECT_LT(p.forecast_error(), 0.3) << "plan " << p.number;
+    }
+  }
+  std::printf("%s", hoop::tools::describe(played).c_str());
 }
 
 TEST(DaemonProcess, MisbehavingClientsDoNotDisturbATrial) {

@@ -2,7 +2,8 @@
 // scenario file in virtual time and reports them, optionally with the paper's Fig. 9 and 10 as
 // PNG or SVG files drawn with cairo (tools/hoopsim/plot/); `hoopsim serve` runs the world in
 // real time over the real protocols (NatNet and CRTP over UDP: tools/hoopsim/serve/serve.hpp),
-// for hoopd with config/hoopsim.yaml.
+// for hoopd with config/hoopsim.yaml; `hoopsim replay` plays a flight log back
+// (tools/hoopsim/flight_replay.hpp).
 
 #include <unistd.h>
 #include <mutex>
@@ -20,8 +21,10 @@
 #include "config/loader.hpp"
 #include "config/planner_settings.hpp"
 #include "config/scenario_loader.hpp"
+#include "daemon/flight_log_reader.hpp"
 #include "daemon/from_config.hpp"
 #include "daemon/virtual_trial.hpp"
+#include "tools/hoopsim/flight_replay.hpp"
 #include "tools/hoopsim/plot/figure_files.hpp"
 #include "tools/hoopsim/plot/figures.hpp"
 #include "tools/hoopsim/serve/serve.hpp"
@@ -312,6 +315,25 @@ CLI::App* add_serve(CLI::App& app, hoop::tools::ServeOptions& s) {
   return serve;
 }
 
+// `hoopsim replay LOG`: the account of one flight log. Exit 0, or 1 for a log that cannot be
+// read or is not this version's (the message names the file, the line and the column).
+int run_replay(const std::string& file, const std::string& config_file) {
+  const auto config = config_file.empty() ? hoop::config::load_embedded_sim_config()
+                                          : hoop::config::load_config_file(config_file);
+  if (!config) {
+    print_errors(config.error());
+    return 2;
+  }
+  const auto log = hoop::daemon::FlightLog::read(file);
+  if (!log) {
+    std::cerr << "hoopsim: replay: " << log.error().message << "\n";
+    return 1;
+  }
+  std::cout << file << ": "
+            << hoop::tools::describe(hoop::tools::replay(*log, config->vehicle.model.gravity));
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -377,10 +399,26 @@ int main(int argc, char** argv) {
           ->type_name("KEY=FROM:TO:STEPS");
   hoop::tools::ServeOptions serve_options;
   auto* serve = add_serve(app, serve_options);
+  std::string replay_log;
+  auto* replay = app.add_subcommand(
+      "replay",
+      "Play a flight log of hoopd back (docs/flight_log.md): the states it passed through and "
+      "for how long, each plan flown and what it expected of the hoop against what the hoop's "
+      "fit then saw, the tracking error in each state, the commands' extremes and how the "
+      "flight ended");
+  replay->add_option("log", replay_log, "A flight log file hoopd wrote (logging.directory)")
+      ->required();
+  std::string replay_config;
+  replay
+      ->add_option("--config", replay_config,
+                   "The hoopd config it flew with, for vehicle.gravity (default: the built-in "
+                   "config/sim.yaml)")
+      ->check(CLI::ExistingFile);
   sweep->excludes(trials->get_option("--json"))->excludes(trials->get_option("--dry"));
   sweep->excludes(trials->get_option("--plot-trial"));
   CLI11_PARSE(app, argc, argv);
   if (serve->parsed()) return hoop::tools::run_serve(serve_options);
+  if (replay->parsed()) return run_replay(replay_log, replay_config);
   o.plot_format = *hoop::plot::parse_format(plot_format);  // one of the two, checked above
   if (plots->count() > 0 && o.plots.empty()) {
     std::cerr << "hoopsim: --plots needs a directory name\n";
