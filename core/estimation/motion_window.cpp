@@ -37,8 +37,24 @@ void MotionWindow::update(double t, const Eigen::Vector3d& p) {
       departures_ = 0;
     }
     if (restart_residual_ > 0.0 && valid()) {
-      const Eigen::Vector3d expected = position_ + velocity_ * dt + 0.5 * dt * dt * acceleration_;
-      departures_ = (p - expected).norm() > restart_residual_ ? departures_ + 1 : 0;
+      // Each against the fit from before the run of departures began: refitted through a
+      // glitch, the line leans towards it and the next good sample seems to leave it too.
+      if (departures_ == 0) {
+        anchor_position_ = position_;
+        anchor_velocity_ = velocity_;
+        anchor_time_ = ring_[head_].t;
+      }
+      const double since = t - anchor_time_;
+      const Eigen::Vector3d expected =
+          anchor_position_ + anchor_velocity_ * since + 0.5 * since * since * acceleration_;
+      const bool departs = (p - expected).norm() > restart_residual_;
+      if (!departs && departures_ > 0) {
+        // A run shorter than `count` that came back to the line: a glitch the caller's gate
+        // let through, not a change of motion. It leaves the fit, which would lean towards it.
+        head_ = (head_ - departures_ + kCapacity) % kCapacity;
+        count_ -= departures_;
+      }
+      departures_ = departs ? departures_ + 1 : 0;
     }
   }
   head_ = (head_ + 1) % kCapacity;

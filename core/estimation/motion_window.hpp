@@ -23,7 +23,9 @@ class MotionWindow {
                const Eigen::Vector3d& acceleration = Eigen::Vector3d::Zero());
 
   // Start the window again when the motion changes: once `count` samples in a row land more
-  // than `residual` (m) from where the fit said they would be, only those are kept. Off until
+  // than `residual` (m) from where the fit said they would be (the fit from before the first
+  // of them), only those are kept. A shorter run followed by a sample back on that line is
+  // dropped from the window (a glitch, not a motion). Off until
   // set. Throws std::invalid_argument for a residual that is not positive and finite, or a
   // count outside 1..min_samples.
   void restart_on_departure(double residual, int count);
@@ -61,6 +63,10 @@ class MotionWindow {
   double restart_residual_ = 0.0;  // 0: never
   int restart_count_ = 0;
   int departures_ = 0;  // samples in a row off the fit
+  // The fit when the run of departures began, which each of them is measured against.
+  Eigen::Vector3d anchor_position_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d anchor_velocity_ = Eigen::Vector3d::Zero();
+  double anchor_time_ = 0.0;
   Eigen::Vector3d position_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();
 };

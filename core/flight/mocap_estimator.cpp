@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/math/euler_zyx.hpp"
 #include "core/util/check.hpp"
@@ -19,13 +20,15 @@ constexpr double kHoopWindow = 0.1;  // s
 constexpr int kHoopWindowMin = 5;
 // The hoop's fit starts again when it leaves the hand: a ballistic line through the still
 // samples before the release and the flying ones after it reads the throw late and slow (the
-// rising hoop seen above the threshold about 80 ms after it passed, its apex low). Two
+// rising hoop seen above the threshold about 80 ms after it passed, its apex low). Three
 // samples in a row 3 cm off the fit: a hoop released at 4 m/s is 3.3 cm off one 120 Hz frame
-// later, while a still one under 3 mm of noise per axis (the suite's worst) is 3 cm off only
-// at ten standard deviations. This took descent.yaml from 90.8 to 97.5 % clean (1000 trials, seed
-// 1; docs/design.md "Seeing the throw").
+// later. A still hoop under 3 mm of noise per axis stays inside 3 cm by about five standard
+// deviations (with gravity taken out the fit expects it about 1 cm low). A run of one or two
+// that comes back to the line is a glitch the outlier gate let through (under 12 cm) and
+// leaves the fit (MotionWindow). The fit is valid again on the fifth frame after the release
+// (three kept, two more). docs/design.md "Seeing the throw" has what it changed.
 constexpr double kHoopDeparture = 0.03;  // m
-constexpr int kHoopDepartures = 2;
+constexpr int kHoopDepartures = 3;
 // The outlier gate (core/estimation/outlier_gate.hpp): a sample more than 10 cm plus 2 m/s
 // times its age from where the body's velocity said it would be is not believed; three in a
 // row and it is. 2 m/s per second of age covers 20 m/s² of manoeuvre over a 0.2 s gap; mocap
@@ -78,7 +81,18 @@ bool MocapEstimator::believe(estimation::OutlierGate& gate, estimation::Velocity
   return true;
 }
 
-void MocapEstimator::on_mocap(const MocapFrame& f) {
+namespace {
+
+// The observer's newest sample time, or before any time when it has none: a sample it takes
+// is newer than this.
+double newest(const estimation::VelocityObserver& o) {
+  return o.has_sample() ? o.last_time() : -std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+MocapEstimator::Taken MocapEstimator::on_mocap(const MocapFrame& f) {
+  Taken taken;
   const double t = f.capture_time;
   if (f.quad.valid) {
     const double dt = t - quad_position_.last_time();
@@ -89,7 +103,9 @@ void MocapEstimator::on_mocap(const MocapFrame& f) {
         quad_angles_.reset();
         quad_motion_.reset();
       }
+      const double before = newest(quad_position_);
       quad_position_.update(t, f.quad.position);
+      taken.quad = newest(quad_position_) > before;
       quad_motion_.update(t, f.quad.position);
       quad_angles_.update(t, math::euler_zyx(f.quad.attitude.toRotationMatrix()));
     }
@@ -101,11 +117,14 @@ void MocapEstimator::on_mocap(const MocapFrame& f) {
     const bool was_valid = hoop_position_.valid();
     if (believe(hoop_gate_, hoop_position_, t, f.hoop.position, predicted)) {
       if (was_valid && !hoop_position_.valid()) hoop_motion_.reset();  // re-anchored
+      const double before = newest(hoop_position_);
       hoop_position_.update(t, f.hoop.position);
+      taken.hoop = newest(hoop_position_) > before;
       hoop_motion_.update(t, f.hoop.position);
       hoop_normal_ = f.hoop.attitude * Eigen::Vector3d::UnitX();
     }
   }
+  return taken;
 }
 
 bool MocapEstimator::quad_fresh(double t) const {

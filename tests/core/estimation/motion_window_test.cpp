@@ -12,7 +12,9 @@ namespace {
 
 using Eigen::Vector3d;
 
-constexpr double kDeparture = 0.03;  // m, the hoop's (core/flight/mocap_estimator.cpp)
+// The hoop's (core/flight/mocap_estimator.cpp).
+constexpr double kDeparture = 0.03;  // m
+constexpr int kDepartures = 3;
 
 TEST(MotionWindow, AProjectileIsFittedExactlyWithJitteredSpacing) {
   const Vector3d g(0, 0, -9.81), p0(0.1, -0.2, 1.1), v0(0.3, 0.1, 5.0);
@@ -95,7 +97,7 @@ TEST(MotionWindow, ARestartOnDepartureSeesTheReleaseAtOnce) {
     std::mt19937 rng(5);
     std::normal_distribution<double> noise(0.0, 0.001);
     MotionWindow w(0.1, 0.1, 5, g);
-    if (restart) w.restart_on_departure(kDeparture, 2);
+    if (restart) w.restart_on_departure(kDeparture, kDepartures);
     int frames_after = 0;
     for (int i = 0; frames_after < 5; ++i) {
       const double t = i / 120.0;
@@ -119,24 +121,60 @@ TEST(MotionWindow, ARestartOnDepartureSeesTheReleaseAtOnce) {
   EXPECT_GT(plain_error, 1.0) << "m/s: the hand's samples drag the plain fit";
 }
 
-// The restart must not fire on noise: 3 mm per axis, on a still hoop and on a flying one, keeps
-// the whole window through 10 s of jittered frames.
+// The restart must not fire on noise: 3 mm per axis, on a still hoop and on a flying one (both
+// fitted with gravity taken out, as the hoop's fit is), keeps the whole window through 10 s of
+// jittered frames.
 TEST(MotionWindow, NoiseDoesNotRestartIt) {
+  const Vector3d g(0, 0, -9.81);
   for (const double vz : {0.0, 5.0}) {
-    const Vector3d g = vz > 0 ? Vector3d(0, 0, -9.81) : Vector3d::Zero();
+    const Vector3d fall = vz > 0 ? g : Vector3d::Zero();
     std::mt19937 rng(9);
     std::normal_distribution<double> noise(0.0, 0.003);
     std::uniform_real_distribution<double> jitter(-0.002, 0.002);
     MotionWindow w(0.1, 0.1, 5, g);
-    w.restart_on_departure(kDeparture, 2);
+    w.restart_on_departure(kDeparture, kDepartures);
     int smallest = MotionWindow::kCapacity;
     for (int i = 0; i < 1200; ++i) {
       const double t = i / 120.0 + jitter(rng);
-      w.update(t, Vector3d(0, 0, 1 + vz * t) + 0.5 * t * t * g +
+      w.update(t, Vector3d(0, 0, 1 + vz * t) + 0.5 * t * t * fall +
                       Vector3d(noise(rng), noise(rng), noise(rng)));
       if (i >= 20) smallest = std::min(smallest, w.samples());
     }
     EXPECT_GE(smallest, 11) << "vz " << vz << ": 0.1 s of 120 Hz frames, jittered";
+  }
+}
+
+// Nor on a one-frame glitch that the outlier gate lets through (up to 12 cm at 120 Hz), in any
+// direction, on a still hoop or a flying one; and the glitch leaves the fit once the next
+// sample is back on the line (refitted through it, the line leaned towards it, and the samples
+// after seemed to leave it: the restart kept them and dropped the whole window).
+TEST(MotionWindow, AGlitchTheGateLetsThroughDoesNotRestartIt) {
+  const Vector3d g(0, 0, -9.81);
+  for (const double vz : {0.0, 5.0}) {
+    for (const double size : {0.04, 0.06, 0.09, 0.12}) {
+      for (const Vector3d& direction : {Vector3d(0, 0, -1), Vector3d(0, 0, 1), Vector3d(1, 0, 0)}) {
+        MotionWindow w(0.1, 0.1, 5, g), clean(0.1, 0.1, 5, g);
+        w.restart_on_departure(kDeparture, kDepartures);
+        clean.restart_on_departure(kDeparture, kDepartures);
+        const auto at = [&](double t) -> Vector3d {
+          return Vector3d(0, 0, 1 + vz * t) + (vz > 0 ? 0.5 * t * t : 0.0) * g;
+        };
+        int smallest = MotionWindow::kCapacity;
+        for (int i = 0; i < 60; ++i) {
+          const double t = i / 120.0;
+          w.update(t, at(t) + (i == 30 ? Vector3d(size * direction) : Vector3d::Zero()));
+          clean.update(t, at(t));
+          if (i >= 20) smallest = std::min(smallest, w.samples());
+          // One under the 3 cm (with the still fit's 1 cm lean) is noise to the fit, as before.
+          if (i >= 31 && size >= 0.06) {
+            ASSERT_LT((w.velocity() - clean.velocity()).norm(), 0.05)
+                << "m/s at frame " << i << ", vz " << vz << ", a " << size << " m glitch";
+          }
+        }
+        EXPECT_GE(smallest, 11) << "vz " << vz << ", a " << size << " m glitch along "
+                                << direction.transpose();
+      }
+    }
   }
 }
 
