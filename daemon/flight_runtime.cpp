@@ -148,8 +148,7 @@ void FlightRuntime::before_tick(double now) {
   while (frames_.pop(r)) {
     newest_received_ns_ = r.received_ns;
     const flight::MocapFrame frame = from_record(r);
-    pipeline_.on_mocap(frame);
-    observe(frame);
+    observe(frame, pipeline_.on_mocap(frame));
   }
   if (!started_) {
     // Nothing is sent until the pipeline knows whether the vehicle stands or flies.
@@ -180,16 +179,15 @@ CommandAck FlightRuntime::apply(const CommandMsg& m, double now) {
   return {seq, true, *next, {}};
 }
 
-void FlightRuntime::observe(const flight::MocapFrame& f) {
+void FlightRuntime::observe(const flight::MocapFrame& f, flight::MocapEstimator::Taken taken) {
   auto keep = [](BodyStatus& b, const flight::BodyPose& pose) {
     for (int i = 0; i < 3; ++i) b.position[i] = pose.position[i];
     const Eigen::Vector4d q = pose.attitude.coeffs();  // x, y, z, w
     for (int i = 0; i < 4; ++i) b.attitude[i] = q[i];
   };
-  // Only a pose the pipeline believed (its outlier gate's verdict), as age and tracked are.
-  const flight::MocapEstimator& seen = pipeline_.estimator();
-  if (f.quad.valid && seen.quad_position().last_time() == f.capture_time) keep(view_.quad, f.quad);
-  if (f.hoop.valid && seen.hoop_position().last_time() == f.capture_time) keep(view_.hoop, f.hoop);
+  // Only a pose the pipeline took (its outlier gate's verdict), as age and tracked are.
+  if (taken.quad) keep(view_.quad, f.quad);
+  if (taken.hoop) keep(view_.hoop, f.hoop);
   if (f.hoop.valid) {
     trials_.hoop(f.capture_time, f.hoop.position, f.hoop.attitude * Eigen::Vector3d::UnitX());
   }

@@ -237,7 +237,7 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
   void on_plan(const slq::Plan& plan) override;
   void on_exception(const char* task, double now, const char* what, bool stopped) noexcept override;
   CommandAck apply(const CommandMsg& m, double now);
-  void observe(const flight::MocapFrame& frame);
+  void observe(const flight::MocapFrame& frame, flight::MocapEstimator::Taken taken);
 
   const rt::TimeSource& time_;
   flight::PipelineSettings settings_;

@@ -190,9 +190,10 @@ double FlightPipeline::used_hover_thrust() const {
                     controller_.thrust_limit());
 }
 
-void FlightPipeline::on_mocap(const MocapFrame& f) {
-  estimator_.on_mocap(f);
+MocapEstimator::Taken FlightPipeline::on_mocap(const MocapFrame& f) {
+  const MocapEstimator::Taken taken = estimator_.on_mocap(f);
   stats_.outliers = estimator_.outliers();
+  return taken;
 }
 
 void FlightPipeline::request_replan(double t) {

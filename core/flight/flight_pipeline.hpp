@@ -91,7 +91,8 @@ class FlightPipeline final : private StateEntry {
   // A fault: the configured failsafe, with `why` kept as stats().last_fault. The pipeline
   // raises its own; a caller raises what it found (an exception in its tick).
   Result<trial::State, trial::Refusal> fault(Fault why);
-  void on_mocap(const MocapFrame& frame);
+  // Which poses the estimator took (MocapEstimator::on_mocap).
+  MocapEstimator::Taken on_mocap(const MocapFrame& frame);
   // One control tick at time t: the trial logic, a replan when one is due, and the command for
   // the vehicle's attitude loop, its thrust through the learned scale (motors off, all zero,
   // when not flying; the link encodes it: io/wire/crtp_commander.hpp). Ticks come every

@@ -30,7 +30,12 @@ class MocapEstimator {
  public:
   explicit MocapEstimator(const MocapEstimatorSettings& settings);
 
-  void on_mocap(const MocapFrame& frame);
+  // Which of the frame's poses the observers took: believed by the outlier gate and newer
+  // than their last (what the status and the flight log report of each body).
+  struct Taken {
+    bool quad = false, hoop = false;
+  };
+  Taken on_mocap(const MocapFrame& frame);
   long outliers() const { return outliers_; }  // samples of either body not believed
 
   const estimation::VelocityObserver& quad_position() const { return quad_position_; }

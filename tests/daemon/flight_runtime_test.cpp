@@ -39,18 +39,20 @@ TEST(FlightRuntime, FramesReachThePipelineAndTheSnapshot) {
 }
 
 // The status reports what the pipeline believed: a one-frame marker swap (0.5 m off) that the
-// outlier gate refuses moves neither the quad's position nor its age. Before, the runtime kept
-// its own copy of every valid frame, and the status said the quad was at the swap.
+// outlier gate refuses moves neither the quad's position nor its age, nor does a frame that
+// repeats the last one's capture time (the observers drop it). Before, the runtime kept its own
+// copy of every valid frame, and the status said the quad was at the swap.
 TEST(FlightRuntime, TheStatusReportsTheBelievedPoseNotAMarkerSwap) {
   FakeLink link;
   Rig rig(link);
   std::deque<flight::MocapFrame> frames;
   for (int i = 0; i <= 10; ++i) frames.push_back(frame(i * 0.01, {-1, 0, 0}));
   frames.push_back(frame(0.11, {-1, 0.5, 0}));  // the swap
+  frames.push_back(frame(0.10, {-1, 0.7, 0}));  // the last believed one's time again
   rig.feed(frames);
   rig.tick(0.12);
   const ControlSnapshot s = rig.runtime.snapshot();
-  EXPECT_EQ(s.frames, 12u) << "every frame reached the pipeline";
+  EXPECT_EQ(s.frames, 13u) << "every frame reached the pipeline";
   EXPECT_DOUBLE_EQ(s.quad.position[1], 0.0) << "the swap is not reported";
   EXPECT_NEAR(s.quad.age, 0.02, 1e-9) << "s: since the last believed pose, at 0.10 s";
   EXPECT_TRUE(s.quad.tracked);
