@@ -30,15 +30,16 @@ struct Table {
   std::vector<FlightLogColumn> columns;
 
   void add(std::string name, std::string unit, std::string meaning,
-           std::function<void(std::string&, const TelemetryRow&)> write, std::string status = "") {
+           std::function<void(std::string&, const TelemetryRow&)> write, std::string status = "",
+           bool text = false) {
     columns.push_back({std::move(name), std::move(unit), std::move(meaning), std::move(status),
-                       std::move(write)});
+                       text, std::move(write)});
   }
   // A column of a fact the status reports: its unit and meaning are the status key's.
   void add(const status::Key& key, std::string name,
-           std::function<void(std::string&, const TelemetryRow&)> write) {
+           std::function<void(std::string&, const TelemetryRow&)> write, bool text = false) {
     add(std::move(name), std::string(key.unit), std::string(key.meaning), std::move(write),
-        std::string(key.path));
+        std::string(key.path), text);
   }
   void real(std::string name, std::string unit, std::string meaning, Scalar get, int digits) {
     add(std::move(name), std::move(unit), std::move(meaning),
@@ -74,8 +75,9 @@ std::vector<FlightLogColumn> build() {
   t.add(
       "flight", "", "flights begun this session (arms and take-overs); each has its own file",
       [](std::string& o, const TelemetryRow& r) { integer(o, static_cast<long long>(r.flight)); });
-  t.add(status::key("state"), "state",
-        [](std::string& o, const TelemetryRow& r) { o += trial::to_string(r.state); });
+  t.add(
+      status::key("state"), "state",
+      [](std::string& o, const TelemetryRow& r) { o += trial::to_string(r.state); }, true);
   // The inputs: the last mocap sample of each body that the outlier gate believed.
   t.add(status::key("quad.tracked"), "quad_tracked",
         [](std::string& o, const TelemetryRow& r) { flag(o, r.quad_valid); });
@@ -159,8 +161,10 @@ std::vector<FlightLogColumn> build() {
         [d](std::string& o, const TelemetryRow& r) { flag(o, d(r).link_alive); });
   t.add(status::key("link.battery_v"), "battery_v",
         [d](std::string& o, const TelemetryRow& r) { number(o, d(r).battery_v, 3); });
-  t.add("fault", "", "the last fault raised (none before the first)",
-        [d](std::string& o, const TelemetryRow& r) { o += flight::to_string(d(r).last_fault); });
+  t.add(
+      "fault", "", "the last fault raised (none before the first)",
+      [d](std::string& o, const TelemetryRow& r) { o += flight::to_string(d(r).last_fault); }, "",
+      true);
   t.add("outliers", "", "mocap samples of either body not believed so far",
         [d](std::string& o, const TelemetryRow& r) { integer(o, d(r).outliers); });
   return std::move(t.columns);

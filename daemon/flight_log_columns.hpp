@@ -24,6 +24,7 @@ struct FlightLogColumn {
   // The status key that reports the same fact (daemon/control/status_keys.hpp), whose unit and
   // meaning the column takes; "" when the status has none.
   std::string status;
+  bool text = false;  // a name (the state, the fault), not a number
   std::function<void(std::string& out, const TelemetryRow& row)> write;
 };
 

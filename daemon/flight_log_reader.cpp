@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -33,11 +34,6 @@ bool parses_as_number(const std::string& s, double& v) {
   }
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   return ec == std::errc() && end == s.data() + s.size();
-}
-
-// The columns whose fields are names, not numbers.
-bool is_name(std::string_view column) {
-  return column == "state" || column == "fault";
 }
 
 }  // namespace
@@ -74,9 +70,10 @@ Result<FlightLog> FlightLog::parse(std::string_view text, const std::string& nam
       return Error{fmt::format("{}: line {}: {} fields where the header has {}", name, line_no,
                                fields.size(), log.names_.size())};
     }
+    const auto columns = flight_log_columns();  // the header matched them, name for name
     for (std::size_t i = 0; i < fields.size(); ++i) {
       double v = 0.0;
-      if (!is_name(log.names_[i]) && !parses_as_number(fields[i], v)) {
+      if (!columns[i].text && !parses_as_number(fields[i], v)) {
         return Error{fmt::format("{}: line {}: column '{}' holds '{}', not a number", name, line_no,
                                  log.names_[i], fields[i])};
       }

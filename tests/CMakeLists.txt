@@ -92,8 +92,9 @@ if(HOOP_BUILD_TESTS)
   )
   target_link_libraries(hoop_daemon_process_tests PRIVATE hoop_control hoop_io hoop_tools_report)
   target_compile_definitions(hoop_daemon_process_tests PRIVATE HOOPD="$<TARGET_FILE:hoopd>"
-                                                               HOOPCTL="$<TARGET_FILE:hoopctl>")
-  add_dependencies(hoop_daemon_process_tests hoopd hoopctl)
+                                                               HOOPCTL="$<TARGET_FILE:hoopctl>"
+                                                               HOOPSIM="$<TARGET_FILE:hoopsim>")
+  add_dependencies(hoop_daemon_process_tests hoopd hoopctl hoopsim)
 
   # hoopd's real transports against hoopsim serve (NatNet, CRTP over UDP, DDS) as processes.
   hoop_test(hoop_transport_process_tests

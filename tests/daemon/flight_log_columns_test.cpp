@@ -79,8 +79,6 @@ TEST(FlightLogColumns, ARowWritesTheDecisionsInTheTableUnits) {
   EXPECT_EQ(field(line, "battery_v"), "") << "unknown";
 }
 
-// docs/flight_log.md's table is the description's, row for row: the file and its reader's
-// guide cannot drift apart. On a mismatch the expected table is printed, to paste.
 // The facts the status also reports (the state, each body's believed pose, the replans, the
 // link and the battery) are described by the status's keys: the same unit, the same meaning.
 TEST(FlightLogColumns, AFactTheStatusReportsIsDescribedByItsKey) {
@@ -105,6 +103,8 @@ TEST(FlightLogColumns, AFactTheStatusReportsIsDescribedByItsKey) {
                                    "hoop.position", "replans", "link.alive", "link.battery_v"}));
 }
 
+// docs/flight_log.md's table is the description's, row for row: the file and its reader's
+// guide cannot drift apart. On a mismatch the expected table is printed, to paste.
 TEST(FlightLogColumns, TheDocsListEveryColumnInOrder) {
   std::string expected;
   for (const auto& c : flight_log_columns()) {

@@ -51,6 +51,21 @@ TEST(FlightLogReader, ReadsBackWhatTheWriterWrote) {
   EXPECT_THROW((void)log->column("no_such_column"), std::invalid_argument);
 }
 
+// Lines ended by CR LF (a log copied through another system), a blank line and no final newline
+// read as the writer's own.
+TEST(FlightLogReader, LineEndingsAndBlankLinesDoNotMatter) {
+  auto crlf = [](std::string line) { return line.insert(line.size() - 1, "\r"); };
+  std::string row = flight_log_row(tracking_row(2.0));
+  row.pop_back();  // the last line has no newline
+  const std::string text =
+      crlf(flight_log_header()) + crlf(flight_log_row(tracking_row(1.0))) + "\n" + row;
+  const auto log = FlightLog::parse(text, "crlf.csv");
+  ASSERT_TRUE(log) << log.error().message;
+  ASSERT_EQ(log->rows(), 2u);
+  EXPECT_DOUBLE_EQ(log->number(1, log->column("t")), 2.0);
+  EXPECT_EQ(log->text(0, log->column("fault")), "geofence") << "no CR left in the last field";
+}
+
 TEST(FlightLogReader, ALogOfAnotherVersionIsRefusedNamingTheColumn) {
   std::string header = flight_log_header();
   header.replace(header.find("state"), 5, "phase");

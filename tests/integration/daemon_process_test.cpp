@@ -139,12 +139,21 @@ TEST(DaemonProcess, FliesAWholeTrialThroughHoopctl) {
                                               "Tracking", "Committed", "GoalHover", "Landing",
                                               "Disarmed"}));
   EXPECT_GT(played.plans.size(), 3u);
+  int compared = 0;
   for (const auto& p : played.plans) {
-    if (p.seen.allFinite()) {
-      EXPECT_LT(p.forecast_error(), 0.3) << "plan " << p.number;
-    }
+    if (!p.seen.allFinite()) continue;
+    ++compared;
+    EXPECT_LT(p.forecast_error(), 0.3) << "plan " << p.number;
   }
-  std::printf("%s", hoop::tools::describe(played).c_str());
+  EXPECT_GT(compared, 3) << "most plans' crossings fall inside the log, with the hoop's fit known";
+  // And the same from the command line.
+  const Output replayed = run(std::string(HOOPSIM) + " replay " + logs[0].string());
+  EXPECT_EQ(replayed.rc, 0) << replayed.text;
+  EXPECT_NE(replayed.text.find(hoop::tools::describe(played)), std::string::npos) << replayed.text;
+  const Output missing = run(std::string(HOOPSIM) + " replay " + d.dir() + "/no-such.csv");
+  EXPECT_EQ(missing.rc, 1);
+  EXPECT_NE(missing.text.find("no-such.csv: cannot be read"), std::string::npos) << missing.text;
+  std::printf("%s", replayed.text.c_str());
 }
 
 TEST(DaemonProcess, MisbehavingClientsDoNotDisturbATrial) {

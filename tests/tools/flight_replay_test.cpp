@@ -24,7 +24,7 @@ flight::Vec3 hoop_at(double t, double drop = 0.0) {
   return {0, 0, 2.5 - 0.5 * kG * (t - 1.0) * (t - 1.0) - drop};
 }
 
-// A short flight at 50 rows a second: Hovering to 1.0 s, Tracking to 1.2 s with plans 1 and 2,
+// A short flight at 80 rows a second: Hovering to 1.0 s, Tracking to 1.2 s with plans 1 and 2,
 // Committed to 1.4 s, Landing to 1.5 s, then Disarmed. The quad's estimate is 3 cm from its
 // reference in x while Tracking, 4 cm while Committed.
 daemon::FlightLog flight() {
@@ -82,7 +82,8 @@ TEST(FlightReplay, TheStatesComeBackInOrderWithTheirTimes) {
   const char* order[] = {"Hovering", "Tracking", "Committed", "Landing", "Disarmed"};
   for (int i = 0; i < 5; ++i) EXPECT_EQ(f.states[i].state, order[i]);
   EXPECT_NEAR(f.states[1].from, 1.0, 1e-9);
-  EXPECT_NEAR(f.states[1].to, 1.1875, 1e-9) << "its last row";
+  EXPECT_NEAR(f.states[1].to, 1.2, 1e-9) << "until Committed's first row";
+  EXPECT_NEAR(f.states[4].to, 1.5, 1e-9) << "the last state: to the last row";
   EXPECT_EQ(f.last_state, "Disarmed");
   EXPECT_EQ(f.last_fault, "geofence");
   EXPECT_TRUE(f.link_alive_at_end);

@@ -12,6 +12,11 @@ namespace {
 
 constexpr long kThrustCap = 60000;  // the legacy setpoint's largest thrust
 
+// A count or number column's value, 0 when the field was empty.
+long whole(double v) {
+  return std::isfinite(v) ? std::lround(v) : 0;
+}
+
 struct Columns {
   explicit Columns(const daemon::FlightLog& log)
       : t(log.column("t")),
@@ -76,14 +81,14 @@ FlightReplay replay(const daemon::FlightLog& log, double gravity) {
     if (out.states.empty() || out.states.back().state != state) {
       out.states.push_back({state, t, t});
     }
-    out.states.back().to = t;
+    out.states.back().to = t;  // until the next state's first row, below
 
-    const long plan = std::lround(log.number(r, c.plan));
+    const long plan = whole(log.number(r, c.plan));
     if (plan > 0 && (out.plans.empty() || out.plans.back().number != plan)) {
       PlanFlown p;
       p.number = plan;
       p.first_t = t;
-      p.replans = std::lround(log.number(r, c.replans));
+      p.replans = whole(log.number(r, c.replans));
       p.t_wp = log.number(r, c.t_wp);
       p.predicted = vector(log, r, c.predicted);
       out.plans.push_back(p);
@@ -112,11 +117,13 @@ FlightReplay replay(const daemon::FlightLog& log, double gravity) {
           std::acos(std::clamp(std::cos(roll * kRad) * std::cos(pitch * kRad), -1.0, 1.0));
       out.max_tilt_deg = std::max(out.max_tilt_deg, tilt / kRad);
     }
-    const long thrust = std::lround(log.number(r, c.thrust));
+    const long thrust = whole(log.number(r, c.thrust));
     out.max_thrust = std::max(out.max_thrust, thrust);
     if (thrust >= kThrustCap) ++out.rows_at_thrust_cap;
     if (log.number(r, c.coasting) > 0.5) ++out.coasting_rows;
   }
+  // A state lasts until the next one's first row (the last state, to the last row).
+  for (std::size_t k = 0; k + 1 < out.states.size(); ++k) out.states[k].to = out.states[k + 1].from;
   for (std::size_t k = 0; k < out.tracking.size(); ++k) {
     out.tracking[k].rms = std::sqrt(sum_sq[k] / out.tracking[k].rows);
   }
@@ -126,7 +133,7 @@ FlightReplay replay(const daemon::FlightLog& log, double gravity) {
   out.last_fault = log.text(last, c.fault);
   out.link_alive_at_end = log.number(last, c.link_alive) > 0.5;
   out.battery_at_end = log.number(last, c.battery);
-  out.outliers = std::lround(log.number(last, c.outliers));
+  out.outliers = whole(log.number(last, c.outliers));
   return out;
 }
 

@@ -16,7 +16,9 @@ namespace hoop::tools {
 
 struct StateSpan {
   std::string state;
-  double from = 0.0, to = 0.0;  // s, daemon time of its first and last row
+  // s, daemon time of its first row and of the next state's first (the last state's: its last
+  // row)
+  double from = 0.0, to = 0.0;
 };
 
 struct PlanFlown {

@@ -315,8 +315,9 @@ CLI::App* add_serve(CLI::App& app, hoop::tools::ServeOptions& s) {
   return serve;
 }
 
-// `hoopsim replay LOG`: the account of one flight log. Exit 0, or 1 for a log that cannot be
-// read or is not this version's (the message names the file, the line and the column).
+// `hoopsim replay LOG`: the account of one flight log. Exit 0; 1 for a log that cannot be read
+// or is not this version's (the message names the file, the line and the column); 2 for a
+// --config that does not load.
 int run_replay(const std::string& file, const std::string& config_file) {
   const auto config = config_file.empty() ? hoop::config::load_embedded_sim_config()
                                           : hoop::config::load_config_file(config_file);
@@ -405,7 +406,7 @@ int main(int argc, char** argv) {
       "Play a flight log of hoopd back (docs/flight_log.md): the states it passed through and "
       "for how long, each plan flown and what it expected of the hoop against what the hoop's "
       "fit then saw, the tracking error in each state, the commands' extremes and how the "
-      "flight ended");
+      "flight ended. An account of what the log recorded: it does not fly the pipeline again");
   replay->add_option("log", replay_log, "A flight log file hoopd wrote (logging.directory)")
       ->required();
   std::string replay_config;
