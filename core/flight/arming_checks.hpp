@@ -31,7 +31,7 @@ inline constexpr std::array kArmChecks{ArmCheck::kQuadTracked,      ArmCheck::kQ
                                        ArmCheck::kFirmwarePowerPath};
 
 struct ArmingFacts {
-  bool quad_tracked = false;    // the quad's observers have fresh samples
+  bool quad_tracked = false;    // the quad's observers valid and its last pose fresh
   bool quad_on_ground = false;  // its last position below FlightPipeline::kGroundHeight
   bool hoop_tracked = false;    // the hoop's last sample within failsafes.mocap_stale
   VehicleHealth vehicle;

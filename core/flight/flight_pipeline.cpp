@@ -112,12 +112,13 @@ Result<State, trial::Refusal> FlightPipeline::take_over(double t) {
 
 ArmingFacts FlightPipeline::arming_facts() const {
   ArmingFacts f;
-  f.quad_tracked = estimator_.quad_tracked();
-  f.quad_on_ground = quad_on_ground();
   // Now is the last tick or the newest quad sample, whichever is later: before the first tick
   // the frames are all the time there is.
-  f.hoop_tracked =
-      estimator_.hoop_seen(std::max(last_tick_, estimator_.quad_position().last_time()));
+  const double now = std::max(last_tick_, estimator_.quad_position().last_time());
+  // Tracked and fresh: observers that were valid when mocap stopped stay valid.
+  f.quad_tracked = estimator_.quad_tracked() && estimator_.quad_fresh(now);
+  f.quad_on_ground = quad_on_ground();
+  f.hoop_tracked = estimator_.hoop_seen(now);
   f.vehicle = commander_.vehicle();
   return f;
 }

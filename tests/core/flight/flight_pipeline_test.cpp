@@ -43,6 +43,21 @@ TEST(FlightPipeline, ArmingNeedsTheQuadTracked) {
   EXPECT_FALSE(pipeline.command(Event::kTrigger)) << "trigger only from Hovering";
 }
 
+// Observers stay valid when mocap stops: arming asks that the quad's last pose is also fresh
+// (failsafes.mocap_stale), as the stale-mocap failsafe would at the first tick of the flight.
+TEST(FlightPipeline, ArmingNeedsTheQuadsPoseFresh) {
+  FlightPipeline pipeline{settings()};
+  pipeline.on_mocap(frame(0.0, {-1, 0, 0}));
+  pipeline.on_mocap(frame(0.01, {-1, 0, 0}));
+  (void)pipeline.tick(0.01 + settings().mocap_stale + 0.01);  // no frame since
+  const auto refused = pipeline.command(Event::kArm);
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().reason, "the quad is not tracked by mocap");
+  pipeline.on_mocap(frame(0.3, {-1, 0, 0}));
+  pipeline.on_mocap(frame(0.31, {-1, 0, 0}));
+  EXPECT_TRUE(pipeline.command(Event::kArm)) << "fresh poses again";
+}
+
 // Issue 13: a restarted daemon armed a vehicle at 1.72 m. In the air it is taken over (at
 // start-up, by the runtime), never armed.
 TEST(FlightPipeline, ArmingIsRefusedInTheAirAndAFlyingVehicleIsTakenOverIntoALanding) {
