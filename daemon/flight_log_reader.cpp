@@ -71,14 +71,15 @@ Result<FlightLog> FlightLog::parse(std::string_view text, const std::string& nam
                                fields.size(), log.names_.size())};
     }
     const auto columns = flight_log_columns();  // the header matched them, name for name
+    std::vector<double> numbers(fields.size(), NAN);
     for (std::size_t i = 0; i < fields.size(); ++i) {
-      double v = 0.0;
-      if (!columns[i].text && !parses_as_number(fields[i], v)) {
+      if (!columns[i].text && !parses_as_number(fields[i], numbers[i])) {
         return Error{fmt::format("{}: line {}: column '{}' holds '{}', not a number", name, line_no,
                                  log.names_[i], fields[i])};
       }
     }
     log.rows_.push_back(std::move(fields));
+    log.numbers_.push_back(std::move(numbers));
   }
   if (log.names_.empty()) return Error{fmt::format("{}: empty: no header line", name)};
   return log;
@@ -105,9 +106,7 @@ const std::string& FlightLog::text(std::size_t row, std::size_t column) const {
 }
 
 double FlightLog::number(std::size_t row, std::size_t column) const {
-  double v = NAN;
-  (void)parses_as_number(text(row, column), v);
-  return v;
+  return numbers_.at(row).at(column);
 }
 
 }  // namespace hoop::daemon

@@ -31,12 +31,13 @@ class FlightLog {
   std::size_t column(std::string_view name) const;
   // A field as written ("" when unknown).
   const std::string& text(std::size_t row, std::size_t column) const;
-  // A numeric field: NaN when empty. A field that is not a number was refused by parse().
+  // A numeric field, parsed once by parse(): NaN when empty (and for a text column).
   double number(std::size_t row, std::size_t column) const;
 
  private:
   std::vector<std::string> names_;
   std::vector<std::vector<std::string>> rows_;
+  std::vector<std::vector<double>> numbers_;  // rows_ as numbers
 };
 
 }  // namespace hoop::daemon

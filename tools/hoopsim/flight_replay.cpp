@@ -6,11 +6,13 @@
 #include <cmath>
 #include <iterator>
 
+#include "core/firmware/legacy_setpoint.hpp"
+
 namespace hoop::tools {
 
 namespace {
 
-constexpr long kThrustCap = 60000;  // the legacy setpoint's largest thrust
+constexpr long kThrustCap = firmware::kLegacyThrustMax;
 
 // A count or number column's value, 0 when the field was empty.
 long whole(double v) {
