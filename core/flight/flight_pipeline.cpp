@@ -159,11 +159,18 @@ void FlightPipeline::enter(State from, State to) {
     case State::kGoalHover:
       goal_reached_at_ = -1.0;
       break;
-    case State::kLanding:
+    case State::kLanding: {
+      // The landing brakes the motion the quad was asked for, the reference's velocity, not
+      // the estimate's: one reordered frame made the estimate 4.7 m/s against 2.7 m/s flown,
+      // and a landing that brakes from 4.7 m/s carries the quad out of the geofence.
+      const Eigen::Vector3d asked =
+          references_.at(from, last_tick_, flying_, settings_.goal, stats_.dry).velocity;
       stats_.dry = false;
       references_.land(estimator_.quad_position().has_sample() ? estimator_.quad_position().value()
-                                                               : references_.hold_point());
+                                                               : references_.hold_point(),
+                       asked);
       break;
+    }
     case State::kBlindDescent:
       stats_.blind_since = -1.0;  // the next tick stamps it
       blind_ = plan_blind_descent(

@@ -1,6 +1,7 @@
 #include "core/flight/reference_generator.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace hoop::flight {
 
@@ -19,10 +20,37 @@ void ReferenceGenerator::take_off(const Eigen::Vector3d& from, const Eigen::Vect
   takeoff_started_ = -1.0;
 }
 
-void ReferenceGenerator::land(const Eigen::Vector3d& at) {
-  landing_from_ = at[2];
-  hold_ = at;
+void ReferenceGenerator::land(const Eigen::Vector3d& at, const Eigen::Vector3d& velocity) {
+  landing_from_ = at;
+  landing_velocity_ = velocity.allFinite() ? velocity : Eigen::Vector3d::Zero();
   landing_started_ = -1.0;
+  // The hold is where the braking stops: the landing's column.
+  const Eigen::Vector2d across = landing_velocity_.head<2>();
+  hold_ = at;
+  hold_.head<2>() += across * (across.norm() / (2.0 * kLandingBrakeAcross));
+}
+
+ReferenceGenerator::Motion ReferenceGenerator::landing_at(double t) const {
+  const double tau = landing_started_ < 0.0 ? 0.0 : std::max(0.0, t - landing_started_);
+  Motion m{landing_from_, Eigen::Vector3d::Zero()};
+  // Across: a straight stop along the motion.
+  Eigen::Vector2d across = landing_velocity_.head<2>();
+  const double speed = across.norm();
+  if (speed > 0.0) {
+    const Eigen::Vector2d along = across / speed;
+    const double a = kLandingBrakeAcross;
+    const double braking = std::min(tau, speed / a);
+    m.position.head<2>() += along * (speed * braking - 0.5 * a * braking * braking);
+    m.velocity.head<2>() = along * (speed - a * braking);
+  }
+  // Down: the vertical speed brought to kLandingSpeed down, then held.
+  const double v0 = landing_velocity_[2];
+  const double change = -kLandingSpeed - v0;
+  const double accel = change < 0.0 ? -kLandingBrakeVertical : kLandingBrakeVertical;
+  const double ramp = std::min(tau, std::abs(change) / kLandingBrakeVertical);
+  m.position[2] += v0 * ramp + 0.5 * accel * ramp * ramp - kLandingSpeed * (tau - ramp);
+  m.velocity[2] = v0 + accel * ramp;
+  return m;
 }
 
 void ReferenceGenerator::stamp(State state, double t) {
@@ -59,10 +87,12 @@ control::Reference ReferenceGenerator::at(State state, double t, const slq::Plan
       return r;
     }
     case State::kLanding: {
-      Eigen::Vector3d p = hold_;
-      p[2] = std::max(0.0, landing_height(t));
+      const Motion m = landing_at(t);
+      Eigen::Vector3d p = m.position;
+      p[2] = std::max(0.0, p[2]);
       control::Reference r = control::hover_reference(p, 0.0, hover_thrust_);
-      r.velocity[2] = p[2] > 0.0 ? -kLandingSpeed : 0.0;
+      r.velocity = m.velocity;
+      if (p[2] <= 0.0) r.velocity[2] = 0.0;
       return r;
     }
     default:

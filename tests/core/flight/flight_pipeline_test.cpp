@@ -95,6 +95,39 @@ TEST(FlightPipeline, OnTheGroundItSendsZeroThrustAndInFlightItCommandsThrust) {
   EXPECT_EQ(pipeline.state(), State::kTakingOff);
 }
 
+// A landing asked for in the take-off's climb goes on from the climb's reference velocity and
+// brakes it (ReferenceGenerator::land), rather than stepping from 0.6 m/s up to 0.4 m/s down:
+// that step touched down at up to 0.6 m/s in the fault campaign's SIGTERM in take-off.
+TEST(FlightPipeline, ALandingInTheClimbBrakesTheClimbsReference) {
+  FlightPipeline pipeline{settings()};
+  pipeline.on_mocap(frame(0.0, {-1, 0, 0}));
+  pipeline.on_mocap(frame(0.01, {-1, 0, 0}));
+  ASSERT_TRUE(pipeline.command(Event::kArm));
+  ASSERT_TRUE(pipeline.command(Event::kTakeoff));
+  double t = 0.02;
+  for (; t < 1.0; t += 0.01) {
+    pipeline.on_mocap(frame(t, {-1, 0, 0.6 * (t - 0.02)}));
+    (void)pipeline.tick(t);
+  }
+  ASSERT_EQ(pipeline.state(), State::kTakingOff);
+  const double climb = pipeline.last_tick().reference_velocity[2];
+  ASSERT_NEAR(climb, ReferenceGenerator::kTakeoffSpeed, 1e-9);
+  ASSERT_TRUE(pipeline.command(Event::kLand));
+  pipeline.on_mocap(frame(t, {-1, 0, 0.6 * (t - 0.02)}));
+  (void)pipeline.tick(t);
+  ASSERT_EQ(pipeline.state(), State::kLanding);
+  const TickRecord& first = pipeline.last_tick();
+  EXPECT_NEAR(first.reference_velocity[2], climb, 0.05) << "no step in the asked speed";
+  EXPECT_NEAR(first.reference_position[2], 0.6 * (t - 0.02), 0.02) << "from where the quad is";
+  const double turned =
+      t + (climb + ReferenceGenerator::kLandingSpeed) / ReferenceGenerator::kLandingBrakeVertical;
+  for (t += 0.01; t < turned + 0.05; t += 0.01) {
+    pipeline.on_mocap(frame(t, {-1, 0, 0.6}));
+    (void)pipeline.tick(t);
+  }
+  EXPECT_NEAR(pipeline.last_tick().reference_velocity[2], -ReferenceGenerator::kLandingSpeed, 1e-9);
+}
+
 TEST(FlightPipeline, LosingMocapInFlightTakesTheFailsafe) {
   for (const auto failsafe : {trial::FailsafeAction::kLand, trial::FailsafeAction::kStop}) {
     PipelineSettings s = settings();

@@ -57,12 +57,14 @@ TEST(ReferenceGenerator, ATakeOffClimbsAtItsSpeedFromItsFirstTickThenHolds) {
 TEST(ReferenceGenerator, ALandingComesStraightDownAndStopsAtTheFloor) {
   ReferenceGenerator g(kStart, kHover, 0.0, 0.03);
   const Eigen::Vector3d at(0.5, 0.2, 1.2);
-  g.land(at);
+  g.land(at, Eigen::Vector3d::Zero());
   g.stamp(State::kHovering, 1.0);  // not the landing's state: not its start
   g.stamp(State::kLanding, 2.0);
   const slq::Plan none(10);
   const control::Reference r = g.at(State::kLanding, 3.0, none, kGoal, false);
-  EXPECT_NEAR(r.position.z(), 1.2 - ReferenceGenerator::kLandingSpeed, 1e-12);
+  // From still, 0.2 s to reach 0.4 m/s down at 2 m/s², 4 cm short of a step's descent.
+  const double v = ReferenceGenerator::kLandingSpeed, a = ReferenceGenerator::kLandingBrakeVertical;
+  EXPECT_NEAR(r.position.z(), 1.2 - v * 1.0 + v * v / (2.0 * a), 1e-12);
   EXPECT_DOUBLE_EQ(r.position.x(), 0.5);
   EXPECT_DOUBLE_EQ(r.position.y(), 0.2);
   EXPECT_DOUBLE_EQ(r.velocity.z(), -ReferenceGenerator::kLandingSpeed);
@@ -70,6 +72,42 @@ TEST(ReferenceGenerator, ALandingComesStraightDownAndStopsAtTheFloor) {
   EXPECT_EQ(down.position.z(), 0.0);
   EXPECT_EQ(down.velocity.z(), 0.0);
   EXPECT_LT(g.landing_height(7.0), 0.0) << "the profile itself goes on below the floor";
+}
+
+// A landing begun in motion starts from the quad's own velocity and brakes it, rather than
+// stepping the reference to still: 2 m/s across (GoalHover after a crossing) stops in 0.5 m and
+// 0.5 s at 4 m/s², and 0.6 m/s up (a take-off's climb) turns to 0.4 m/s down in 0.5 s at 2 m/s².
+TEST(ReferenceGenerator, ALandingInMotionBrakesFromTheQuadsVelocity) {
+  ReferenceGenerator g(kStart, kHover, 0.0, 0.03);
+  const Eigen::Vector3d at(0.5, 0.2, 1.0);
+  g.land(at, Eigen::Vector3d(2.0, 0.0, 0.6));
+  g.stamp(State::kLanding, 2.0);
+  const slq::Plan none(10);
+  const double across = ReferenceGenerator::kLandingBrakeAcross;
+  const double a = ReferenceGenerator::kLandingBrakeVertical;
+  const control::Reference first = g.at(State::kLanding, 2.0, none, kGoal, false);
+  EXPECT_EQ(first.position, at) << "it starts where the quad is";
+  EXPECT_NEAR(first.velocity.x(), 2.0, 1e-12) << "moving as the quad moves";
+  EXPECT_NEAR(first.velocity.z(), 0.6, 1e-12);
+  const control::Reference mid = g.at(State::kLanding, 2.25, none, kGoal, false);
+  EXPECT_NEAR(mid.velocity.x(), 2.0 - across * 0.25, 1e-12);
+  EXPECT_NEAR(mid.velocity.z(), 0.6 - a * 0.25, 1e-12);
+  EXPECT_NEAR(mid.position.z(), 1.0 + 0.6 * 0.25 - 0.5 * a * 0.25 * 0.25, 1e-12);
+  const control::Reference down = g.at(State::kLanding, 2.5, none, kGoal, false);
+  EXPECT_NEAR(down.velocity.z(), -ReferenceGenerator::kLandingSpeed, 1e-12) << "0.5 s to turn";
+  const double top = 1.0 + 0.6 * 0.6 / (2.0 * a);
+  EXPECT_NEAR(g.landing_height(2.3), top, 1e-12) << "the climb's coast: 9 cm more";
+  const control::Reference stopped = g.at(State::kLanding, 3.5, none, kGoal, false);
+  EXPECT_NEAR(stopped.position.x(), 0.5 + 2.0 * 2.0 / (2.0 * across), 1e-12) << "0.5 m to stop";
+  EXPECT_DOUBLE_EQ(stopped.position.y(), 0.2);
+  EXPECT_EQ(stopped.velocity.x(), 0.0);
+  EXPECT_NEAR(g.hold_point().x(), stopped.position.x(), 1e-12) << "it holds the stop's column";
+  EXPECT_NEAR(g.at(State::kLanding, 4.5, none, kGoal, false).position.z(),
+              top - 0.4 * 0.4 / (2.0 * a) - ReferenceGenerator::kLandingSpeed * 2.0, 1e-12);
+  // A velocity the estimate does not know is no motion.
+  g.land(at, Eigen::Vector3d(NAN, 0.0, 0.0));
+  g.stamp(State::kLanding, 10.0);
+  EXPECT_EQ(g.at(State::kLanding, 11.0, none, kGoal, false).position.x(), 0.5);
 }
 
 TEST(ReferenceGenerator, ATrialFliesThePlanWithItsLookAheadsAndHoldsTheGoalAfterIt) {
