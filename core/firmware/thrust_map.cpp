@@ -39,7 +39,7 @@ double ThrustMap::thrust(double command) const {
 double ThrustMap::command(double thrust) const {
   if (linear_.full <= 0.0) return motor_command(duty_, thrust);
   if (!(thrust >= linear_.minimum)) return 0.0;  // also catches NaN
-  return std::clamp(thrust / linear_.full * kMotorCommandMax, 0.0, kLegacyThrustCommandMax);
+  return std::clamp(thrust / linear_.full * kMotorCommandMax, 0.0, double{kLegacyThrustMax});
 }
 
 }  // namespace hoop::firmware

@@ -10,12 +10,13 @@
 
 #include <Eigen/Core>
 
+#include "core/firmware/legacy_setpoint.hpp"
 #include "core/firmware/release.hpp"
 
 namespace hoop::firmware {
 
-// The legacy commander caps the thrust command at 60000 (docs/protocols/crtp.md "Setpoints").
-inline constexpr double kLegacyThrustCommandMax = 60000.0;
+// The legacy commander caps the thrust command at kLegacyThrustMax, 60000
+// (docs/protocols/crtp.md "Setpoints").
 inline constexpr double kMotorCommandMax = 65535.0;
 
 // Thrust of one motor (N) at command p on the quadratic map [a, b, c] (a >= 0).
@@ -26,7 +27,7 @@ inline double motor_thrust(const Eigen::Vector3d& coefficients, double p) {
 // The command that gives `thrust` newtons on the quadratic map, clamped to [0, command_max].
 // Below the map's offset c no command helps, so 0.
 double motor_command(const Eigen::Vector3d& coefficients, double thrust,
-                     double command_max = kLegacyThrustCommandMax);
+                     double command_max = kLegacyThrustMax);
 
 // Full-scale thrust and dead zone of the linear power paths, per motor (N), as the firmware
 // of those releases defines them (platform_defaults_cf2.h, THRUST_MAX and THRUST_MIN).
@@ -46,7 +47,7 @@ class ThrustMap {
   // The command for `thrust` N on one motor, in [0, 60000]; 0 below what any command gives.
   double command(double thrust) const;
   // The collective thrust at the legacy cap of 60000 (N): the most the vehicle will give.
-  double collective_max() const { return 4.0 * thrust(kLegacyThrustCommandMax); }
+  double collective_max() const { return 4.0 * thrust(kLegacyThrustMax); }
 
  private:
   firmware::PowerPath path_;

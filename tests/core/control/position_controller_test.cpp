@@ -187,7 +187,7 @@ TEST(ThrustMap, MotorCommandInvertsTheMapWithinItsRange) {
     EXPECT_NEAR(firmware::motor_thrust(k, p), f, 1e-12);
   }
   EXPECT_EQ(firmware::motor_command(k, 1e-4), 0.0) << "below the offset";
-  EXPECT_EQ(firmware::motor_command(k, 0.5), firmware::kLegacyThrustCommandMax);
+  EXPECT_EQ(firmware::motor_command(k, 0.5), double{firmware::kLegacyThrustMax});
   // docs/protocols/crazyflie.md: hover near 36 300 at 27 g and 41 800 at 33 g; 32 g lies between.
   EXPECT_NEAR(firmware::motor_command(k, 0.032 * 9.81 / 4), 36300 + (41800 - 36300) * 5.0 / 6, 150);
 }
