@@ -68,6 +68,7 @@ flight::PipelineSettings pipeline_settings(const Config& c) {
   s.battery_arm_min = c.failsafes.battery.arm_min;
   s.battery_land = c.failsafes.battery.land;
   s.takeoff_timeout = c.failsafes.takeoff_timeout;
+  s.landing_timeout = c.failsafes.landing_timeout;
   s.startup_hold = c.failsafes.startup_hold;
   s.failsafe = c.failsafes.action;
   s.control_period = 1.0 / c.scheduler.control_rate_hz;

@@ -160,6 +160,7 @@ struct FailsafeConfig {
   double mocap_stale = 0.25;    // s: the quad's position older than this is not flown on
   double link_loss = 0.25;      // s without an ack from the vehicle
   double takeoff_timeout = 10;  // s after the climb (at 0.6 m/s) reached the hover point, unsettled
+  double landing_timeout = 5;   // s after the landing's descent reached the floor, not landed
   // s a (re)started hoopd sends nothing while it learns whether the vehicle stands or flies
   // (core/flight/startup.hpp): with the unit's 100 ms restart, inside the 500 ms level-out
   double startup_hold = 0.3;

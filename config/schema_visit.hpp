@@ -215,6 +215,7 @@ void visit(V& v, FailsafeConfig& c) {
   v.number("mocap_stale", c.mocap_stale, positive_up_to(2.0), "s", kOptional);
   v.number("link_loss", c.link_loss, positive_up_to(2.0), "s", kOptional);
   v.number("takeoff_timeout", c.takeoff_timeout, between(4.0, 120.0), "s", kOptional);
+  v.number("landing_timeout", c.landing_timeout, between(1.0, 60.0), "s", kOptional);
   // At most 0.35 s: with the unit's 100 ms restart it stays inside the 500 ms level-out.
   v.number("startup_hold", c.startup_hold, between(0.05, 0.35), "s", kOptional);
   v.section("battery", c.battery, kOptional);

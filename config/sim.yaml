@@ -121,6 +121,8 @@ failsafes:
   link_loss: 0.25                 # s without an ack from the vehicle
   takeoff_timeout: 10             # s after the take-off's climb reached the hover point, still
                                   # not settled there: a fault
+  landing_timeout: 5              # s, 1..60, after the landing's descent reached the floor,
+                                  # still not landed (on a box, held): the motors are stopped
   startup_hold: 0.3               # s, 0.05..0.35: a started hoopd sends nothing while it learns
                                   # whether the vehicle stands or flies (docs/failsafes.md)
   battery:

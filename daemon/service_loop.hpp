@@ -12,6 +12,9 @@ namespace hoop::daemon {
 struct ServiceOptions {
   std::string config_path;  // "" = the embedded sim.yaml
   std::string socket;       // "" = the config's control.socket
+  // s a stop signal waits for the landing before it stops the motors and exits: a bound on
+  // the process's exit (a landing that never comes down is core's failsafe,
+  // failsafes.landing_timeout, docs/failsafes.md), not a setting of the flight.
   double landing_timeout_s = 20.0;
 };
 

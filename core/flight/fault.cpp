@@ -26,6 +26,9 @@ constexpr std::array<Words, kFaultCount> kWords{{
      "lost link, its own watchdog, or a crash)"},
     {"blind_descent_ended", "the blind descent ended without mocap: the motors are stopped"},
     {"control_exception", "an exception in the control loop (the daemon's log has its text)"},
+    {"landing_timeout",
+     "the landing did not land within landing_timeout of reaching the floor (standing on "
+     "something, or held): the motors are stopped"},
 }};
 
 const Words& words(Fault fault) {

@@ -20,8 +20,9 @@ enum class Fault {
   kFell,               // the floor reached ahead of the landing
   kBlindDescentEnded,  // the blind descent ran out without mocap: motors stopped
   kControlException,   // a control tick threw (daemon/flight_tasks.hpp ControlTask)
+  kLandingTimeout,     // the landing reached the floor and did not land: motors stopped
 };
-inline constexpr int kFaultCount = 11;
+inline constexpr int kFaultCount = 12;
 
 // "mocap_stale", "link_lost", ...: for logs, JSON and the Monte Carlo's tables.
 std::string_view to_string(Fault fault);

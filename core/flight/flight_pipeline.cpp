@@ -166,6 +166,7 @@ void FlightPipeline::enter(State from, State to) {
       const Eigen::Vector3d asked =
           references_.at(from, last_tick_, flying_, settings_.goal, stats_.dry).velocity;
       stats_.dry = false;
+      landing_floor_at_ = -1.0;
       references_.land(estimator_.quad_position().has_sample() ? estimator_.quad_position().value()
                                                                : references_.hold_point(),
                        asked);
@@ -374,6 +375,14 @@ control::AttitudeCommand FlightPipeline::step(double t) {
         // came down by itself (its link lost, its own watchdog, a crash), not by this landing.
         if (references_.landing_height(t) > kFellAbove) commander_.record(Fault::kFell);
         (void)event(Event::kLanded);
+      } else if (references_.landing_height(t) <= 0.0) {
+        // The reference is at the floor and the quad is not down: it stands on something
+        // above the floor, or is held, with its motors pushing. Past the timeout they stop.
+        if (landing_floor_at_ < 0.0) landing_floor_at_ = t;
+        if (t - landing_floor_at_ > settings_.landing_timeout) {
+          (void)commander_.stop(Fault::kLandingTimeout);
+          sync_faults();
+        }
       }
       break;
     case State::kBlindDescent: {

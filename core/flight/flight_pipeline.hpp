@@ -169,6 +169,7 @@ class FlightPipeline final : private StateEntry {
   double startup_since_ = -1.0;  // the first start_up() call
   Startup startup_ = Startup::kWaiting;
   double goal_reached_at_ = -1.0;
+  double landing_floor_at_ = -1.0;  // s: when the landing's reference reached the floor
   PipelineStats stats_;
   std::uint64_t plans_ = 0;           // solved plans flown since construction: each plan's number
   Vec3 predicted_centre_ = kUnknown;  // the hoop's centre at the last plan's t_wp

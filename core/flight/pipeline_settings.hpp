@@ -54,6 +54,7 @@ struct PipelineSettings {
   double battery_land = kUnset;       // V: in flight, below this is the failsafe (…battery.land)
   double throw_timeout = kUnset;      // s: trial.throw_timeout
   double takeoff_timeout = kUnset;    // s in TakingOff without settling (failsafes.takeoff_timeout)
+  double landing_timeout = kUnset;    // s landing at the floor, not landed (…landing_timeout)
   double startup_hold = kUnset;       // s a start-up waits to know the vehicle (…startup_hold)
   BlindDescentProfile blind_descent;  // no config key: the profile is the failsafe's design
   trial::FailsafeAction failsafe = trial::FailsafeAction{};  // failsafes.action

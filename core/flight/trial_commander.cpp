@@ -89,8 +89,7 @@ void TrialCommander::check_failsafes(const FlightFacts& f) {
   const Eigen::Array3d hi = settings_.geofence_max.array() + kFenceSlack;
   const Eigen::Array3d p = f.quad_position.array();
   if ((p < lo).any() || (p > hi).any()) {
-    (void)raise(Fault::kGeofence,
-                trial::is_descending(state_) ? trial::FailsafeAction::kStop : settings_.failsafe);
+    (void)(trial::is_descending(state_) ? stop(Fault::kGeofence) : raise(Fault::kGeofence));
   }
 }
 

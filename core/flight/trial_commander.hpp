@@ -2,9 +2,9 @@
 // The trial's commander: the one owner of the trial state (core/trial/state_machine.hpp), of
 // every arming check (arming_checks.hpp, run on an arm) and of every failsafe (link lost,
 // battery low, stale mocap, geofence; and those its pipeline finds: no response, take-off
-// timeout, refused plan, the blind descent's end, a control exception). Its inputs are typed
-// facts and its faults one typed Fault; what entering a state takes (a reset loop, a landing's
-// start) is its owner's, told through StateEntry on every change, in order. Like PX4's
+// timeout, landing timeout, refused plan, the blind descent's end, a control exception). Its inputs
+// are typed facts and its faults one typed Fault; what entering a state takes (a reset loop, a
+// landing's start) is its owner's, told through StateEntry on every change, in order. Like PX4's
 // commander beside its controllers: the flight pipeline drives it, the virtual-time trials
 // and the real-time daemon fly the same one. Allocation-free; once built, never throws.
 // (Not the firmware's commander, core/firmware/commander.hpp: that one models how the
@@ -73,6 +73,11 @@ class TrialCommander {
   Result<trial::State, trial::Refusal> event(trial::Event event);
   // A fault: the configured failsafe, `why` kept as last_fault().
   Result<trial::State, trial::Refusal> raise(Fault why);
+  // A fault whose one answer is the stop, whatever failsafes.action says: a landing that has
+  // nowhere gentler to go (one that does not end, or leaves the geofence).
+  Result<trial::State, trial::Refusal> stop(Fault why) {
+    return raise(why, trial::FailsafeAction::kStop);
+  }
   // A fault found after the fact, with nothing left to do (a vehicle that fell in a
   // landing): counted and kept, no transition.
   void record(Fault why);

@@ -97,6 +97,10 @@ TEST(PlannerSettings, UnsetPipelineSettingsAreRefusedByName) {
   s.takeoff_timeout = NAN;
   EXPECT_NE(refusal(s).find("takeoff_timeout = nan"), std::string::npos) << refusal(s);
   s = pipeline_settings(site);
+  EXPECT_DOUBLE_EQ(s.landing_timeout, site.failsafes.landing_timeout) << "reached from config";
+  s.landing_timeout = 0.0;
+  EXPECT_NE(refusal(s).find("landing_timeout = 0"), std::string::npos) << refusal(s);
+  s = pipeline_settings(site);
   s.thrust_map = flight::PipelineSettings{}.thrust_map;
   EXPECT_NE(refusal(s).find("thrust_map"), std::string::npos) << refusal(s);
   EXPECT_THROW(flight::FlightPipeline(flight::PipelineSettings{}), std::invalid_argument);

@@ -385,6 +385,44 @@ TEST(Failsafes, ALandingThatLeavesTheGeofenceStopsTheMotors) {
   EXPECT_EQ(h.pipeline.stats().last_fault, flight::Fault::kGeofence);
 }
 
+// A landing whose reference reached the floor while the quad stays up (it came down on a
+// box, or someone holds it) would push its motors for ever: after failsafes.landing_timeout
+// they stop, whatever failsafes.action says.
+TEST(Failsafes, ALandingThatDoesNotLandStopsTheMotorsAfterTheTimeout) {
+  PipelineSettings s = settings();
+  ASSERT_EQ(s.failsafe, trial::FailsafeAction::kLand);
+  Hovering h{s};
+  ASSERT_TRUE(h.pipeline.command(Event::kLand));
+  const double box = 0.2;  // m
+  Eigen::Vector3d at = s.start;
+  double floor_at = -1.0;
+  double faulted_at = -1.0;
+  for (int i = 0; i < 3000 && faulted_at < 0.0; ++i) {
+    at.z() = std::max(box, at.z() - 0.4 * 0.01);
+    h.steady(at, 1);
+    const double t = h.t - 0.01;
+    if (floor_at < 0.0 && h.pipeline.last_tick().reference_position[2] == 0.0) floor_at = t;
+    if (h.pipeline.state() != State::kLanding) faulted_at = t;
+  }
+  ASSERT_GT(floor_at, 0.0) << "the landing's reference reached the floor";
+  ASSERT_GT(faulted_at, 0.0);
+  EXPECT_NEAR(faulted_at - floor_at, s.landing_timeout, 0.015);
+  EXPECT_EQ(h.pipeline.state(), State::kEmergency);
+  EXPECT_EQ(h.pipeline.stats().last_fault, flight::Fault::kLandingTimeout);
+  EXPECT_EQ(h.last.thrust, 0.0) << "the motors stopped at that tick";
+
+  // A landing that lands is never timed out, however long it was.
+  Hovering slow{s};
+  ASSERT_TRUE(slow.pipeline.command(Event::kLand));
+  Eigen::Vector3d down = s.start;
+  for (int i = 0; i < 3000 && slow.pipeline.state() == State::kLanding; ++i) {
+    down.z() = std::max(0.0, down.z() - 0.4 * 0.01);
+    slow.steady(down, 1);
+  }
+  EXPECT_EQ(slow.pipeline.state(), State::kDisarmed);
+  EXPECT_EQ(slow.pipeline.stats().last_fault, flight::Fault::kNone);
+}
+
 // Issue 13: a fall after a link cut was recorded as an ordinary landing. A quad on the floor
 // while the landing still had most of its way to go came down by itself, and the record says so.
 TEST(Failsafes, AQuadThatReachesTheFloorAheadOfItsLandingFellAndTheRecordSaysSo) {
