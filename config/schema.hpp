@@ -193,8 +193,8 @@ enum class LogLevel { kTrace, kDebug, kInfo, kWarn, kError };
 
 struct LoggingConfig {
   LogLevel level = LogLevel::kInfo;
-  std::string directory = "logs";  // trial CSVs; relative to the working directory; "" = off
-  double telemetry_rate_hz = 50.0;
+  std::string directory = "logs";    // trial CSVs; relative to the working directory; "" = off
+  double telemetry_rate_hz = 100.0;  // Hz: at the control rate every tick is a flight-log row
   bool operator==(const LoggingConfig&) const = default;
 };
 

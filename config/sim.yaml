@@ -153,7 +153,8 @@ scheduler:
 logging:
   level: info                     # trace, debug, info, warn or error
   directory: "logs"               # trial CSVs, relative to the working directory; "" = none
-  telemetry_rate_hz: 50           # Hz, rows per second in the trial log
+  telemetry_rate_hz: 100          # Hz, rows per second in the flight log (0: none); at the
+                                  # control rate, as here, every tick is a row
 
 control:                          # the socket hoopctl talks to (hoopd --socket PATH overrides it)
   socket: "/run/hoopd/control.sock"  # its directory is created with mode 0770

@@ -93,7 +93,7 @@ TEST(FlightLogFile, AFullDiskLosesWholeRowsAndSaysHowMany) {
 }
 
 struct Logged {
-  Logged() : rig(link) {}
+  explicit Logged(RuntimeLimits limits = hoop::testing::shipped_limits()) : rig(link, limits) {}
   FakeLink link;
   Rig rig;
   TempDir dir;
@@ -106,7 +106,9 @@ struct Logged {
 };
 
 TEST(LogWriter, EachFlightHasItsOwnFileEvenWhenDisarmedForLessThanARow) {
-  Logged l;
+  RuntimeLimits thinned = hoop::testing::shipped_limits();
+  thinned.telemetry_every = 2;  // logging.telemetry_rate_hz at half the control rate
+  Logged l{thinned};
   const Eigen::Vector3d floor(-1, 0, 0);
   l.rig.steady(floor, 10, l.t);
   ASSERT_TRUE(l.rig.command(Event::kArm, l.t).ok);
@@ -146,7 +148,9 @@ TEST(LogWriter, RowsReachTheDiskWithinASecond) {
   l.writer.drain(10.5);
   EXPECT_EQ(lines(read(files[0])), first) << "buffered: half a second since the last flush";
   l.writer.drain(11.0);
-  EXPECT_EQ(lines(read(files[0])), first + 10) << "a second since the last flush";
+  const int every = hoop::testing::shipped_limits().telemetry_every;
+  ASSERT_EQ(every, 1) << "the shipped rates log every tick";
+  EXPECT_EQ(lines(read(files[0])), first + 20 / every) << "a second since the last flush";
 }
 
 // A flight's rows carry what the pipeline decided, in the columns the header names
