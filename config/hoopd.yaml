@@ -30,6 +30,8 @@ estimation:
   cutoff_hz: 10                   # Hz, low-pass cutoff of the velocity observers
   max_gap: 0.1                    # s; a longer gap between mocap frames resets an observer
   horizontal_velocity_factor: 1   # scales the hoop's observed horizontal velocity in prediction
+  learn_thrust_scale: true        # learn the thrust scale in hover before the throw (a mass or
+                                  # battery error is then no altitude error in the dash)
 
 planner:
   horizon: 3                      # s, SLQ-MPC horizon

@@ -57,6 +57,7 @@ flight::PipelineSettings pipeline_settings(const Config& c) {
   s.observer_cutoff_hz = c.estimation.cutoff_hz;
   s.observer_max_gap = c.estimation.max_gap;
   s.horizontal_velocity_factor = c.estimation.horizontal_velocity_factor;
+  s.learn_thrust_scale = c.estimation.learn_thrust_scale;
   s.start_threshold = c.trial.start_threshold;
   s.passage_height = c.trial.passage_height;
   s.throw_timeout = c.trial.throw_timeout;

@@ -49,6 +49,9 @@ struct EstimationConfig {
   double max_gap = 0.1;     // s; a longer gap between frames resets an observer
   // Factor applied to the hoop's observed horizontal velocity in the projectile prediction.
   double horizontal_velocity_factor = 1.0;
+  // Learn the thrust scale in hover before the throw (core/estimation/thrust_scale.hpp), so a
+  // mass or battery error is no altitude error in the dash; off, the nominal map is flown.
+  bool learn_thrust_scale = true;
   bool operator==(const EstimationConfig&) const = default;
 };
 

@@ -91,6 +91,7 @@ void visit(V& v, EstimationConfig& c) {
   v.number("max_gap", c.max_gap, positive_up_to(2.0), "s", kOptional);
   v.number("horizontal_velocity_factor", c.horizontal_velocity_factor, between(0.0, 2.0), "",
            kOptional);
+  v.flag("learn_thrust_scale", c.learn_thrust_scale);
 }
 
 template <class V>

@@ -59,9 +59,9 @@ struct PipelineSettings {
   BlindDescentProfile blind_descent;  // no config key: the profile is the failsafe's design
   trial::FailsafeAction failsafe = trial::FailsafeAction{};  // failsafes.action
   double control_period = kUnset;                            // s: 1 / scheduler.control_rate_hz
-  // Learn the thrust scale in hover (core/estimation/thrust_scale.hpp). Off only in the tests
-  // that measure what it buys; the config has no key for it.
-  bool learn_thrust_scale = true;
+  // Learn the thrust scale in hover (core/estimation/thrust_scale.hpp):
+  // estimation.learn_thrust_scale, whose default the config fills like every other field's.
+  bool learn_thrust_scale = false;
 };
 
 // Throws std::invalid_argument naming the first field left unset (NaN, a count of 0, a thrust
