@@ -5,6 +5,7 @@
 // and how mocap and radio misbehave. SI units; Z-up world.
 
 #include <Eigen/Core>
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -19,11 +20,11 @@ struct Scenario {
   struct Quad {
     Eigen::Vector3d start = Eigen::Vector3d::Zero();
     Eigen::Vector3d goal = Eigen::Vector3d::Zero();
-    double radius = 0.065;
+    double radius = NAN;  // m; the scenario's quad.radius (required), or the config's
   } quad;
   struct Hoop {
-    double radius = 0.44;
-    double tube_radius = 0.01;
+    double radius = NAN;       // m (hoop.radius, required)
+    double tube_radius = NAN;  // m (hoop.tube_radius, required)
     struct Release {
       Distribution3 position;
       Distribution apex_height;
@@ -34,8 +35,8 @@ struct Scenario {
     } release;
   } hoop;
   struct Task {
-    double start_threshold = 1.5;
-    double passage_height = 2.0;
+    double start_threshold = NAN;  // m (task.start_threshold, required)
+    double passage_height = NAN;   // m (task.passage_height, required)
   } task;
   struct Mocap {
     double rate_hz = 120.0;

@@ -16,6 +16,11 @@ Scenario throwing_scenario() {
   Scenario sc;
   sc.quad.start = {-1, 0, 2};
   sc.quad.goal = {1, 0, 2};
+  sc.quad.radius = 0.065;
+  sc.hoop.radius = 0.44;
+  sc.hoop.tube_radius = 0.01;
+  sc.task.start_threshold = 1.5;
+  sc.task.passage_height = 2.0;
   sc.hoop.release.position = {Distribution::normal(0, 0.1), Distribution::normal(0, 0.1),
                               Distribution::fixed(1.1)};
   sc.hoop.release.apex_height = Distribution::uniform(2.3, 2.7);

@@ -8,12 +8,15 @@
 #include <cmath>
 #include <string>
 
+#include "tests/tools/plot/paper_sized.hpp"
 #include "tests/tools/plot/raster.hpp"
 #include "tools/hoopsim/plot/cairo_canvas.hpp"
 #include "tools/hoopsim/plot/figures.hpp"
 
 namespace hoop::plot {
 namespace {
+
+using testing::paper_sized;
 
 constexpr std::size_t kMaxPngBytes = 300 * 1024;
 
@@ -88,7 +91,7 @@ TEST(Figure, AnSvgIsAVectorDocumentOfTheFiguresSizeWithGlyphs) {
 }
 
 TEST(Figure, TheCrossingsFigureOfAThousandTrialsIsUnder300Kilobytes) {
-  sim::Scenario sc;
+  sim::Scenario sc = paper_sized();
   sc.name = "paper";
   const auto trials = thousand_crossings();
   const auto stats = tools::statistics(trials, {});

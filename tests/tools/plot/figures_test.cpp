@@ -9,12 +9,15 @@
 #include "config/scenario_loader.hpp"
 #include "daemon/from_config.hpp"
 #include "daemon/virtual_trial.hpp"
+#include "tests/tools/plot/paper_sized.hpp"
 #include "tests/tools/plot/raster.hpp"
 #include "tools/hoopsim/plot/side_view.hpp"
 #include "tools/hoopsim/plot/titles.hpp"
 
 namespace hoop::plot {
 namespace {
+
+using testing::paper_sized;
 
 constexpr Rgb kWhite{255, 255, 255};
 
@@ -72,7 +75,7 @@ char dominant(Rgb c) {
 }
 
 TEST(CrossingsFigure, MarksEachCrossingPointInItsOutcomesColour) {
-  sim::Scenario sc;
+  sim::Scenario sc = paper_sized();
   sc.name = "unit";
   sim::TrialResult never;
   never.score.outcome = sim::Outcome::kMiss;  // not crossed: no point
@@ -103,7 +106,7 @@ int ink(const Raster& img, int x0, int y0, int x1, int y1) {
 }
 
 TEST(CrossingsFigure, TitlesAndLegendAreWrittenAndALongNameFits) {
-  sim::Scenario sc;
+  sim::Scenario sc = paper_sized();
   sc.name = std::string(300, 'n');  // far wider than the figure at any size
   const std::vector<sim::TrialResult> trials{crossing(0, sim::Outcome::kClean, 0.1, 0.0)};
   const Raster img = pixels(crossings_figure(sc, trials, tools::statistics(trials, {})));
@@ -118,7 +121,7 @@ TEST(CrossingsFigure, TitlesAndLegendAreWrittenAndALongNameFits) {
 }
 
 TEST(CrossingsFigure, FarMissesDoNotShrinkTheHoopBeyondTwoAndAHalfRadii) {
-  sim::Scenario sc;
+  sim::Scenario sc = paper_sized();
   const std::vector<sim::TrialResult> trials{crossing(0, sim::Outcome::kMiss, 3.0, 0.0)};
   EXPECT_NEAR(crossings_axes(sc, trials).x().hi, 2.5 * 44, 1e-9);
 }
@@ -145,7 +148,7 @@ sim::TrialRecording recording() {
 }
 
 TEST(ReplansFigure, DrawsPlansPredictionsAndTruePathsWhereTheyAre) {
-  sim::Scenario sc;
+  sim::Scenario sc = paper_sized();
   sc.name = "unit";
   sc.quad.start = {-1, 0, 2};
   sc.quad.goal = {1, 0, 2};
@@ -168,7 +171,7 @@ TEST(ReplansFigure, DrawsPlansPredictionsAndTruePathsWhereTheyAre) {
 }
 
 TEST(ReplansFigure, SideViewFollowsStartToGoal) {
-  sim::Scenario sc;
+  sim::Scenario sc = paper_sized();
   sc.quad.start = {0, -1, 1};
   sc.quad.goal = {0, 3, 2};
   sim::TrialRecording rec;
