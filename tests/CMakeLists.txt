@@ -160,6 +160,9 @@ if(HOOP_BUILD_TESTS)
   add_subdirectory(faults)
 
   add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.sh ${PROJECT_SOURCE_DIR})
+  add_test(NAME layering.finds_what_is_wrong
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_check_test.sh
+                   ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.sh)
 
   # The shipped executable, end to end: exit codes and output of the documented flags.
   add_test(NAME hoopd.check_config_sim COMMAND hoopd --check-config ${PROJECT_SOURCE_DIR}/config/sim.yaml)

@@ -29,17 +29,28 @@ for module in rt control service; do
     status=1
   fi
 done
-# core/'s modules (control, estimation, flight, sim, ...) form no include cycle between them:
-# the graph of which module includes which is acyclic (a module may include itself).
-cycle=$(grep -rhoE '^#include "core/[a-z_]+/' core --include='*.hpp' --include='*.cpp' -H |
-  sed -E 's#^core/([a-z_]+)/[^:]*:\#include "core/([a-z_]+)/#\1 \2#' | awk '$1 != $2' | sort -u |
-  tsort 2>&1 >/dev/null | grep -iE "loop|cycle" -A20 || true)
-if [ -n "$cycle" ]; then
-  echo "core/'s modules include each other in a cycle:"
-  echo "$cycle"
-  status=1
-fi
+# Within core/ and within io/, the modules (core/control, core/flight, io/dds, io/wire, ...;
+# the files at the layer's top are its module "top") form no include cycle: the graph of which
+# module includes which is acyclic (a module may include itself).
+acyclic() {
+  local layer=$1 cycle
+  cycle=$(grep -rHoE "^#include \"$layer/[a-z_./]+" "$layer" --include='*.hpp' --include='*.cpp' |
+    awk -F: -v layer="$layer" '
+      function module(path,   rest) {
+        rest = substr(path, length(layer) + 2)
+        return index(rest, "/") ? substr(rest, 1, index(rest, "/") - 1) : "top"
+      }
+      { to = $2; sub(/^#include "/, "", to); a = module($1); b = module(to); if (a != b) print a, b }' |
+    sort -u | tsort 2>&1 >/dev/null | grep -iE "loop|cycle" -A20 || true)
+  if [ -n "$cycle" ]; then
+    echo "$layer/'s modules include each other in a cycle:"
+    echo "$cycle"
+    status=1
+  fi
+}
+acyclic core
+acyclic io
 [ $status -eq 0 ] &&
   echo "layering ok: core < io, config < daemon < tools; daemon/{rt,control,service} < daemon/;" \
-    "core's modules acyclic"
+    "core's and io's modules acyclic"
 exit $status
