@@ -185,13 +185,14 @@ void FlightRuntime::observe(const flight::MocapFrame& f, flight::MocapEstimator:
     const Eigen::Vector4d q = pose.attitude.coeffs();  // x, y, z, w
     for (int i = 0; i < 4; ++i) b.attitude[i] = q[i];
   };
-  // Only a pose the pipeline took (its outlier gate's verdict), as age and tracked are.
+  // Only a pose the pipeline took (its outlier gate's verdict), as age and tracked are; the
+  // trial is scored on the same poses, so a marker swap is no crossing or passage.
   if (taken.quad) keep(view_.quad, f.quad);
   if (taken.hoop) keep(view_.hoop, f.hoop);
-  if (f.hoop.valid) {
+  if (taken.hoop) {
     trials_.hoop(f.capture_time, f.hoop.position, f.hoop.attitude * Eigen::Vector3d::UnitX());
   }
-  if (f.quad.valid) trials_.quad(f.capture_time, f.quad.position);
+  if (taken.quad) trials_.quad(f.capture_time, f.quad.position);
 }
 
 void FlightRuntime::send(double t, const firmware::LegacySetpoint& setpoint) {

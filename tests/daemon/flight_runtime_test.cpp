@@ -357,6 +357,42 @@ TEST(FlightRuntime, ADryRunRecordsEachReplansForecastAgainstTheHoopsPassage) {
   EXPECT_LT(std::abs(trial.forecast[trial.forecasts - 1].time_error), 0.01);
 }
 
+// The trial is scored on the poses the pipeline believed: a marker swap that throws the hoop
+// half a metre down for one frame, just above the passage height, is no passage.
+TEST(FlightRuntime, TheTrialIsScoredOnBelievedPosesNotAMarkerSwap) {
+  FakeLink link;
+  Rig rig(link);
+  double t = 0.0;
+  const Eigen::Vector3d hover = settings().start;
+  ASSERT_TRUE(rig.hover(t));
+  rig.time.on_sleep = [&] { rig.tick(t += 0.01); };
+  const CommandAck dry = rig.runtime.command(Event::kTrigger, 2.0, true);
+  rig.time.on_sleep = nullptr;
+  ASSERT_TRUE(dry.ok) << dry.reason;
+  const double thrown = t;
+  const auto height = [](double tau) { return 1.1 + 5.0 * tau - 0.5 * 9.81 * tau * tau; };
+  bool swapped = false;
+  for (int i = 0; i < 300 && rig.runtime.snapshot().last_trial.number == 0; ++i) {
+    const double tau = t - thrown;
+    flight::MocapFrame f = frame(t, hover);
+    f.hoop.position = {0.0, 0.0, height(tau)};
+    if (!swapped && tau > 0.6 && height(tau) < settings().passage_height + 0.2) {
+      f.hoop.position.z() -= 0.5;
+      swapped = true;
+    }
+    rig.feed({f});
+    rig.tick(t += 0.01);
+  }
+  ASSERT_TRUE(swapped);
+  const TrialRecord trial = rig.runtime.snapshot().last_trial;
+  ASSERT_EQ(trial.number, 1u);
+  ASSERT_TRUE(trial.passed);
+  // z = 2.0 on the way down: 1.1 + 5 τ − g τ² / 2 = 2.0.
+  const double g = 9.81, dz = settings().passage_height - 1.1;
+  const double passage = thrown + (5.0 + std::sqrt(25.0 - 2.0 * g * dz)) / g;
+  EXPECT_NEAR(trial.passage_time, passage, 0.011) << "the swap's frame passed the height first";
+}
+
 // An exception on the control thread in flight (here from the trial's hook, inside the
 // command's tick) does not end the daemon: the tick is the failsafe's (Landing), the note
 // says which thread and what, and the ticks after it fly the landing.
