@@ -44,6 +44,10 @@ constexpr double kGoalSettleFor = 1.0;  // s at the goal after the plan ends
 constexpr double kCoastAfter = 0.05;    // s
 constexpr double kLandedHeight = 0.06;  // m
 constexpr double kFellAbove = 0.3;      // m of landing still to go: on the floor, it fell
+// m: a quad this near its reference when a landing begins followed it, and the landing brakes
+// the reference's motion (ReferenceGenerator::land); farther, it starts from still. Tracking
+// errors in flight are a few centimetres (docs/performance.md).
+constexpr double kLandingFollowedWithin = 0.3;
 // Take-off: after this long, a vehicle that has not risen this far does not respond to thrust
 // (locked by its firmware, a flat battery, held down).
 constexpr double kRespondWithin = 3.0;  // s
@@ -163,8 +167,14 @@ void FlightPipeline::enter(State from, State to) {
       // The landing brakes the motion the quad was asked for, the reference's velocity, not
       // the estimate's: one reordered frame made the estimate 4.7 m/s against 2.7 m/s flown,
       // and a landing that brakes from 4.7 m/s carries the quad out of the geofence.
-      const Eigen::Vector3d asked =
-          references_.at(from, last_tick_, flying_, settings_.goal, stats_.dry).velocity;
+      // A quad far from its reference did not follow it (a take-off that got no response, a
+      // vehicle held): there is no motion of the reference's to brake.
+      const control::Reference before =
+          references_.at(from, last_tick_, flying_, settings_.goal, stats_.dry);
+      const bool followed =
+          estimator_.quad_position().has_sample() &&
+          (estimator_.quad_position().value() - before.position).norm() < kLandingFollowedWithin;
+      const Eigen::Vector3d asked = followed ? before.velocity : Eigen::Vector3d::Zero();
       stats_.dry = false;
       landing_floor_at_ = -1.0;
       references_.land(estimator_.quad_position().has_sample() ? estimator_.quad_position().value()
@@ -449,7 +459,7 @@ control::AttitudeCommand FlightPipeline::step(double t) {
 // plan: thrust holds height there, so what it takes is the vehicle's. Never in a trial (the
 // scale is frozen from the throw to the goal) nor on a coasting loop.
 bool FlightPipeline::learning_thrust(double t) const {
-  if (!settings_.learn_thrust_scale || coasting(t)) return false;
+  if (!*settings_.learn_thrust_scale || coasting(t)) return false;
   switch (state()) {
     case State::kHovering:
     case State::kWaitingForThrow:

@@ -33,6 +33,7 @@ void check_settings(const PipelineSettings& s) {
   HOOP_CHECK(set(s.throw_timeout) && s.throw_timeout > 0, "throw_timeout = " << s.throw_timeout);
   HOOP_CHECK(set(s.takeoff_timeout) && s.takeoff_timeout > 0,
              "takeoff_timeout = " << s.takeoff_timeout);
+  HOOP_CHECK(s.learn_thrust_scale.has_value(), "learn_thrust_scale is unset");
   HOOP_CHECK(set(s.landing_timeout) && s.landing_timeout > 0,
              "landing_timeout = " << s.landing_timeout);
   HOOP_CHECK(set(s.startup_hold) && s.startup_hold > 0, "startup_hold = " << s.startup_hold);

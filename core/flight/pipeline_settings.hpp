@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <optional>
 
 #include "core/control/tracking_gains.hpp"
 #include "core/firmware/thrust_map.hpp"
@@ -60,8 +61,8 @@ struct PipelineSettings {
   trial::FailsafeAction failsafe = trial::FailsafeAction{};  // failsafes.action
   double control_period = kUnset;                            // s: 1 / scheduler.control_rate_hz
   // Learn the thrust scale in hover (core/estimation/thrust_scale.hpp):
-  // estimation.learn_thrust_scale, whose default the config fills like every other field's.
-  bool learn_thrust_scale = false;
+  // estimation.learn_thrust_scale: unset until the config fills it, like every other field.
+  std::optional<bool> learn_thrust_scale;
 };
 
 // Throws std::invalid_argument naming the first field left unset (NaN, a count of 0, a thrust

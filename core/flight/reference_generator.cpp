@@ -23,6 +23,12 @@ void ReferenceGenerator::take_off(const Eigen::Vector3d& from, const Eigen::Vect
 void ReferenceGenerator::land(const Eigen::Vector3d& at, const Eigen::Vector3d& velocity) {
   landing_from_ = at;
   landing_velocity_ = velocity.allFinite() ? velocity : Eigen::Vector3d::Zero();
+  const double across_speed = landing_velocity_.head<2>().norm();
+  if (across_speed > kLandingBrakesAtMostAcross) {
+    landing_velocity_.head<2>() *= kLandingBrakesAtMostAcross / across_speed;
+  }
+  landing_velocity_[2] =
+      std::clamp(landing_velocity_[2], -kLandingBrakesAtMostVertical, kLandingBrakesAtMostVertical);
   landing_started_ = -1.0;
   // The hold is where the braking stops: the landing's column.
   const Eigen::Vector2d across = landing_velocity_.head<2>();

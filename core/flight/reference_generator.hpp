@@ -30,6 +30,11 @@ class ReferenceGenerator {
   // behind after a crossing, and a take-off's landing touched down at up to 0.6 m/s.
   static constexpr double kLandingBrakeAcross = 4.0;
   static constexpr double kLandingBrakeVertical = 2.0;
+  // The motion a landing brakes is bounded: across to 3 m/s (a stop within 1.1 m; a plan's
+  // dash is under 3 m/s at the crossing), in height to 1 m/s either way (25 cm of coasting up,
+  // and a descent faster than that is the blind descent's to brake, not a landing's).
+  static constexpr double kLandingBrakesAtMostAcross = 3.0;    // m/s
+  static constexpr double kLandingBrakesAtMostVertical = 1.0;  // m/s
 
   // `hold`: the first hold point (the start); `hover_thrust` (N) is every hover's feed-forward.
   ReferenceGenerator(const Eigen::Vector3d& hold, double hover_thrust, double lookahead,

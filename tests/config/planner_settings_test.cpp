@@ -98,10 +98,13 @@ TEST(PlannerSettings, UnsetPipelineSettingsAreRefusedByName) {
   EXPECT_NE(refusal(s).find("takeoff_timeout = nan"), std::string::npos) << refusal(s);
   s = pipeline_settings(site);
   EXPECT_DOUBLE_EQ(s.landing_timeout, site.failsafes.landing_timeout) << "reached from config";
-  EXPECT_TRUE(s.learn_thrust_scale) << "the schema's default";
+  EXPECT_EQ(s.learn_thrust_scale, true) << "the schema's default";
   Config fixed = site;
   fixed.estimation.learn_thrust_scale = false;
-  EXPECT_FALSE(pipeline_settings(fixed).learn_thrust_scale) << "reached from config";
+  EXPECT_EQ(pipeline_settings(fixed).learn_thrust_scale, false) << "reached from config";
+  s.learn_thrust_scale.reset();
+  EXPECT_NE(refusal(s).find("learn_thrust_scale is unset"), std::string::npos) << refusal(s);
+  s = pipeline_settings(site);
   s.landing_timeout = 0.0;
   EXPECT_NE(refusal(s).find("landing_timeout = 0"), std::string::npos) << refusal(s);
   s = pipeline_settings(site);

@@ -126,6 +126,27 @@ TEST(FlightPipeline, ALandingInTheClimbBrakesTheClimbsReference) {
     (void)pipeline.tick(t);
   }
   EXPECT_NEAR(pipeline.last_tick().reference_velocity[2], -ReferenceGenerator::kLandingSpeed, 1e-9);
+
+  // A quad that did not follow the climb (held in a hand at 0.2 m) has no climb to brake: its
+  // landing starts still, not 9 cm up.
+  const Eigen::Vector3d hand(-1, 0, 0.2);
+  FlightPipeline held{settings()};
+  held.on_mocap(frame(0.0, {-1, 0, 0}));
+  held.on_mocap(frame(0.01, {-1, 0, 0}));
+  ASSERT_TRUE(held.command(Event::kArm));
+  ASSERT_TRUE(held.command(Event::kTakeoff));
+  for (t = 0.02; t < 1.0; t += 0.01) {
+    held.on_mocap(frame(t, t < 0.1 ? Eigen::Vector3d(-1, 0, 0) : hand));
+    (void)held.tick(t);
+  }
+  ASSERT_EQ(held.state(), State::kTakingOff) << to_string(held.stats().last_fault);
+  ASSERT_GT(held.last_tick().reference_position[2], 0.5) << "the climb went on without it";
+  ASSERT_TRUE(held.command(Event::kLand));
+  held.on_mocap(frame(t, hand));
+  (void)held.tick(t);
+  ASSERT_EQ(held.state(), State::kLanding);
+  EXPECT_LE(held.last_tick().reference_velocity[2], 0.0);
+  EXPECT_NEAR(held.last_tick().reference_position[2], hand.z(), 0.01);
 }
 
 TEST(FlightPipeline, LosingMocapInFlightTakesTheFailsafe) {

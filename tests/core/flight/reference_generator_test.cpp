@@ -77,6 +77,25 @@ TEST(ReferenceGenerator, ALandingComesStraightDownAndStopsAtTheFloor) {
 // A landing begun in motion starts from the quad's own velocity and brakes it, rather than
 // stepping the reference to still: 2 m/s across (GoalHover after a crossing) stops in 0.5 m and
 // 0.5 s at 4 m/s², and 0.6 m/s up (a take-off's climb) turns to 0.4 m/s down in 0.5 s at 2 m/s².
+// The motion braked is bounded: a reference at 6 m/s across and 3 m/s up (none flies so fast)
+// stops as one of 3 m/s across and 1 m/s up would.
+TEST(ReferenceGenerator, ALandingBrakesAtMostTheBoundedMotion) {
+  ReferenceGenerator g(kStart, kHover, 0.0, 0.03);
+  const Eigen::Vector3d at(0.0, 0.0, 2.0);
+  g.land(at, Eigen::Vector3d(6.0, 0.0, 3.0));
+  g.stamp(State::kLanding, 0.0);
+  const double across = ReferenceGenerator::kLandingBrakesAtMostAcross;
+  const double up = ReferenceGenerator::kLandingBrakesAtMostVertical;
+  const double a = ReferenceGenerator::kLandingBrakeVertical;
+  EXPECT_NEAR(g.hold_point().x(), across * across / (2 * ReferenceGenerator::kLandingBrakeAcross),
+              1e-12);
+  const slq::Plan none(10);
+  const control::Reference first = g.at(State::kLanding, 0.0, none, kGoal, false);
+  EXPECT_NEAR(first.velocity.x(), across, 1e-12);
+  EXPECT_NEAR(first.velocity.z(), up, 1e-12);
+  EXPECT_NEAR(g.landing_height(up / a), 2.0 + up * up / (2 * a), 1e-12) << "the top of its coast";
+}
+
 TEST(ReferenceGenerator, ALandingInMotionBrakesFromTheQuadsVelocity) {
   ReferenceGenerator g(kStart, kHover, 0.0, 0.03);
   const Eigen::Vector3d at(0.5, 0.2, 1.0);
