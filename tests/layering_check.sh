@@ -34,13 +34,14 @@ done
 # module includes which is acyclic (a module may include itself).
 acyclic() {
   local layer=$1 cycle
-  cycle=$(grep -rHoE "^#include \"$layer/[a-z_./]+" "$layer" --include='*.hpp' --include='*.cpp' |
+  cycle=$(grep -rHoE "^[[:space:]]*#[[:space:]]*include \"$layer/[^\"]+" "$layer" \
+    --include='*.hpp' --include='*.cpp' |
     awk -F: -v layer="$layer" '
       function module(path,   rest) {
         rest = substr(path, length(layer) + 2)
         return index(rest, "/") ? substr(rest, 1, index(rest, "/") - 1) : "top"
       }
-      { to = $2; sub(/^#include "/, "", to); a = module($1); b = module(to); if (a != b) print a, b }' |
+      { to = $2; sub(/^.*include "/, "", to); a = module($1); b = module(to); if (a != b) print a, b }' |
     sort -u | tsort 2>&1 >/dev/null | grep -iE "loop|cycle" -A20 || true)
   if [ -n "$cycle" ]; then
     echo "$layer/'s modules include each other in a cycle:"
