@@ -1,6 +1,6 @@
 #pragma once
 // The daemon's runtime limits and a virtual trial's options as the config's schema gives them
-// (daemon/from_config.hpp; the shipped logging gives a flight-log row every other tick): the
+// (daemon/from_config.hpp; the shipped logging gives a flight-log row every tick): the
 // daemon layer's settings carry no defaults of their own either.
 
 #include "daemon/from_config.hpp"

@@ -124,7 +124,7 @@ TEST(DaemonProcess, FliesAWholeTrialThroughHoopctl) {
     if (line.find(",Tracking,") != std::string::npos) ++tracking;
     last = line;
   }
-  EXPECT_GT(rows, 300) << "50 rows a second over a flight of more than 6 s";
+  EXPECT_GT(rows, 600) << "a row a tick, 100 a second, over a flight of more than 6 s";
   EXPECT_GT(tracking, 5);
   EXPECT_NE(first.find(",Armed,"), std::string::npos) << first;
   EXPECT_NE(last.find(",Disarmed,"), std::string::npos) << last;
