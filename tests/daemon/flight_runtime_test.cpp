@@ -323,6 +323,17 @@ TEST(FlightRuntime, AtStartUpAFlyingVehicleWaitsForItsLinkWithinTheHold) {
   EXPECT_EQ(link.resumed, 1);
 }
 
+// Hovering at the start, then a dry-run trigger accepted at t (advanced by the ticks the
+// command waited for its answer).
+::testing::AssertionResult dry_run_from_hover(Rig& rig, double& t) {
+  if (!rig.hover(t)) return ::testing::AssertionFailure() << "no hover";
+  rig.time.on_sleep = [&] { rig.tick(t += 0.01); };
+  const CommandAck dry = rig.runtime.command(Event::kTrigger, 2.0, true);
+  rig.time.on_sleep = nullptr;
+  if (!dry.ok) return ::testing::AssertionFailure() << dry.reason.view();
+  return ::testing::AssertionSuccess();
+}
+
 // A dry run through the runtime: the vehicle holds its hover while a throw is tracked and
 // replanned, and the trial it records scores every replan's forecast of the hoop's passage.
 TEST(FlightRuntime, ADryRunRecordsEachReplansForecastAgainstTheHoopsPassage) {
@@ -330,11 +341,7 @@ TEST(FlightRuntime, ADryRunRecordsEachReplansForecastAgainstTheHoopsPassage) {
   Rig rig(link);
   double t = 0.0;
   const Eigen::Vector3d hover = settings().start;
-  ASSERT_TRUE(rig.hover(t));
-  rig.time.on_sleep = [&] { rig.tick(t += 0.01); };
-  const CommandAck dry = rig.runtime.command(Event::kTrigger, 2.0, true);
-  rig.time.on_sleep = nullptr;
-  ASSERT_TRUE(dry.ok) << dry.reason;
+  ASSERT_TRUE(dry_run_from_hover(rig, t));
   const double thrown = t;
   for (int i = 0; i < 300 && rig.runtime.snapshot().last_trial.number == 0; ++i) {
     const double tau = t - thrown;
@@ -364,11 +371,7 @@ TEST(FlightRuntime, TheTrialIsScoredOnBelievedPosesNotAMarkerSwap) {
   Rig rig(link);
   double t = 0.0;
   const Eigen::Vector3d hover = settings().start;
-  ASSERT_TRUE(rig.hover(t));
-  rig.time.on_sleep = [&] { rig.tick(t += 0.01); };
-  const CommandAck dry = rig.runtime.command(Event::kTrigger, 2.0, true);
-  rig.time.on_sleep = nullptr;
-  ASSERT_TRUE(dry.ok) << dry.reason;
+  ASSERT_TRUE(dry_run_from_hover(rig, t));
   const double thrown = t;
   const auto height = [](double tau) { return 1.1 + 5.0 * tau - 0.5 * 9.81 * tau * tau; };
   bool swapped = false;
