@@ -166,8 +166,8 @@ void FlightPipeline::enter(State from, State to) {
     case State::kLanding: {
       // The landing brakes the motion the quad was asked for, the reference's velocity, not
       // the estimate's: one reordered frame made the estimate 4.7 m/s against 2.7 m/s flown,
-      // and a landing that brakes from 4.7 m/s carries the quad out of the geofence.
-      // A quad far from its reference did not follow it (a take-off that got no response, a
+      // and a landing that brakes from 4.7 m/s carries the quad out of the geofence. A quad
+      // far from its reference did not follow it (a take-off that got no response, a
       // vehicle held): there is no motion of the reference's to brake.
       const control::Reference before =
           references_.at(from, last_tick_, flying_, settings_.goal, stats_.dry);

@@ -40,7 +40,7 @@ ReferenceGenerator::Motion ReferenceGenerator::landing_at(double t) const {
   const double tau = landing_started_ < 0.0 ? 0.0 : std::max(0.0, t - landing_started_);
   Motion m{landing_from_, Eigen::Vector3d::Zero()};
   // Across: a straight stop along the motion.
-  Eigen::Vector2d across = landing_velocity_.head<2>();
+  const Eigen::Vector2d across = landing_velocity_.head<2>();
   const double speed = across.norm();
   if (speed > 0.0) {
     const Eigen::Vector2d along = across / speed;

@@ -2,10 +2,9 @@
 // The reference the position loop tracks, by trial state: the plan in a trial's flight (its
 // position and velocity at t + tracking.lookahead, its attitude and thrust feed-forward at
 // t + tracking.feedforward_lookahead), a climb to the start along a line at kTakeoffSpeed, a
-// landing that brakes the quad's motion and descends at kLandingSpeed, and a
-// still hover at the hold point
-// otherwise (docs/design.md "The controller"). It keeps the profiles' start points and times;
-// the pipeline says when a profile begins. Allocation-free; never throws.
+// landing that brakes the quad's motion and descends at kLandingSpeed, and a still hover at
+// the hold point otherwise (docs/design.md "The controller"). It keeps the profiles' start points
+// and times; the pipeline says when a profile begins. Allocation-free; never throws.
 
 #include <Eigen/Core>
 
