@@ -15,6 +15,8 @@ add_library(hoop_config STATIC
   consistency.cpp
   loader.cpp
   planner_settings.cpp
+  runtime_settings.cpp
+  site.cpp
   scenario_loader.cpp
   summary.cpp
   text_util.cpp

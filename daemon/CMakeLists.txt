@@ -10,7 +10,6 @@ add_subdirectory(service)
 add_library(hoop_daemon STATIC
   config_commands.cpp
   daemon_commands.cpp
-  from_config.cpp
   flight_log_file.cpp
   flight_runtime.cpp
   flight_tasks.cpp
@@ -19,7 +18,6 @@ add_library(hoop_daemon STATIC
   flight_log_reader.cpp
   log_writer.cpp
   logging.cpp
-  pose_stream.cpp
   service_loop.cpp
   session.cpp
   sim_world_task.cpp

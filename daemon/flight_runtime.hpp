@@ -13,6 +13,7 @@
 #include <mutex>
 #include <string_view>
 
+#include "config/runtime_settings.hpp"
 #include "core/flight/flight_pipeline.hpp"
 #include "core/flight/replanner.hpp"
 #include "core/scoring/trial_follower.hpp"
@@ -20,7 +21,6 @@
 #include "daemon/flight_tasks.hpp"
 #include "daemon/frame_record.hpp"
 #include "daemon/lockfree_plan_channel.hpp"
-#include "daemon/pose_stream.hpp"
 #include "daemon/rt/clock.hpp"
 #include "daemon/rt/histogram.hpp"
 #include "daemon/rt/latest_value.hpp"
@@ -92,21 +92,8 @@ struct TelemetryRow {
   flight::TickRecord decisions;  // what the pipeline decided (core/flight/tick_record.hpp)
 };
 
-// runtime_limits() (daemon/from_config.hpp) fills what the config says; those fields carry no
-// default of their own. Unset, a number is NaN and the runtime refuses to be built on it; a
-// count or a flag reads 0 or false (no rows, the timer's ticks only), which is no claim about
-// the config's default.
-struct RuntimeLimits {
-  double hoop_radius = NAN;  // m: trial.hoop_radius
-  double tube_radius = NAN;  // m: trial.hoop_tube_radius, for scoring a crossing from mocap
-  double quad_radius = NAN;  // m: vehicle.radius
-  int telemetry_every = 0;   // control ticks per telemetry row; 0 = none (logging.*)
-  // Tick on every mocap frame (the control period is then the longest wait), or only on the
-  // control period's timer (scheduler.tick_on_mocap).
-  bool tick_on_mocap = false;
-  // The quad's mocap pose streamed to the vehicle's estimator (transports.pose_rate_hz).
-  PoseStreamSettings pose_stream{};
-};
+// The runtime's limits, from the config (config/runtime_settings.hpp: runtime_limits()).
+using config::RuntimeLimits;
 
 // The last exception one thread of the runtime caught (ExceptionSink), for the log.
 struct ExceptionNote {
@@ -213,7 +200,7 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
   };
   class RadioTask final : public Task {
    public:
-    RadioTask(FlightRuntime& r, const PoseStreamSettings& poses) : r_(r), poses_(poses) {}
+    RadioTask(FlightRuntime& r, const flight::PoseStreamSettings& poses) : r_(r), poses_(poses) {}
     const char* name() const override { return "radio"; }
     double period() const override { return kRadioPeriod; }
     void run(double now) override;  // never throws (see service)
@@ -227,7 +214,7 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
     double stopped_at_ = 0.0, last_stop_ = 0.0;
     int runs_ = 0;
     rt::Histogram frame_to_link_;
-    PoseStream poses_;
+    flight::PoseStream poses_;
     std::uint64_t pose_version_ = 0;  // of quad_pose_, last taken
   };
 

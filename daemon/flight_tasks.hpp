@@ -9,6 +9,7 @@
 #include <optional>
 #include <string_view>
 
+#include "config/runtime_settings.hpp"
 #include "core/firmware/legacy_setpoint.hpp"
 #include "core/flight/flight_pipeline.hpp"
 #include "core/flight/replanner.hpp"
@@ -98,12 +99,8 @@ class ControlTask final : public Task {
   int failing_ = 0;  // ticks in a row that threw
 };
 
-// How long a solve takes in virtual time: a configured figure, or the solve's own measured
-// time (which needs the replanner's clock, and makes runs depend on the machine).
-struct ComputeDelay {
-  double seconds = NAN;  // planner.compute_delay
-  bool measured = false;
-};
+// How long a solve takes in virtual time (config/runtime_settings.hpp).
+using config::ComputeDelay;
 
 class PlannerTask final : public Task {
  public:

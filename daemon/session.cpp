@@ -6,10 +6,10 @@
 #include <cmath>
 
 #include "config/planner_settings.hpp"
-#include "config/scenario_loader.hpp"
+#include "config/runtime_settings.hpp"
+#include "config/site.hpp"
 #include "core/uri/endpoint.hpp"
 #include "core/util/check.hpp"
-#include "daemon/from_config.hpp"
 #include "daemon/rt/rt_setup.hpp"
 #include "daemon/status_json.hpp"
 #include "io/link/link_factory.hpp"
@@ -60,27 +60,6 @@ control_socket::Logger server_log() {
 
 }  // namespace
 
-Result<sim::Scenario> sim_world_scenario(const config::Config& c) {
-  const auto loaded = c.sim.scenario.empty()
-                          ? config::load_scenario_text(config::embedded_sim_world(),
-                                                       "<built-in scenarios/paper.yaml>")
-                          : config::load_scenario_file(c.sim.scenario);
-  if (!loaded) {
-    std::string text = "the simulated world's scenario is not valid:";
-    for (const auto& e : loaded.error()) text += "\n  " + e.to_string();
-    return Error{text};
-  }
-  sim::Scenario s = *loaded;
-  s.quad.start = c.trial.start;
-  s.quad.goal = c.trial.goal;
-  s.quad.radius = c.vehicle.radius;
-  s.hoop.radius = c.trial.hoop_radius;
-  s.hoop.tube_radius = c.trial.hoop_tube_radius;
-  s.task.start_threshold = c.trial.start_threshold;
-  s.task.passage_height = c.trial.passage_height;
-  return s;
-}
-
 Session::Session(const config::Config& config, const SessionOptions& options)
     : config_(config), options_(options) {}
 
@@ -119,7 +98,7 @@ Result<bool> Session::open(const std::string& socket) {
         std::string(uri::scheme_name(*link_uri)) + "://)"};
   }
   if (sim_mocap) {
-    const auto scenario = sim_world_scenario(config_);
+    const auto scenario = config::sim_world_scenario(config_);
     if (!scenario) return scenario.error();
     scenario_ = *scenario;
     world_ = std::make_unique<SimWorldTask>(scenario_, config_.vehicle.model,
@@ -154,7 +133,7 @@ Result<bool> Session::open(const std::string& socket) {
     mocap_ = std::move(mocap).value();
   }
 
-  const RuntimeLimits limits = runtime_limits(config_);
+  const RuntimeLimits limits = config::runtime_limits(config_);
   runtime_ = std::make_unique<FlightRuntime>(config::pipeline_settings(config_), limits, *link_,
                                              hooks_.get());
   if (options_.last_trial.number > 0) runtime_->seed_last_trial(options_.last_trial);

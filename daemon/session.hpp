@@ -24,11 +24,6 @@
 
 namespace hoop::daemon {
 
-// The simulated world of sim:// transports: the config's sim.scenario (or the built-in
-// scenarios/paper.yaml) with the config's start, goal, heights and radii put in, so that the
-// world is the site the config describes.
-Result<sim::Scenario> sim_world_scenario(const config::Config& config);
-
 struct SessionOptions {
   std::string config_name;  // for status and logs
   std::string socket;       // the control socket's path (config or --socket)

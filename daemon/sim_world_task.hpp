@@ -4,7 +4,7 @@
 // leave through one ring (world → ingest thread), setpoints arrive through another (radio
 // thread → world), and the simulated thrower throws when the daemon asks it to. The world is
 // not the flight software: it stands in for the room, so it may allocate (its queues) while
-// the flight threads may not. External poses the radio thread streams (daemon/pose_stream.hpp)
+// the flight threads may not. External poses the radio thread streams (core/flight/pose_stream.hpp)
 // go to the world's vehicle through a third ring, as SimWorld::send_pose.
 
 #include <atomic>

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "config/site.hpp"
 #include "core/sim/sim_world.hpp"
 #include "core/util/check.hpp"
 #include "daemon/virtual_scheduler.hpp"
@@ -91,14 +92,9 @@ class WorldRadio final : public SetpointSink {
 sim::TrialResult run_trial(const sim::Scenario& sc, const flight::PipelineSettings& settings,
                            const sim::RotorParams& rotors, std::uint64_t seed, int index,
                            const TrialOptions& options) {
-  HOOP_CHECK(
-      std::isfinite(options.link_loss) && options.link_loss > 0.0,
-      "link_loss = " << options.link_loss << " s (trial_options() fills it from the config)");
-  flight::PipelineSettings s = settings;
-  s.start = sc.quad.start;
-  s.goal = sc.quad.goal;
-  s.start_threshold = sc.task.start_threshold;
-  s.passage_height = sc.task.passage_height;
+  HOOP_CHECK(std::isfinite(options.link_loss) && options.link_loss > 0.0,
+             "link_loss = " << options.link_loss << " s (config::trial_settings() fills it)");
+  const flight::PipelineSettings s = config::flown_at_scenario_site(settings, sc);
 
   sim::SimWorld world(sc, s.vehicle, rotors, sim::trial_rng(seed, index));
   flight::FlightPipeline pipeline(s);
@@ -114,7 +110,8 @@ sim::TrialResult run_trial(const sim::Scenario& sc, const flight::PipelineSettin
   FirstException exceptions;
   ControlTask control(pipeline, exchange, radio, nullptr, nullptr, &exceptions);
   PlannerTask planner(replanner, exchange, options.compute_delay, s.control_period, &exceptions);
-  PoseStream poses(options.pose_stream);  // what the daemon's radio thread does, per 1 ms step
+  flight::PoseStream poses(
+      options.pose_stream);  // what the daemon's radio thread does, per 1 ms step
   // ... and what its link sets at connect: the Kalman filter, which fuses the poses.
   if (options.pose_stream.enabled)
     world.vehicle_firmware().select_estimator(static_cast<int>(firmware::Estimator::kKalman));

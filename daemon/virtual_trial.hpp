@@ -6,6 +6,7 @@
 
 #include <cstdint>
 
+#include "config/runtime_settings.hpp"
 #include "core/flight/pipeline_settings.hpp"
 #include "core/sim/crazyflie_plant.hpp"
 #include "core/sim/scenario.hpp"
@@ -13,25 +14,19 @@
 #include "core/sim/trial_result.hpp"
 #include "core/slq/slq_solver.hpp"
 #include "daemon/flight_tasks.hpp"
-#include "daemon/pose_stream.hpp"
 
 namespace hoop::daemon {
 
-// trial_options() (daemon/from_config.hpp) fills the config's values (the compute delay, the
-// pose stream, the link-loss time), which carry no default here: run_trial refuses them unset.
-struct TrialOptions {
-  slq::SlqSolver::Clock clock = nullptr;  // times the planner (the statistics; a measured delay)
-  ComputeDelay compute_delay;
+// What the config says (config::trial_settings(): the compute delay, the pose stream, the
+// link-loss time; run_trial refuses them unset), and what the caller wires in.
+struct TrialOptions : config::TrialSettings {
+  TrialOptions() = default;
+  explicit TrialOptions(const config::TrialSettings& settings) : config::TrialSettings(settings) {}
+  slq::SlqSolver::Clock clock = nullptr;     // times the planner (the statistics; a measured delay)
   sim::TrialRecording* recording = nullptr;  // filled when given (it allocates)
   // Dry runs: the vehicle holds its hover while the throw is tracked, predicted and
   // replanned; TrialResult::forecasts scores each replan's forecast against the true hoop.
   bool dry = false;
-  // The quad's mocap poses streamed to the vehicle's estimator, by the daemon's rule
-  // (daemon/pose_stream.hpp; transports.pose_rate_hz).
-  PoseStreamSettings pose_stream{};
-  // s of silence after which the daemon's link reports itself down (failsafes.link_loss): when
-  // a scenario's injected link loss reaches the link-lost failsafe.
-  double link_loss = NAN;
 };
 
 sim::TrialResult run_trial(const sim::Scenario& scenario, const flight::PipelineSettings& settings,

@@ -68,7 +68,7 @@ class VehicleLink {
   // One attitude setpoint at time `t` (daemon seconds).
   virtual void send(double t, const firmware::LegacySetpoint& setpoint) = 0;
   // One external pose (the quad as mocap measured it) for the vehicle's onboard estimator;
-  // only the newest not yet sent is kept. Which poses and how often: daemon/pose_stream.hpp.
+  // only the newest not yet sent is kept. Which poses and how often: core/flight/pose_stream.hpp.
   // Pure, like resume_airborne(): a wrapper that forgot to pass it on would starve the
   // estimator silently.
   virtual void send_pose(double t, const firmware::ExternalPose& pose) = 0;

@@ -25,6 +25,7 @@ if(HOOP_BUILD_TESTS)
     core/estimation/outlier_gate_test.cpp
     core/estimation/thrust_scale_test.cpp
     core/flight/crossing_time_test.cpp
+    core/flight/pose_stream_test.cpp
     core/flight/arming_checks_test.cpp
     core/flight/trial_commander_test.cpp
     core/flight/startup_test.cpp
@@ -71,6 +72,7 @@ if(HOOP_BUILD_TESTS)
     config/loader_test.cpp
     config/planner_settings_test.cpp
     config/scenario_loader_test.cpp
+    config/site_test.cpp
     config/text_util_test.cpp
     LABELS scenario
   )
@@ -142,7 +144,6 @@ if(HOOP_BUILD_TESTS)
     daemon/flight_log_reader_test.cpp
     daemon/status_keys_test.cpp
     daemon/flight_tasks_test.cpp
-    daemon/pose_stream_test.cpp
     daemon/firmware_check_test.cpp
     daemon/virtual_scheduler_test.cpp
     daemon/sim_world_task_test.cpp

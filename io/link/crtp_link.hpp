@@ -18,7 +18,7 @@
 //      is the safety net for a daemon that went quiet).
 //   3. the newest external pose given to send_pose() (CRTP localization, external pose:
 //      position and quaternion; a position-only one as the external position), once each.
-//      Which poses and how often is the caller's rule (daemon/pose_stream.hpp); the link
+//      Which poses and how often is the caller's rule (core/flight/pose_stream.hpp); the link
 //      neither repeats nor invents poses, so a mocap loss stops the stream.
 //   4. the trigger's parameter (notify_trigger), then the connect sequence's request
 //      (io/link/crtp_connect.hpp: protocol version, firmware version, params, pm.vbat log

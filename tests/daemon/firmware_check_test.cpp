@@ -1,6 +1,6 @@
 // The vehicle's firmware release at arming (core/flight/arming_checks.hpp, worded by its
 // word_refusal) against the packet-level Crazyflie, and the external-pose stream through the
-// runtime's ingest and radio threads (daemon/pose_stream.hpp).
+// runtime's ingest and radio threads (core/flight/pose_stream.hpp).
 
 #include <gtest/gtest.h>
 

@@ -9,6 +9,7 @@
 
 #include "config/loader.hpp"
 #include "config/planner_settings.hpp"
+#include "config/site.hpp"
 #include "daemon/flight_runtime.hpp"
 #include "daemon/rt/realtime_scheduler.hpp"
 #include "daemon/session.hpp"
@@ -58,7 +59,7 @@ bool wait_for(FlightRuntime& rt, State s) {
 TEST(RealtimeAllocation, AWholeTrialAllocatesNothingInTheFlightThreads) {
   const auto config = config::load_embedded_sim_config();
   ASSERT_TRUE(config);
-  const auto scenario = sim_world_scenario(*config);
+  const auto scenario = config::sim_world_scenario(*config);
   ASSERT_TRUE(scenario) << scenario.error().message;
   SimWorldTask world(*scenario, config->vehicle.model, config::rotor_params(config->vehicle), 3);
   SimMocapSource mocap(world);

@@ -11,6 +11,7 @@
 
 #include "config/loader.hpp"
 #include "config/planner_settings.hpp"
+#include "config/site.hpp"
 #include "daemon/session.hpp"
 
 namespace hoop::daemon {
@@ -34,7 +35,7 @@ struct Heard final : ExceptionSink {
 TEST(SimWorldTask, AnExceptionInTheWorldEndsItAndIsReported) {
   const auto config = config::load_embedded_sim_config();
   ASSERT_TRUE(config);
-  const auto scenario = sim_world_scenario(*config);
+  const auto scenario = config::sim_world_scenario(*config);
   ASSERT_TRUE(scenario) << scenario.error().message;
   SimWorldTask world(*scenario, config->vehicle.model, config::rotor_params(config->vehicle), 1);
   Heard heard;

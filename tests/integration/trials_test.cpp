@@ -84,9 +84,9 @@ TEST_F(Trials, AnIdealThrowInAPerfectWorldIsACleanCentredPass) {
   ideal.mocap.dropout_probability = ideal.mocap.degraded_dropout_probability = 0;
   ideal.radio.latency_s = sim::Distribution::fixed(0);
   ideal.radio.loss_probability = 0;
-  const sim::TrialResult t =
-      daemon::run_trial(ideal, config::pipeline_settings(config),
-                        config::rotor_params(config.vehicle), 1, 0, daemon::trial_options(config));
+  const sim::TrialResult t = daemon::run_trial(
+      ideal, config::pipeline_settings(config), config::rotor_params(config.vehicle), 1, 0,
+      daemon::TrialOptions(config::trial_settings(config)));
   EXPECT_EQ(t.score.outcome, sim::Outcome::kClean) << sim::to_string(t.score.reason);
   EXPECT_LT(t.score.error, 0.15) << t.score.error;
   EXPECT_GT(t.replans, 4);

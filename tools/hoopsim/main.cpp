@@ -20,9 +20,9 @@
 
 #include "config/loader.hpp"
 #include "config/planner_settings.hpp"
+#include "config/runtime_settings.hpp"
 #include "config/scenario_loader.hpp"
 #include "daemon/flight_log_reader.hpp"
-#include "daemon/from_config.hpp"
 #include "daemon/virtual_trial.hpp"
 #include "tools/hoopsim/flight_replay.hpp"
 #include "tools/hoopsim/plot/figure_files.hpp"
@@ -214,7 +214,7 @@ int run_trials(const Options& o) {
   const auto rotors = hoop::config::rotor_params(config->vehicle);
   // What the daemon's planner, radio thread and link would do with this config.
   const hoop::daemon::TrialOptions from_config =
-      hoop::daemon::trial_options(*config, o.measured_delay);
+      hoop::daemon::TrialOptions(hoop::config::trial_settings(*config, o.measured_delay));
   const hoop::daemon::ComputeDelay delay = from_config.compute_delay;
   if (!o.sweep.empty()) return run_sweep(o, settings, rotors, delay, from_config);
   const auto scenario = hoop::config::load_scenario_file(o.scenario);

@@ -14,8 +14,8 @@
 
 #include "config/loader.hpp"
 #include "config/planner_settings.hpp"
+#include "config/runtime_settings.hpp"
 #include "daemon/flight_runtime.hpp"
-#include "daemon/from_config.hpp"
 
 namespace {
 
@@ -65,7 +65,7 @@ void BM_ControlTick(benchmark::State& state) {
   const auto config = hoop::config::load_embedded_sim_config();
   NullLink link;
   FlightRuntime runtime(hoop::config::pipeline_settings(*config),
-                        hoop::daemon::runtime_limits(*config), link, nullptr);
+                        hoop::config::runtime_limits(*config), link, nullptr);
   double t = 0.0;
   auto step = [&] {
     std::atomic<bool> stop{false};

@@ -6,8 +6,8 @@
 
 #include "config/loader.hpp"
 #include "config/planner_settings.hpp"
+#include "config/runtime_settings.hpp"
 #include "config/scenario_loader.hpp"
-#include "daemon/from_config.hpp"
 #include "daemon/virtual_trial.hpp"
 #include "tests/tools/plot/paper_sized.hpp"
 #include "tests/tools/plot/raster.hpp"
@@ -200,7 +200,7 @@ TEST(ReplansFigure, ARecordedReRunIsTheSameTrial) {
   ASSERT_TRUE(sc) << sc.error().front().to_string();
   const auto settings = config::pipeline_settings(*config);
   const auto rotors = config::rotor_params(config->vehicle);
-  const daemon::TrialOptions options = daemon::trial_options(*config);
+  const daemon::TrialOptions options = daemon::TrialOptions(config::trial_settings(*config));
   const sim::TrialResult plain = daemon::run_trial(*sc, settings, rotors, 1, 2, options);
   sim::TrialRecording rec;
   daemon::TrialOptions recorded = options;

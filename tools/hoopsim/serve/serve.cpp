@@ -11,6 +11,7 @@
 
 #include "config/loader.hpp"
 #include "config/planner_settings.hpp"
+#include "config/site.hpp"
 #include "daemon/session.hpp"
 #include "io/link/udp_pipe.hpp"
 #include "io/monotonic_clock.hpp"
@@ -77,7 +78,7 @@ int run_serve(const ServeOptions& o) {
   if (!loaded) return fail(loaded.error());
   config::Config c = *loaded;
   if (!o.scenario.empty()) c.sim.scenario = o.scenario;
-  const auto scenario = daemon::sim_world_scenario(c);
+  const auto scenario = config::sim_world_scenario(c);
   if (!scenario) {
     return fail((o.scenario.empty() ? "" : "--scenario " + o.scenario + ": ") +
                 scenario.error().message);

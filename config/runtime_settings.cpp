@@ -1,18 +1,18 @@
-#include "daemon/from_config.hpp"
+#include "config/runtime_settings.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace hoop::daemon {
+namespace hoop::config {
 
-PoseStreamSettings pose_stream_settings(const config::Config& c) {
-  PoseStreamSettings p;
+flight::PoseStreamSettings pose_stream_settings(const Config& c) {
+  flight::PoseStreamSettings p;
   p.rate_hz = c.transports.pose_rate_hz;
   p.enabled = c.transports.stream_pose;
   return p;
 }
 
-RuntimeLimits runtime_limits(const config::Config& c) {
+RuntimeLimits runtime_limits(const Config& c) {
   RuntimeLimits limits;
   limits.hoop_radius = c.trial.hoop_radius;
   limits.tube_radius = c.trial.hoop_tube_radius;
@@ -27,12 +27,12 @@ RuntimeLimits runtime_limits(const config::Config& c) {
   return limits;
 }
 
-TrialOptions trial_options(const config::Config& c, bool measured_delay) {
-  TrialOptions o;
+TrialSettings trial_settings(const Config& c, bool measured_delay) {
+  TrialSettings o;
   o.compute_delay = {c.planner.compute_delay, measured_delay};
   o.pose_stream = pose_stream_settings(c);
   o.link_loss = c.failsafes.link_loss;
   return o;
 }
 
-}  // namespace hoop::daemon
+}  // namespace hoop::config

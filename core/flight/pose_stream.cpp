@@ -1,12 +1,12 @@
-// The external-pose stream's rule (daemon/pose_stream.hpp).
+// The external-pose stream's rule (core/flight/pose_stream.hpp).
 
-#include "daemon/pose_stream.hpp"
+#include "core/flight/pose_stream.hpp"
 
 #include <cmath>
 
 #include "core/util/check.hpp"
 
-namespace hoop::daemon {
+namespace hoop::flight {
 
 PoseStream::PoseStream(const PoseStreamSettings& settings)
     : enabled_(settings.enabled),
@@ -17,7 +17,7 @@ PoseStream::PoseStream(const PoseStreamSettings& settings)
   HOOP_CHECK(settings.max_age > 0.0, "pose max_age = " << settings.max_age);
 }
 
-void PoseStream::on_frame(double capture_time, const flight::BodyPose& quad) {
+void PoseStream::on_frame(double capture_time, const BodyPose& quad) {
   if (!quad.valid) {
     waiting_ = false;
     return;
@@ -50,4 +50,4 @@ std::optional<firmware::ExternalPose> PoseStream::due(double now) {
   return pose_;
 }
 
-}  // namespace hoop::daemon
+}  // namespace hoop::flight

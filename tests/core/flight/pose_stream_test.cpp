@@ -1,7 +1,7 @@
-// The external-pose stream's rule (daemon/pose_stream.hpp): every frame by default, a grid of
+// The external-pose stream's rule (core/flight/pose_stream.hpp): every frame by default, a grid of
 // the configured rate otherwise, only fresh and valid quad poses, each at most once.
 
-#include "daemon/pose_stream.hpp"
+#include "core/flight/pose_stream.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,14 +9,14 @@
 #include <stdexcept>
 #include <vector>
 
-#include "daemon/from_config.hpp"
+#include "config/runtime_settings.hpp"
 
-namespace hoop::daemon {
+namespace hoop::flight {
 namespace {
 
 // The config's defaults (transports.pose_rate_hz 0: every frame; stream_pose on), at `rate_hz`.
 PoseStreamSettings at_rate(double rate_hz = 0.0) {
-  PoseStreamSettings p = pose_stream_settings(config::Config{});
+  PoseStreamSettings p = config::pose_stream_settings(config::Config{});
   p.rate_hz = rate_hz;
   return p;
 }
@@ -118,4 +118,4 @@ TEST(PoseStream, RatesBelowTheMinimumAreRefused) {
 }
 
 }  // namespace
-}  // namespace hoop::daemon
+}  // namespace hoop::flight

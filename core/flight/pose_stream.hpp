@@ -18,10 +18,10 @@
 #include "core/firmware/external_pose.hpp"
 #include "core/flight/mocap_frame.hpp"
 
-namespace hoop::daemon {
+namespace hoop::flight {
 
-// pose_stream_settings() (daemon/from_config.hpp) fills the config's two; max_age has no key.
-// Unset, the rate is NaN (refused) and the stream off.
+// config::pose_stream_settings() (config/runtime_settings.hpp) fills the config's two; max_age has
+// no key. Unset, the rate is NaN (refused) and the stream off.
 struct PoseStreamSettings {
   double rate_hz = NAN;  // 0: every frame; else at least kMinRateHz (transports.pose_rate_hz)
   double max_age = 0.1;  // s from capture to send
@@ -36,8 +36,8 @@ class PoseStream {
 
   // Each mocap frame as it arrives (the newest replaces one not yet sent); a frame without a
   // valid quad pose withdraws the one waiting.
-  void on_frame(double capture_time, const flight::BodyPose& quad);
-  void on_frame(const flight::MocapFrame& frame) { on_frame(frame.capture_time, frame.quad); }
+  void on_frame(double capture_time, const BodyPose& quad);
+  void on_frame(const MocapFrame& frame) { on_frame(frame.capture_time, frame.quad); }
   // At `now`: the pose to send, if one is due (it is then taken).
   std::optional<firmware::ExternalPose> due(double now);
 
@@ -55,4 +55,4 @@ class PoseStream {
   std::uint64_t sent_ = 0, stale_ = 0;
 };
 
-}  // namespace hoop::daemon
+}  // namespace hoop::flight

@@ -1,0 +1,59 @@
+#pragma once
+// The config's values for the daemon's own settings: the runtime's limits, the external-pose
+// stream and a virtual-time trial's options. The core's settings are mapped in
+// config/planner_settings.hpp; these are the threads' and the trial runner's, declared here
+// beside their mapping so that every config-to-runtime mapping lives in config/. hoopd
+// (daemon/session.cpp) and hoopsim trials both map through here, so a virtual trial flies
+// what the daemon would with the same config, and the schema stays the one declaration of
+// each default: the structs below carry none of their own.
+
+#include <cmath>
+
+#include "config/schema.hpp"
+#include "core/flight/pose_stream.hpp"
+
+namespace hoop::config {
+
+// Unset, a number is NaN and the runtime refuses to be built on it; a count or a flag reads 0
+// or false (no rows, the timer's ticks only), which is no claim about the config's default.
+struct RuntimeLimits {
+  double hoop_radius = NAN;  // m: trial.hoop_radius
+  double tube_radius = NAN;  // m: trial.hoop_tube_radius, for scoring a crossing from mocap
+  double quad_radius = NAN;  // m: vehicle.radius
+  int telemetry_every = 0;   // control ticks per telemetry row; 0 = none (logging.*)
+  // Tick on every mocap frame (the control period is then the longest wait), or only on the
+  // control period's timer (scheduler.tick_on_mocap).
+  bool tick_on_mocap = false;
+  // The quad's mocap pose streamed to the vehicle's estimator (transports.pose_rate_hz).
+  flight::PoseStreamSettings pose_stream{};
+};
+
+// How long a solve takes in virtual time: a configured figure, or the solve's own measured
+// time (which needs the replanner's clock, and makes runs depend on the machine).
+struct ComputeDelay {
+  double seconds = NAN;  // planner.compute_delay
+  bool measured = false;
+};
+
+// What a virtual-time trial takes from the config; run_trial refuses it unset.
+struct TrialSettings {
+  ComputeDelay compute_delay;
+  // The quad's mocap poses streamed to the vehicle's estimator, by the daemon's rule
+  // (core/flight/pose_stream.hpp; transports.pose_rate_hz).
+  flight::PoseStreamSettings pose_stream{};
+  // s of silence after which the daemon's link reports itself down (failsafes.link_loss): when
+  // a scenario's injected link loss reaches the link-lost failsafe.
+  double link_loss = NAN;
+};
+
+// transports.pose_rate_hz and transports.stream_pose.
+flight::PoseStreamSettings pose_stream_settings(const Config& config);
+// trial.hoop_radius, trial.hoop_tube_radius, vehicle.radius, scheduler.tick_on_mocap, the pose
+// stream, and a telemetry row every round(control rate / logging.telemetry_rate_hz) ticks (none
+// without logging.directory or with a rate of 0).
+RuntimeLimits runtime_limits(const Config& config);
+// planner.compute_delay (`measured`: each solve's own time instead), the pose stream and
+// failsafes.link_loss.
+TrialSettings trial_settings(const Config& config, bool measured_delay = false);
+
+}  // namespace hoop::config

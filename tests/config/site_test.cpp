@@ -1,0 +1,109 @@
+// The one rule between a scenario and the config (config/site.hpp), and the daemon layer's
+// settings mapped from the config (config/runtime_settings.hpp).
+#include "config/site.hpp"
+
+#include <gtest/gtest.h>
+
+#include "config/loader.hpp"
+#include "config/planner_settings.hpp"
+#include "config/runtime_settings.hpp"
+#include "config/scenario_loader.hpp"
+
+namespace hoop::config {
+namespace {
+
+// A config whose site differs from scenarios/paper.yaml's in every key the rule names.
+Config moved_site() {
+  auto c = load_embedded_sim_config();
+  EXPECT_TRUE(c);
+  Config config = *c;
+  config.trial.start = {-1.5, 0.3, 1.8};
+  config.trial.goal = {1.2, 0.3, 1.9};
+  config.vehicle.radius = 0.07;
+  config.trial.hoop_radius = 0.3;
+  config.trial.hoop_tube_radius = 0.02;
+  config.trial.start_threshold = 1.2;
+  config.trial.passage_height = 1.7;
+  return config;
+}
+
+sim::Scenario paper() {
+  const auto s = load_scenario_text(embedded_sim_world(), "paper.yaml");
+  EXPECT_TRUE(s);
+  return *s;
+}
+
+TEST(Site, ADaemonsWorldIsPlacedAtTheConfigsSite) {
+  const Config c = moved_site();
+  const sim::Scenario original = paper();
+  const auto world = sim_world_scenario(c);
+  ASSERT_TRUE(world) << world.error().message;
+  EXPECT_EQ(world->quad.start, c.trial.start);
+  EXPECT_EQ(world->quad.goal, c.trial.goal);
+  EXPECT_EQ(world->quad.radius, 0.07);
+  EXPECT_EQ(world->hoop.radius, 0.3);
+  EXPECT_EQ(world->hoop.tube_radius, 0.02);
+  EXPECT_EQ(world->task.start_threshold, 1.2);
+  EXPECT_EQ(world->task.passage_height, 1.7);
+  // The throws, the sensors and the true vehicle stay the scenario's.
+  EXPECT_EQ(world->mocap.rate_hz, original.mocap.rate_hz);
+  EXPECT_EQ(world->hoop.release.apex_height.mean, original.hoop.release.apex_height.mean);
+  EXPECT_EQ(world->name, original.name);
+}
+
+TEST(Site, ATrialsFlightSoftwareIsToldTheScenariosSite) {
+  const Config c = moved_site();
+  const flight::PipelineSettings from_config = pipeline_settings(c);
+  const sim::Scenario s = paper();
+  const flight::PipelineSettings flown = flown_at_scenario_site(from_config, s);
+  EXPECT_EQ(flown.start, s.quad.start);
+  EXPECT_EQ(flown.goal, s.quad.goal);
+  EXPECT_EQ(flown.start_threshold, s.task.start_threshold);
+  EXPECT_EQ(flown.passage_height, s.task.passage_height);
+  EXPECT_NE(flown.passage_height, c.trial.passage_height);
+  // The rest is the config's.
+  EXPECT_EQ(flown.vehicle.mass, from_config.vehicle.mass);
+  EXPECT_EQ(flown.tracking.max_tilt_deg, from_config.tracking.max_tilt_deg);
+  EXPECT_EQ(flown.mocap_stale, from_config.mocap_stale);
+}
+
+TEST(Site, AnInvalidWorldSaysWhichScenarioAndWhy) {
+  Config c = moved_site();
+  c.sim.scenario = "/nonexistent/world.yaml";
+  const auto world = sim_world_scenario(c);
+  ASSERT_FALSE(world);
+  EXPECT_NE(world.error().message.find("the simulated world's scenario is not valid"),
+            std::string::npos);
+  EXPECT_NE(world.error().message.find("/nonexistent/world.yaml"), std::string::npos)
+      << world.error().message;
+}
+
+TEST(RuntimeSettings, TheDaemonsSettingsComeFromTheirKeys) {
+  Config c = moved_site();
+  c.transports.pose_rate_hz = 60;
+  c.transports.stream_pose = true;
+  c.scheduler.tick_on_mocap = true;
+  c.logging.directory = "/var/log/hoopd";
+  c.logging.telemetry_rate_hz = 50;
+  c.planner.compute_delay = 0.004;
+  c.failsafes.link_loss = 0.7;
+  const RuntimeLimits limits = runtime_limits(c);
+  EXPECT_EQ(limits.hoop_radius, 0.3);
+  EXPECT_EQ(limits.tube_radius, 0.02);
+  EXPECT_EQ(limits.quad_radius, 0.07);
+  EXPECT_TRUE(limits.tick_on_mocap);
+  EXPECT_EQ(limits.telemetry_every, 2) << "100 Hz control, a row at 50 Hz";
+  EXPECT_EQ(limits.pose_stream.rate_hz, 60.0);
+  EXPECT_TRUE(limits.pose_stream.enabled);
+  c.logging.directory.clear();
+  EXPECT_EQ(runtime_limits(c).telemetry_every, 0) << "no directory, no rows";
+
+  const TrialSettings trial = trial_settings(c, true);
+  EXPECT_EQ(trial.compute_delay.seconds, 0.004);
+  EXPECT_TRUE(trial.compute_delay.measured);
+  EXPECT_EQ(trial.link_loss, 0.7);
+  EXPECT_EQ(trial.pose_stream.rate_hz, 60.0);
+}
+
+}  // namespace
+}  // namespace hoop::config
