@@ -142,7 +142,8 @@ struct TransportConfig {
   // (hoopsim serve's thrower is hoopsim.throw); "" = none (a person throws).
   std::string trigger_param;
   // The quad's mocap pose streamed to the vehicle's Kalman filter as external pose: 0 = every
-  // mocap frame, else at most this rate, which must be at least 50 Hz (core/flight/pose_stream.hpp).
+  // mocap frame, else at most this rate, which must be at least 50 Hz
+  // (core/flight/pose_stream.hpp).
   double pose_rate_hz = 0.0;
   // false: no pose is streamed and the estimator is left as the vehicle has it (a positioning
   // deck of its own; or flying as the paper did, on the complementary filter).
