@@ -18,13 +18,17 @@ class FloorGuard {
   // Of the braking margin the decision counts on: the rest covers a fall that goes on growing
   // while the attitude comes upright, a decision taken a tick late, and a thrust scale learned
   // a little high. With 0.8, 3 of 1000 descent.yaml trials still hit the floor; with 0.7 none
-  // (clean 91.3 → 90.6 %).
-  static constexpr double kBrakeShare = 0.7;
+  // (clean 91.3 → 90.6 %). 0.65 with the reaction time below came with the 56° tilt limit:
+  // weak vehicles of scenarios/suite/mixed_*.yaml (thrust 0.85-0.95 of nominal, heavier,
+  // slower motors) hit the floor less often than at 52° (30 of 3000 against 35; with 0.7 and
+  // 0.25 s at 56°, 46), at no cost to descent.yaml (98.5 % against 97.5 % at 52°).
+  static constexpr double kBrakeShare = 0.65;
   // s counted at the fall's speed before the braking thrust acts: the attitude loop turning a
-  // 52° dash upright, the motors' lag (62.5 ms) and the radio. In a traced descent the tilt
+  // 52-56° dash upright, the motors' lag (62.5 ms) and the radio. In a traced descent the tilt
   // took 0.15 s to come back from 54° to 23° and the fall grew by 0.33 m/s meanwhile; with
-  // 0.2 s one trial of 40 came down to 9 cm, with 0.25 s the lowest is 18 cm.
-  static constexpr double kReactionTime = 0.25;
+  // 0.2 s one trial of 40 came down to 9 cm, with 0.25 s the lowest is 18 cm. From 56° the
+  // turn takes longer: 0.3 s.
+  static constexpr double kReactionTime = 0.3;
   // m above the geofence's floor to stop: the quad's own radius, the overshoot of the loop
   // turning from braking back to the plan, and the ground effect's first few centimetres.
   static constexpr double kClearance = 0.3;

@@ -29,8 +29,9 @@ struct TrackingGains {
   // Roll and pitch command limit. Beyond 44.4° the 0.4395 N of linear_0.120 no longer holds
   // the hover, and the loop's height-first rule (position_controller.cpp) takes the tilt back
   // whenever height is wanted: the rest is for a plan that dives (docs/configuration.md
-  // "Thrust and tilt limits": 52° against 44° took far_start.yaml from 77.5 to 93.5 % clean).
-  double max_tilt_deg = 52.0;
+  // "Thrust and tilt limits": 52° against 44° took far_start.yaml from 77.5 to 93.5 % clean,
+  // 56° against 52° from 94.3 to 95.7 % and descent.yaml from 97.5 to 98.8 %, 1000 trials).
+  double max_tilt_deg = 56.0;
   bool operator==(const TrackingGains&) const = default;
 };
 

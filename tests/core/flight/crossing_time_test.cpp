@@ -42,23 +42,23 @@ model::State at_rest(const Vector3d& position) {
   return x;
 }
 
-// The schema's defaults, the shipped vehicle's: 32 g, 0.43 N planned, 0.15 N least, 52°.
+// The schema's defaults, the shipped vehicle's: 32 g, 0.43 N planned, 0.15 N least, 56°.
 const ReachEnvelope kEnvelope = reach_envelope(hoop::testing::shipped_settings());
 
 TEST(ReachUsage, TheEnvelopeIsTheShippedVehicles) {
   EXPECT_DOUBLE_EQ(kEnvelope.mass, 0.032);
   EXPECT_DOUBLE_EQ(kEnvelope.thrust_max, 0.43);
   EXPECT_DOUBLE_EQ(kEnvelope.thrust_min, 0.15);
-  EXPECT_NEAR(kEnvelope.max_tilt * 180 / M_PI, 52.0, 1e-12);
+  EXPECT_NEAR(kEnvelope.max_tilt * 180 / M_PI, 56.0, 1e-12);
 }
 
 TEST(ReachUsage, MoreTimeNeedsLessAndNoTimeIsOutOfReach) {
   const auto hoop = thrown(2.5, 2.0);
   const model::State x = at_rest({-1, 0, 2.0});
   const double t_p = hoop.t_wp;
-  // 1 m level: with 1 s to go the tilt (13.5° of 52°) is the largest share, and within half;
-  // with 0.75 s (the paper's task) it is 24°, more, though still within half of 52°; 0.45 s
-  // needs 56°, more than all of it.
+  // 1 m level: with 1 s to go the tilt (13.5° of 56°) is the largest share, and within half;
+  // with 0.75 s (the paper's task) it is 24°, more, though still within half of 56°; 0.42 s
+  // needs 60°, more than all of it.
   const double roomy = reach_usage(x, t_p - 1.0, hoop, t_p, kEnvelope);
   const double paper = reach_usage(x, t_p - 0.75, hoop, t_p, kEnvelope);
   EXPECT_LE(roomy, CrossingTime::kUsageMax);
@@ -66,7 +66,7 @@ TEST(ReachUsage, MoreTimeNeedsLessAndNoTimeIsOutOfReach) {
               1e-9);
   EXPECT_GT(paper, roomy);
   EXPECT_LT(paper, 1.0);
-  EXPECT_GT(reach_usage(x, t_p - 0.45, hoop, t_p, kEnvelope), 1.0);
+  EXPECT_GT(reach_usage(x, t_p - 0.42, hoop, t_p, kEnvelope), 1.0);
   // Within the delay nothing the plan says moves the quad.
   EXPECT_EQ(reach_usage(x, t_p - 0.5 * kEnvelope.delay, hoop, t_p, kEnvelope),
             std::numeric_limits<double>::infinity());
