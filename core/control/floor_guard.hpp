@@ -21,7 +21,8 @@ class FloorGuard {
   // (clean 91.3 → 90.6 %). 0.65 with the reaction time below came with the 56° tilt limit:
   // weak vehicles of scenarios/suite/mixed_*.yaml (thrust 0.85-0.95 of nominal, heavier,
   // slower motors) hit the floor less often than at 52° (30 of 3000 against 35; with 0.7 and
-  // 0.25 s at 56°, 46), at no cost to descent.yaml (98.5 % against 97.5 % at 52°).
+  // 0.25 s at 56°, 46), for 0.3 % of descent.yaml's and far_start.yaml's clean crossings at
+  // 56° (98.8 → 98.5 %, 95.7 → 95.4 %; at 52° and 0.7, 0.25 s they were 97.5 and 94.3 %).
   static constexpr double kBrakeShare = 0.65;
   // s counted at the fall's speed before the braking thrust acts: the attitude loop turning a
   // 52-56° dash upright, the motors' lag (62.5 ms) and the radio. In a traced descent the tilt

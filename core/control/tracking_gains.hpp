@@ -30,7 +30,8 @@ struct TrackingGains {
   // the hover, and the loop's height-first rule (position_controller.cpp) takes the tilt back
   // whenever height is wanted: the rest is for a plan that dives (docs/configuration.md
   // "Thrust and tilt limits": 52° against 44° took far_start.yaml from 77.5 to 93.5 % clean,
-  // 56° against 52° from 94.3 to 95.7 % and descent.yaml from 97.5 to 98.8 %, 1000 trials).
+  // 56° with the floor guard's 0.65 and 0.3 s against 52° from 94.3 to 95.4 % and descent.yaml
+  // from 97.5 to 98.5 %, 1000 trials).
   double max_tilt_deg = 56.0;
   bool operator==(const TrackingGains&) const = default;
 };

@@ -1,7 +1,7 @@
 # A climb of 0.5 m from 1.5 m away to a 0.35 m hoop, with everything else varied at once.
-# Every factor that is a distribution in the format is drawn per trial across the whole of its
-# range in the suite (scenarios/suite/README.md, "mixed"); the geometry is fixed per file. Part
-# of the robustness suite; the format: scenarios/README.md.
+# Every factor that is a distribution in the format is drawn per trial across its range in the
+# suite (scenarios/suite/README.md, "mixed"); the geometry is fixed per file. Part of the
+# robustness suite; the format: scenarios/README.md.
 name: mixed_climb
 quad:
   start: [-1.5, 0.0, 1.5]

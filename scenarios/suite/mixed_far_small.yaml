@@ -1,7 +1,7 @@
 # A 0.3 m hoop 1.8 m away, a descent of 0.2 m, with everything else varied at once.
-# Every factor that is a distribution in the format is drawn per trial across the whole of its
-# range in the suite (scenarios/suite/README.md, "mixed"); the geometry is fixed per file. Part
-# of the robustness suite; the format: scenarios/README.md.
+# Every factor that is a distribution in the format is drawn per trial across its range in the
+# suite (scenarios/suite/README.md, "mixed"); the geometry is fixed per file. Part of the
+# robustness suite; the format: scenarios/README.md.
 name: mixed_far_small
 quad:
   start: [-1.8, 0.0, 2.2]

@@ -1,8 +1,9 @@
-# The paper's geometry (start 1 m from the plane, level at 2.0 m, a 0.44 m hoop) with the apex, the
-# throw, the lateral offset, the mocap's noise and latency, 5 % radio loss and the vehicle all varied at once.
-# Every factor that is a distribution in the format is drawn per trial across the whole of its
-# range in the suite (scenarios/suite/README.md, "mixed"); the geometry is fixed per file. Part
-# of the robustness suite; the format: scenarios/README.md.
+# The paper's geometry (start 1 m from the plane, level at 2.0 m, a 0.44 m hoop) with the
+# apex, the throw, the lateral offset, the mocap's noise and latency, 5 % radio loss and the
+# vehicle all varied at once.
+# Every factor that is a distribution in the format is drawn per trial across its range in the
+# suite (scenarios/suite/README.md, "mixed"); the geometry is fixed per file. Part of the
+# robustness suite; the format: scenarios/README.md.
 name: mixed_level
 quad:
   start: [-1.0, 0.0, 2.0]

@@ -81,8 +81,8 @@ TEST(Site, AnInvalidWorldSaysWhichScenarioAndWhy) {
 TEST(RuntimeSettings, TheDaemonsSettingsComeFromTheirKeys) {
   Config c = moved_site();
   c.transports.pose_rate_hz = 60;
-  c.transports.stream_pose = true;
-  c.scheduler.tick_on_mocap = true;
+  c.transports.stream_pose = false;
+  c.scheduler.tick_on_mocap = false;
   c.logging.directory = "/var/log/hoopd";
   c.logging.telemetry_rate_hz = 50;
   c.planner.compute_delay = 0.004;
@@ -91,10 +91,14 @@ TEST(RuntimeSettings, TheDaemonsSettingsComeFromTheirKeys) {
   EXPECT_EQ(limits.hoop_radius, 0.3);
   EXPECT_EQ(limits.tube_radius, 0.02);
   EXPECT_EQ(limits.quad_radius, 0.07);
-  EXPECT_TRUE(limits.tick_on_mocap);
+  EXPECT_FALSE(limits.tick_on_mocap);
   EXPECT_EQ(limits.telemetry_every, 2) << "100 Hz control, a row at 50 Hz";
   EXPECT_EQ(limits.pose_stream.rate_hz, 60.0);
-  EXPECT_TRUE(limits.pose_stream.enabled);
+  EXPECT_FALSE(limits.pose_stream.enabled);
+  c.transports.stream_pose = true;
+  c.scheduler.tick_on_mocap = true;
+  EXPECT_TRUE(runtime_limits(c).tick_on_mocap);
+  EXPECT_TRUE(runtime_limits(c).pose_stream.enabled);
   c.logging.directory.clear();
   EXPECT_EQ(runtime_limits(c).telemetry_every, 0) << "no directory, no rows";
 

@@ -176,7 +176,7 @@ TEST_F(Trials, ADiveToALowCrossingIsBrakedAboveTheFloor) {
     EXPECT_GT(t.lowest_height, 0.1) << "trial " << i;
     if (t.score.outcome == sim::Outcome::kClean) ++clean;
   }
-  EXPECT_GE(clean, 32);  // 80 %: braking must not cost the crossing (1000 trials: 90.6 %)
+  EXPECT_GE(clean, 32);  // 80 %: braking must not cost the crossing (1000 trials: 98.5 %)
 }
 
 }  // namespace

@@ -15,10 +15,10 @@ constexpr double kFloor = 0.3;
 TEST(FloorGuard, AFallTheMarginCannotStopAboveTheFloorMustBrake) {
   const FloorGuard guard(kFloor, kBrake);
   ASSERT_TRUE(guard.active());
-  // descent.yaml's crossing: 3 m/s down at 1.5 m leaves 1.5 − 0.75 − 0.3 = 0.45 m to stop in,
-  // where 3² / (2 × 0.7 × 3.9) = 1.6 m are needed.
+  // descent.yaml's crossing: 3 m/s down at 1.5 m leaves 1.5 − 0.9 − 0.3 = 0.3 m to stop in,
+  // where 3² / (2 × 0.65 × 3.9) = 1.8 m are needed.
   EXPECT_TRUE(guard.must_brake(1.5, -3.0));
-  // 1 m/s down there needs 0.18 m of the 0.95 m left.
+  // 1 m/s down there needs 0.20 m of the 0.9 m left.
   EXPECT_FALSE(guard.must_brake(1.5, -1.0));
   // Climbing or still, never; below the floor's height already, always while falling faster
   // than a touchdown.

@@ -113,7 +113,7 @@ TEST(ReachEnvelope, UnderALowerLimitTheRotorsCapFollowsIt) {
 
 // descent.yaml's task late in a low throw: 1 m across and 0.4 m down onto a hoop that has
 // fallen to 0.9 m, with 0.6 s to go. The fall the constant acceleration arrives with,
-// 2 × 0.4 / 0.52 = 1.5 m/s, could not be braked in the 24 cm left above the guard's floor:
+// 2 × 0.4 / 0.52 = 1.5 m/s, could not be braked in the 15 cm left above the guard's floor:
 // that share is the largest, where every other margin needs less than all of itself.
 TEST(ReachUsage, AFallTheFloorGuardCouldNotStopIsCountedAgainstItsBraking) {
   const auto hoop = thrown(1.9, 1.6);

@@ -91,7 +91,7 @@ tracking:                         # the 100 Hz position loop
   yaw_kp: 2                       # 1/s, yaw-rate command per rad of yaw error
   lookahead: 0                    # s ahead in the trajectory for the position and velocity tracked
   feedforward_lookahead: 0.03     # s ahead for the feed-forward attitude and thrust (attitude lag)
-  max_tilt_deg: 52                # deg, roll and pitch command limit
+  max_tilt_deg: 56                # deg, roll and pitch command limit
 
 trial:
   hoop_radius: 0.44               # m, radius of the hoop's centre line
