@@ -110,8 +110,8 @@ sim::TrialResult run_trial(const sim::Scenario& sc, const flight::PipelineSettin
   FirstException exceptions;
   ControlTask control(pipeline, exchange, radio, nullptr, nullptr, &exceptions);
   PlannerTask planner(replanner, exchange, options.compute_delay, s.control_period, &exceptions);
-  flight::PoseStream poses(
-      options.pose_stream);  // what the daemon's radio thread does, per 1 ms step
+  // What the daemon's radio thread does, per 1 ms step ...
+  flight::PoseStream poses(options.pose_stream);
   // ... and what its link sets at connect: the Kalman filter, which fuses the poses.
   if (options.pose_stream.enabled)
     world.vehicle_firmware().select_estimator(static_cast<int>(firmware::Estimator::kKalman));
