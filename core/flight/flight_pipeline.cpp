@@ -171,15 +171,13 @@ void FlightPipeline::enter(State from, State to) {
       // vehicle held): there is no motion of the reference's to brake.
       const control::Reference before =
           references_.at(from, last_tick_, flying_, settings_.goal, stats_.dry);
-      const bool followed =
-          estimator_.quad_position().has_sample() &&
-          (estimator_.quad_position().value() - before.position).norm() < kLandingFollowedWithin;
-      const Eigen::Vector3d asked = followed ? before.velocity : Eigen::Vector3d::Zero();
+      const bool seen = estimator_.quad_position().has_sample();
+      const Eigen::Vector3d here =
+          seen ? estimator_.quad_position().value() : references_.hold_point();
+      const bool followed = seen && (here - before.position).norm() < kLandingFollowedWithin;
       stats_.dry = false;
       landing_floor_at_ = -1.0;
-      references_.land(estimator_.quad_position().has_sample() ? estimator_.quad_position().value()
-                                                               : references_.hold_point(),
-                       asked);
+      references_.land(here, followed ? before.velocity : Eigen::Vector3d::Zero());
       break;
     }
     case State::kBlindDescent:

@@ -323,6 +323,12 @@ TEST(FlightRuntime, AtStartUpAFlyingVehicleWaitsForItsLinkWithinTheHold) {
   EXPECT_EQ(link.resumed, 1);
 }
 
+// The dry runs' throw: the hoop's centre height tau s after it leaves the hand at 1.1 m, rising
+// at 5 m/s.
+double thrown_hoop_height(double tau) {
+  return 1.1 + 5.0 * tau - 0.5 * 9.81 * tau * tau;
+}
+
 // Hovering at the start, then a dry-run trigger accepted at t (advanced by the ticks the
 // command waited for its answer).
 ::testing::AssertionResult dry_run_from_hover(Rig& rig, double& t) {
@@ -346,7 +352,7 @@ TEST(FlightRuntime, ADryRunRecordsEachReplansForecastAgainstTheHoopsPassage) {
   for (int i = 0; i < 300 && rig.runtime.snapshot().last_trial.number == 0; ++i) {
     const double tau = t - thrown;
     flight::MocapFrame f = frame(t, hover);
-    f.hoop.position = {0.0, 0.0, 1.1 + 5.0 * tau - 0.5 * 9.81 * tau * tau};
+    f.hoop.position = {0.0, 0.0, thrown_hoop_height(tau)};
     rig.feed({f});
     rig.tick(t += 0.01);
   }
@@ -373,13 +379,12 @@ TEST(FlightRuntime, TheTrialIsScoredOnBelievedPosesNotAMarkerSwap) {
   const Eigen::Vector3d hover = settings().start;
   ASSERT_TRUE(dry_run_from_hover(rig, t));
   const double thrown = t;
-  const auto height = [](double tau) { return 1.1 + 5.0 * tau - 0.5 * 9.81 * tau * tau; };
   bool swapped = false;
   for (int i = 0; i < 300 && rig.runtime.snapshot().last_trial.number == 0; ++i) {
     const double tau = t - thrown;
     flight::MocapFrame f = frame(t, hover);
-    f.hoop.position = {0.0, 0.0, height(tau)};
-    if (!swapped && tau > 0.6 && height(tau) < settings().passage_height + 0.2) {
+    f.hoop.position = {0.0, 0.0, thrown_hoop_height(tau)};
+    if (!swapped && tau > 0.6 && thrown_hoop_height(tau) < settings().passage_height + 0.2) {
       f.hoop.position.z() -= 0.5;
       swapped = true;
     }
