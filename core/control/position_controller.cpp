@@ -64,6 +64,12 @@ void PositionController::set_thrust_limit(double thrust_limit) {
   if (std::isfinite(thrust_limit) && thrust_limit > 0) thrust_max_ = thrust_limit;
 }
 
+void PositionController::set_integral(double integral) {
+  if (std::isfinite(integral)) {
+    integral_ = std::clamp(integral, -gains_.altitude.i_limit, gains_.altitude.i_limit);
+  }
+}
+
 void PositionController::set_thrust_floor(double thrust_floor) {
   if (std::isfinite(thrust_floor) && thrust_floor >= 0) thrust_min_ = thrust_floor;
 }

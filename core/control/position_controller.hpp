@@ -64,6 +64,9 @@ class PositionController {
   void set_floor_guard(double floor_height, double hover_thrust, double gravity);
   double thrust_limit() const { return thrust_max_; }
   double integral() const { return integral_; }
+  // Sets the altitude integral (N), clamped to its limit; a value that is not finite is
+  // ignored (called on the 100 Hz path, where nothing may throw).
+  void set_integral(double integral);
   const TrackingGains& gains() const { return gains_; }
 
  private:

@@ -446,7 +446,17 @@ control::AttitudeCommand FlightPipeline::step(double t) {
   if (learning_thrust(t)) {
     const double sent =
         thrust_scale_.scale() * c.thrust * std::cos(m.euler[0]) * std::cos(m.euler[1]);
-    thrust_scale_.update(tick_dt_, sent, settings_.vehicle.hover_thrust());
+    // What the scale learns it takes over from the altitude integral, with the thrust sent
+    // unchanged: the integral drains into the scale at the filter's rate instead of lingering.
+    // Left to unwind on its own, the integral a take-off wound up against the nominal scale
+    // outlived the hover: a vehicle 15 % stronger than nominal started its dash 4 cm low with
+    // the integral still taking thrust away, and climbed short (a 0.8 m climb, 400 trials:
+    // 82.5 → 92.8 % clean; vehicle_mismatch.yaml 99.0 → 99.8 %, 6.6 → 4.3 cm).
+    const double hover = settings_.vehicle.hover_thrust();
+    const double before = thrust_scale_.scale();
+    thrust_scale_.update(tick_dt_, sent, hover);
+    controller_.set_integral(before / thrust_scale_.scale() * (hover + controller_.integral()) -
+                             hover);
     stats_.thrust_scale = thrust_scale_.scale();
     controller_.set_thrust_limit(thrust_limit_ / thrust_scale_.scale());
   }

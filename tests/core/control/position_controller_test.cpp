@@ -81,6 +81,23 @@ TEST(PositionController, AltitudeErrorRaisesThrustAndTheIntegralIsClamped) {
   EXPECT_DOUBLE_EQ(far_above.thrust, 0.0);
 }
 
+// The integral set from outside (the thrust scale taking it over) stays within its clamp, and
+// a value that is not a number leaves it alone: the 100 Hz path never throws.
+TEST(PositionController, ASetIntegralIsClampedAndANonFiniteOneIgnored) {
+  TrackingGains g;
+  PositionController c(g, kThrustLimit);
+  c.set_integral(-0.01);
+  EXPECT_DOUBLE_EQ(c.integral(), -0.01);
+  const AttitudeCommand on_ref = c.update(at({0, 0, 2}), hover_reference({0, 0, 2}, 0, 0.31), 0.01);
+  EXPECT_NEAR(on_ref.thrust, 0.31 - 0.01, 1e-12) << "the integral is in the thrust";
+  c.set_integral(1.0);
+  EXPECT_DOUBLE_EQ(c.integral(), g.altitude.i_limit);
+  c.set_integral(-1.0);
+  EXPECT_DOUBLE_EQ(c.integral(), -g.altitude.i_limit);
+  c.set_integral(NAN);
+  EXPECT_DOUBLE_EQ(c.integral(), -g.altitude.i_limit);
+}
+
 // A quad far above its reference is not sent the firmware's motor cut: the floor holds its
 // attitude loop alive (a descent's plan asked for it, and the vehicle tumbled to 66°).
 TEST(PositionController, AQuadAboveItsReferenceKeepsTheThrustFloor) {
