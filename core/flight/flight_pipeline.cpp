@@ -451,7 +451,7 @@ control::AttitudeCommand FlightPipeline::step(double t) {
     // Left to unwind on its own, the integral a take-off wound up against the nominal scale
     // outlived the hover: a vehicle 15 % stronger than nominal started its dash 4 cm low with
     // the integral still taking thrust away, and climbed short (a 0.8 m climb, 400 trials:
-    // 82.5 → 92.8 % clean; vehicle_mismatch.yaml 99.0 → 99.8 %, 6.6 → 4.3 cm).
+    // 82.5 → 92.8 % clean; vehicle_mismatch.yaml, 1000: 99.4 → 99.9 %, 6.4 → 4.3 cm).
     const double hover = settings_.vehicle.hover_thrust();
     const double before = thrust_scale_.scale();
     thrust_scale_.update(tick_dt_, sent, hover);

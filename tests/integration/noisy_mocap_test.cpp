@@ -187,7 +187,7 @@ TEST(NoisyMocap, TheLearnedScaleIsTheMassAndThrustMismatchTogether) {
 // What the scale learns it takes over from the altitude integral. A take-off flown against the
 // nominal scale winds the integral up (a strong vehicle overshoots, a weak one lags); left to
 // unwind on its own (kp / ki = 4 s), it held these two corners 85-92 mm off their hover point
-// when the trial started, a second and a half into the hover, and took thrust from the dash
+// when the trial started, just over a second into the hover, and took thrust from the dash
 // (docs/performance.md). Drained into the scale they start within 50 mm (30-44 mm here).
 TEST(NoisyMocap, TheTrialStartsNearTheHoverPointOnAMismatchedVehicle) {
   for (const auto& [mass, thrust] : {std::pair{1.1, 0.85}, std::pair{0.9, 1.15}}) {
