@@ -9,6 +9,7 @@ add_executable(hoop_fault_tests
   process_faults_test.cpp
   trial_faults_test.cpp
   udp_relay.cpp
+  unbuffered_output.cpp
   world_truth.cpp
 )
 target_link_libraries(hoop_fault_tests PRIVATE hoop_control hoop_io GTest::gtest_main)
