@@ -122,6 +122,11 @@ void check_planner(const PlannerConfig& p, Reporter& report) {
            "commit window " + format_number(p.commit.window) +
                " s must be shorter than the horizon " + format_number(p.horizon) + " s");
   }
+  if (p.pass_speed_max < p.pass_speed) {
+    report({"planner.pass_speed_max", "planner.pass_speed"},
+           "pass_speed_max " + format_number(p.pass_speed_max) + " m/s is below pass_speed " +
+               format_number(p.pass_speed) + " m/s");
+  }
   if (p.solver.regularization_max < p.solver.regularization_min) {
     report({"planner.solver.regularization_max", "planner.solver.regularization_min"},
            "regularization_max " + format_number(p.solver.regularization_max) +

@@ -55,8 +55,11 @@ planner:
   rho: 1000                       # 1/s^2, sharpness of the waypoint's Gaussian time window
   hoop_velocity_match: 0.6        # 0..1, share of the hoop's in-plane velocity (its fall) the quad
                                   # matches at the crossing: timing errors then miss by less
-  pass_speed: 1.5                 # m/s, 0..10, the quad's velocity along the hoop's normal the
+  pass_speed: 1.5                 # m/s, 0..10, the least velocity along the hoop's normal the
                                   # waypoint asks for at the crossing
+  pass_speed_share: 0.7           # 0..1.5, the speed asked is this share of the one a steady
+                                  # acceleration to the crossing arrives with (0: pass_speed always)
+  pass_speed_max: 4               # m/s, 0..10, the most it asks
   compute_delay: 0.003            # s; simulation only: a replan is flown this long after it
                                   # was asked for (hoopsim trials --measured-delay: its solve time)
   integrator: constant_acceleration  # model discretization: constant_acceleration (fast) or rk4

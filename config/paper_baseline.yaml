@@ -8,6 +8,7 @@ planner:
   replan_period: 0.2              # s between replans
   iterations: 1                   # SLQ iterations per replan
   hoop_velocity_match: 0          # the paper flies level through the hoop
+  pass_speed_share: 0             # one pass speed for every crossing
   crossing: passage               # the paper's waypoint: the hoop at the passage height
   weights:
     W_p:

@@ -50,6 +50,8 @@ flight::PipelineSettings pipeline_settings(const Config& c) {
   s.replan_period = c.planner.replan_period;
   s.hoop_velocity_match = c.planner.hoop_velocity_match;
   s.pass_speed = c.planner.pass_speed;
+  s.pass_speed_share = c.planner.pass_speed_share;
+  s.pass_speed_max = c.planner.pass_speed_max;
   s.commit_after_replans = c.planner.commit.after_replans;
   s.commit_window = c.planner.commit.window;
   s.crossing = c.planner.crossing;

@@ -93,8 +93,12 @@ struct PlannerConfig {
   double rho = 1000.0;          // 1/s², sharpness of the waypoint's Gaussian time window
   // Fraction of the hoop's in-plane velocity (its fall) the quad matches at the crossing.
   double hoop_velocity_match = 0.6;
-  // The quad's velocity along the hoop's normal the waypoint asks for at the crossing.
-  double pass_speed = 1.5;  // m/s
+  // The quad's velocity along the hoop's normal the waypoint asks for at the crossing: a share
+  // of the speed a steady acceleration would arrive with, within [pass_speed, pass_speed_max]
+  // (core/flight/pass_speed.hpp); a share of 0 asks pass_speed of every crossing (the paper).
+  double pass_speed = 1.5;        // m/s
+  double pass_speed_share = 0.7;  // of the steady arrival speed
+  double pass_speed_max = 4.0;    // m/s
   // Virtual time: a plan requested at t is flown from the first control tick at or after
   // t + this (hoopsim trials --measured-delay uses each solve's measured time instead).
   double compute_delay = 0.003;  // s

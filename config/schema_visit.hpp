@@ -143,6 +143,8 @@ void visit(V& v, PlannerConfig& c) {
   v.number("rho", c.rho, positive_up_to(1e6), "1/s^2", kOptional);
   v.number("hoop_velocity_match", c.hoop_velocity_match, between(0.0, 1.0), "", kOptional);
   v.number("pass_speed", c.pass_speed, between(0.0, 10.0), "m/s", kOptional);
+  v.number("pass_speed_share", c.pass_speed_share, between(0.0, 1.5), "", kOptional);
+  v.number("pass_speed_max", c.pass_speed_max, between(0.0, 10.0), "m/s", kOptional);
   v.number("compute_delay", c.compute_delay, between(0.0, 1.0), "s", kOptional);
   v.choice("integrator", c.integrator, kIntegrators);
   v.choice("crossing", c.crossing, kCrossingRules);

@@ -13,6 +13,7 @@ add_library(hoop_core STATIC
   flight/reference_generator.cpp
   flight/replanner.cpp
   flight/crossing_time.cpp
+  flight/pass_speed.cpp
   flight/pose_stream.cpp
   estimation/outlier_gate.cpp
   estimation/thrust_scale.cpp

@@ -19,6 +19,8 @@ void check_settings(const PipelineSettings& s) {
   HOOP_CHECK(set(s.horizontal_velocity_factor),
              "horizontal_velocity_factor = " << s.horizontal_velocity_factor);
   HOOP_CHECK(set(s.pass_speed), "pass_speed = " << s.pass_speed);
+  HOOP_CHECK(set(s.pass_speed_share), "pass_speed_share = " << s.pass_speed_share);
+  HOOP_CHECK(set(s.pass_speed_max), "pass_speed_max = " << s.pass_speed_max);
   HOOP_CHECK(set(s.hoop_velocity_match), "hoop_velocity_match = " << s.hoop_velocity_match);
   HOOP_CHECK(set(s.start_threshold), "start_threshold = " << s.start_threshold);
   HOOP_CHECK(set(s.passage_height), "passage_height = " << s.passage_height);

@@ -38,6 +38,7 @@ Replanner::Replanner(const PipelineSettings& s, slq::SlqSolver::Clock clock)
       predictor_(predictor_settings(s)),
       crossing_(reach_envelope(s), s.start[2], s.passage_height),
       rule_(s.crossing),
+      pass_{s.pass_speed, s.pass_speed_share, s.pass_speed_max},
       solver_(s.vehicle, s.planner) {
   solver_.set_clock(clock);
 }
@@ -52,6 +53,7 @@ PlanOutcome Replanner::solve(const PlanRequest& request) {
     out.waypoint.t_wp =
         crossing_.choose(request.x0, request.t, *predicted, request.thrust_max, request.cold);
   }
+  out.waypoint.pass_speed = pass_speed(request.x0, request.t, out.waypoint, pass_);
   waypoint_.emplace(out.waypoint);
   slq::SlqProblem problem;
   problem.x0 = request.x0;

@@ -6,6 +6,7 @@
 
 #include "core/estimation/hoop_predictor.hpp"
 #include "core/flight/crossing_time.hpp"
+#include "core/flight/pass_speed.hpp"
 #include "core/flight/pipeline_settings.hpp"
 #include "core/flight/plan_request.hpp"
 #include "core/slq/slq_solver.hpp"
@@ -34,6 +35,7 @@ class Replanner final : public PlanSolver {
   estimation::HoopPredictor predictor_;
   CrossingTime crossing_;
   CrossingRule rule_;
+  PassSpeedRule pass_;
   std::optional<slq::ProjectileWaypoint> waypoint_;
   slq::SlqSolver solver_;
 };

@@ -156,6 +156,9 @@ const BrokenConfig kCases[] = {
      kBase + "planner:\n  solver:\n    regularization_min: 0.01\n    regularization_max: 0.001\n",
      {"t.yaml:11:5: planner.solver.regularization_max: regularization_max 0.001 is below "
       "regularization_min 0.01"}},
+    {"PassSpeedMaxBelowLeast",
+     kBase + "planner:\n  pass_speed: 2\n  pass_speed_max: 1.8\n",
+     {"t.yaml:10:3: planner.pass_speed_max: pass_speed_max 1.8 m/s is below pass_speed 2 m/s"}},
     {"TooManyKnots",
      kBase + "planner:\n  horizon: 12\n  step: 0.01\n",
      {"t.yaml:9:3: planner.horizon: horizon / step gives 1200 knots; expected 10..1000"}},

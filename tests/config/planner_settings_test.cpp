@@ -51,8 +51,8 @@ TEST(PlannerSettings, TheCrossingRuleReachesThePipeline) {
   EXPECT_EQ(pipeline_settings(*paper).crossing, flight::CrossingRule::kPassage);
 }
 
-// planner.pass_speed and trial.throw_timeout reach the pipeline; the shipped values are the
-// schema's defaults.
+// planner.pass_speed (with its share and most) and trial.throw_timeout reach the pipeline;
+// the shipped values are the schema's defaults.
 TEST(PlannerSettings, PassSpeedAndThrowTimeoutReachThePipeline) {
   const LoadResult shipped = load_config_file(std::string(HOOP_SOURCE_DIR) + "/config/sim.yaml");
   ASSERT_TRUE(shipped);
@@ -66,6 +66,16 @@ TEST(PlannerSettings, PassSpeedAndThrowTimeoutReachThePipeline) {
   ASSERT_TRUE(set) << set.error().front().to_string();
   EXPECT_EQ(pipeline_settings(*set).pass_speed, 2.25);
   EXPECT_EQ(pipeline_settings(*set).throw_timeout, 12.0);
+  // The pass speed's share and most, too.
+  EXPECT_EQ(pipeline_settings(*shipped).pass_speed_share, defaults.pass_speed_share);
+  EXPECT_EQ(pipeline_settings(*shipped).pass_speed_max, defaults.pass_speed_max);
+  std::string more = text;
+  more.replace(more.find("pass_speed_share: 0.7 "), 21, "pass_speed_share: 0.4");
+  more.replace(more.find("pass_speed_max: 4 "), 17, "pass_speed_max: 3");
+  const LoadResult shared = load_config_text(more, "shared.yaml");
+  ASSERT_TRUE(shared) << shared.error().front().to_string();
+  EXPECT_EQ(pipeline_settings(*shared).pass_speed_share, 0.4);
+  EXPECT_EQ(pipeline_settings(*shared).pass_speed_max, 3.0);
   text.replace(text.find("pass_speed: 2.25"), 16, "pass_speed: -1  ");
   const LoadResult bad = load_config_text(text, "bad.yaml");
   ASSERT_FALSE(bad);
@@ -93,6 +103,12 @@ TEST(PlannerSettings, UnsetPipelineSettingsAreRefusedByName) {
   EXPECT_EQ(refusal(s), "");
   s.replan_period = NAN;
   EXPECT_NE(refusal(s).find("replan_period = nan"), std::string::npos) << refusal(s);
+  s = pipeline_settings(site);
+  s.pass_speed_share = NAN;
+  EXPECT_NE(refusal(s).find("pass_speed_share = nan"), std::string::npos) << refusal(s);
+  s = pipeline_settings(site);
+  s.pass_speed_max = NAN;
+  EXPECT_NE(refusal(s).find("pass_speed_max = nan"), std::string::npos) << refusal(s);
   s = pipeline_settings(site);
   s.takeoff_timeout = NAN;
   EXPECT_NE(refusal(s).find("takeoff_timeout = nan"), std::string::npos) << refusal(s);

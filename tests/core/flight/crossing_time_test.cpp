@@ -251,5 +251,37 @@ TEST(Replanner, AimsAtTheReachableCrossingOrAtThePassageByTheRule) {
   }
 }
 
+// And its plan asks the pass speed of the rule (core/flight/pass_speed.hpp) at the crossing it
+// aims at: more than the least for a dash from 2 m, and the least with a share of 0.
+TEST(Replanner, AsksThePassSpeedOfItsRule) {
+  for (const double share : {0.7, 0.0}) {
+    PipelineSettings s = hoop::testing::shipped_settings();
+    s.start = {-2, 0, 2};
+    s.goal = {1, 0, 2};
+    s.pass_speed_share = share;
+    Replanner replanner(s);
+    const auto hoop = thrown(2.5, 2.0);
+    PlanRequest r;
+    r.t = hoop.t_wp - 1.0;
+    r.x0 = at_rest(s.start);
+    r.hoop = {r.t,
+              slq::ProjectileWaypoint::centre(hoop, r.t),
+              hoop.velocity - Vector3d(0, 0, kG * r.t),
+              {1, 0, 0}};
+    r.cold = true;
+    r.thrust_max = s.vehicle.thrust_max;
+    const PlanOutcome o = replanner.solve(r);
+    ASSERT_EQ(o.status, PlanStatus::kSolved);
+    const double expected =
+        pass_speed(r.x0, r.t, o.waypoint, {s.pass_speed, share, s.pass_speed_max});
+    EXPECT_DOUBLE_EQ(o.waypoint.pass_speed, expected);
+    if (share > 0) {
+      EXPECT_GT(o.waypoint.pass_speed, s.pass_speed + 0.5) << "2 m in about 1 s";
+    } else {
+      EXPECT_DOUBLE_EQ(o.waypoint.pass_speed, s.pass_speed);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hoop::flight

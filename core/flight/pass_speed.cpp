@@ -1,0 +1,30 @@
+#include "core/flight/pass_speed.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/util/check.hpp"
+
+namespace hoop::flight {
+
+namespace {
+constexpr double kLeastLead = 1e-3;  // s
+}  // namespace
+
+double pass_speed(const model::State& x, double t, const slq::ProjectileWaypoint::Params& hoop,
+                  const PassSpeedRule& rule) {
+  HOOP_CHECK(
+      std::isfinite(rule.least) && std::isfinite(rule.share) && std::isfinite(rule.most) &&
+          rule.least >= 0.0 && rule.share >= 0.0 && rule.most >= rule.least,
+      "pass speed least " << rule.least << ", share " << rule.share << ", most " << rule.most);
+  const double lead = hoop.t_wp - t;
+  if (!(lead >= kLeastLead)) return rule.least;
+  const Eigen::Vector3d centre = slq::ProjectileWaypoint::centre(hoop, hoop.t_wp);
+  const double distance = (centre - x.segment<3>(model::kPos)).dot(hoop.normal);
+  const double speed = x.segment<3>(model::kVel).dot(hoop.normal);
+  const double arrival = 2.0 * distance / lead - speed;
+  if (!std::isfinite(arrival)) return rule.least;
+  return std::clamp(rule.share * arrival, rule.least, rule.most);
+}
+
+}  // namespace hoop::flight

@@ -1,0 +1,124 @@
+#include "core/flight/pass_speed.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "core/flight/replanner.hpp"
+#include "tests/shipped_settings.hpp"
+
+namespace hoop::flight {
+namespace {
+
+using Eigen::Vector3d;
+
+// A hoop hanging still at (0, 0, 2) with its normal along x, crossed at t_wp = 1 s.
+slq::ProjectileWaypoint::Params hanging(double t_wp = 1.0) {
+  slq::ProjectileWaypoint::Params p;
+  p.position = {0, 0, 2};
+  p.gravity = 0.0;
+  p.normal = {1, 0, 0};
+  p.t_wp = t_wp;
+  p.t_passage = t_wp;
+  p.pass_speed = 1.5;
+  return p;
+}
+
+model::State state(const Vector3d& position, const Vector3d& velocity) {
+  model::State x = model::State::Zero();
+  x.segment<3>(model::kPos) = position;
+  x.segment<3>(model::kVel) = velocity;
+  return x;
+}
+
+const PassSpeedRule kRule{1.0, 0.7, 4.0};
+
+TEST(PassSpeed, IsAShareOfTheSteadyArrivalSpeed) {
+  // From rest 1 m before the hoop with 1 s to go, a steady acceleration (2 m/s^2) arrives at
+  // 2 m/s: 0.7 of it is 1.4.
+  EXPECT_NEAR(pass_speed(state({-1, 0, 2}, {0, 0, 0}), 0.0, hanging(), kRule), 1.4, 1e-12);
+  // Already moving at 1 m/s: 2 * 1 / 1 - 1 = 1 m/s, at a steady speed.
+  EXPECT_NEAR(pass_speed(state({-1, 0, 2}, {1, 0, 0}), 0.0, hanging(), kRule), 1.0, 1e-12);
+}
+
+TEST(PassSpeed, StaysPutAlongASteadyAcceleration) {
+  // Along the path from rest at -1.5 m accelerating at 3 m/s^2 for 1 s, every state asks the
+  // same: 0.7 of its 3 m/s arrival.
+  for (const double t : {0.0, 0.25, 0.5, 0.9}) {
+    const model::State x = state({-1.5 + 1.5 * t * t, 0.3, 2.4}, {3.0 * t, 0, -0.2});
+    EXPECT_NEAR(pass_speed(x, t, hanging(), kRule), 2.1, 1e-9) << "at t = " << t;
+  }
+}
+
+TEST(PassSpeed, CountsOnlyTheDistanceAlongTheNormal) {
+  // A hoop turned 90°: the normal is y, so the quad's 1 m along x is no part of its dash.
+  auto turned = hanging();
+  turned.normal = {0, 1, 0};
+  EXPECT_NEAR(pass_speed(state({-1, -2, 2}, {0, 0, 0}), 0.0, turned, kRule), 2.8, 1e-12);
+  // And a falling hoop is met where it will be: 1 m down at t_wp does not change the dash.
+  auto falling = hanging();
+  falling.velocity = {0, 0, -1};
+  EXPECT_NEAR(pass_speed(state({-1, 0, 2}, {0, 0, 0}), 0.0, falling, kRule), 1.4, 1e-12);
+  // Its drift along the normal does: 0.5 m further at t_wp is 3 m/s to arrive, 2.1 asked.
+  auto drifting = hanging();
+  drifting.velocity = {0.5, 0, 0};
+  EXPECT_NEAR(pass_speed(state({-1, 0, 2}, {0, 0, 0}), 0.0, drifting, kRule), 2.1, 1e-12);
+}
+
+TEST(PassSpeed, IsKeptWithinItsLeastAndMost) {
+  // 4 m in 1 s from rest is 8 m/s to arrive: 5.6 asked, held to 4.
+  EXPECT_DOUBLE_EQ(pass_speed(state({-4, 0, 2}, {0, 0, 0}), 0.0, hanging(), kRule), 4.0);
+  // 0.2 m in 1 s is 0.4 m/s to arrive: 0.28, raised to 1.
+  EXPECT_DOUBLE_EQ(pass_speed(state({-0.2, 0, 2}, {0, 0, 0}), 0.0, hanging(), kRule), 1.0);
+  // Past the hoop the arrival is negative: the least.
+  EXPECT_DOUBLE_EQ(pass_speed(state({0.5, 0, 2}, {1, 0, 0}), 0.0, hanging(), kRule), 1.0);
+  // A share of 0 asks the least of every crossing, as the paper did.
+  EXPECT_DOUBLE_EQ(pass_speed(state({-3, 0, 2}, {0, 0, 0}), 0.0, hanging(), {1.5, 0.0, 4.0}), 1.5);
+}
+
+TEST(PassSpeed, WithNoTimeLeftOrNoNumberItIsTheLeast) {
+  const model::State x = state({-1, 0, 2}, {0, 0, 0});
+  EXPECT_DOUBLE_EQ(pass_speed(x, 1.0, hanging(), kRule), 1.0);     // at t_wp
+  EXPECT_DOUBLE_EQ(pass_speed(x, 1.5, hanging(), kRule), 1.0);     // after it
+  EXPECT_DOUBLE_EQ(pass_speed(x, 0.9995, hanging(), kRule), 1.0);  // under 1 ms before it
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_DOUBLE_EQ(pass_speed(state({nan, 0, 2}, {0, 0, 0}), 0.0, hanging(), kRule), 1.0);
+  EXPECT_DOUBLE_EQ(pass_speed(x, nan, hanging(), kRule), 1.0);
+  EXPECT_DOUBLE_EQ(pass_speed(x, 0.0, hanging(nan), kRule), 1.0);
+}
+
+TEST(PassSpeed, RefusesARuleThatIsNoRule) {
+  const model::State x = state({-1, 0, 2}, {0, 0, 0});
+  using ::testing::HasSubstr;
+  using ::testing::ThrowsMessage;
+  EXPECT_THAT(
+      [&] {
+        pass_speed(x, 0.0, hanging(), {2.0, 0.7, 1.0});
+      },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("least 2, share 0.7, most 1")));
+  EXPECT_THAT(
+      [&] {
+        pass_speed(x, 0.0, hanging(), {1.0, -0.1, 4.0});
+      },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("share -0.1")));
+  EXPECT_THAT(
+      [&] {
+        pass_speed(x, 0.0, hanging(), {1.0, 0.7, INFINITY});
+      },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("most inf")));
+}
+
+// The replanner asks its plans for the rule's speed: the shipped one (1.5 m/s least, 0.7,
+// 4 m/s most), from the schema.
+TEST(PassSpeed, TheShippedRuleIsTheSchemas) {
+  const PipelineSettings s = hoop::testing::shipped_settings();
+  EXPECT_DOUBLE_EQ(s.pass_speed, 1.5);
+  EXPECT_DOUBLE_EQ(s.pass_speed_share, 0.7);
+  EXPECT_DOUBLE_EQ(s.pass_speed_max, 4.0);
+}
+
+}  // namespace
+}  // namespace hoop::flight
