@@ -23,7 +23,9 @@ struct HoopPredictorSettings {
   double gravity = 9.81;
   double horizontal_velocity_factor = 1.0;
   double passage_height = 2.0;  // m
-  double pass_speed = NAN;      // m/s along the normal at the crossing (required)
+  // m/s along the normal at the crossing (required): the least one, which the replanner
+  // raises to follow the dash (core/flight/pass_speed.hpp).
+  double pass_speed = NAN;
   double velocity_match = 0.0;  // fraction of the hoop's in-plane velocity to match (waypoint.hpp)
   // The velocity observer's lag τ = 1/(2π f_c) (s). A first-order low-pass follows a body in
   // free fall τ late, so its vertical speed reads g τ high (0.16 m/s at 10 Hz, which moves the

@@ -8,7 +8,9 @@
 namespace hoop::flight {
 
 namespace {
-constexpr double kLeastLead = 1e-3;  // s
+// s: under it 2 d / T is the division of two roundings (a plan's knot is 10 ms, and the commit
+// window stops replanning 50 ms before the crossing), so no speed is derived from it.
+constexpr double kLeastLead = 1e-3;
 }  // namespace
 
 double pass_speed(const model::State& x, double t, const slq::ProjectileWaypoint::Params& hoop,

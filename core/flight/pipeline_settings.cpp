@@ -18,9 +18,13 @@ void check_settings(const PipelineSettings& s) {
              "observer_max_gap = " << s.observer_max_gap);
   HOOP_CHECK(set(s.horizontal_velocity_factor),
              "horizontal_velocity_factor = " << s.horizontal_velocity_factor);
-  HOOP_CHECK(set(s.pass_speed), "pass_speed = " << s.pass_speed);
-  HOOP_CHECK(set(s.pass_speed_share), "pass_speed_share = " << s.pass_speed_share);
-  HOOP_CHECK(set(s.pass_speed_max), "pass_speed_max = " << s.pass_speed_max);
+  // The replanner asks pass_speed() (core/flight/pass_speed.hpp) with these at every solve:
+  // refused here, a bad rule never reaches it.
+  HOOP_CHECK(set(s.pass_speed) && s.pass_speed >= 0, "pass_speed = " << s.pass_speed);
+  HOOP_CHECK(set(s.pass_speed_share) && s.pass_speed_share >= 0,
+             "pass_speed_share = " << s.pass_speed_share);
+  HOOP_CHECK(set(s.pass_speed_max) && s.pass_speed_max >= s.pass_speed,
+             "pass_speed_max = " << s.pass_speed_max << " (pass_speed " << s.pass_speed << ")");
   HOOP_CHECK(set(s.hoop_velocity_match), "hoop_velocity_match = " << s.hoop_velocity_match);
   HOOP_CHECK(set(s.start_threshold), "start_threshold = " << s.start_threshold);
   HOOP_CHECK(set(s.passage_height), "passage_height = " << s.passage_height);

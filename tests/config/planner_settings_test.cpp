@@ -60,23 +60,23 @@ TEST(PlannerSettings, PassSpeedAndThrowTimeoutReachThePipeline) {
   EXPECT_EQ(pipeline_settings(*shipped).pass_speed, defaults.pass_speed);
   EXPECT_EQ(pipeline_settings(*shipped).throw_timeout, defaults.throw_timeout);
   std::string text(embedded_sim_config());
-  text.replace(text.find("pass_speed: 1.5 "), 15, "pass_speed: 2.25");
+  text.replace(text.find("pass_speed: 1.5 "), 15, "pass_speed: 1.75");
   text.replace(text.find("throw_timeout: 30 "), 17, "throw_timeout: 12");
   const LoadResult set = load_config_text(text, "set.yaml");
   ASSERT_TRUE(set) << set.error().front().to_string();
-  EXPECT_EQ(pipeline_settings(*set).pass_speed, 2.25);
+  EXPECT_EQ(pipeline_settings(*set).pass_speed, 1.75);
   EXPECT_EQ(pipeline_settings(*set).throw_timeout, 12.0);
   // The pass speed's share and most, too.
   EXPECT_EQ(pipeline_settings(*shipped).pass_speed_share, defaults.pass_speed_share);
   EXPECT_EQ(pipeline_settings(*shipped).pass_speed_max, defaults.pass_speed_max);
   std::string more = text;
   more.replace(more.find("pass_speed_share: 0.7 "), 21, "pass_speed_share: 0.4");
-  more.replace(more.find("pass_speed_max: 4 "), 17, "pass_speed_max: 3");
+  more.replace(more.find("pass_speed_max: 2 "), 17, "pass_speed_max: 3");
   const LoadResult shared = load_config_text(more, "shared.yaml");
   ASSERT_TRUE(shared) << shared.error().front().to_string();
   EXPECT_EQ(pipeline_settings(*shared).pass_speed_share, 0.4);
   EXPECT_EQ(pipeline_settings(*shared).pass_speed_max, 3.0);
-  text.replace(text.find("pass_speed: 2.25"), 16, "pass_speed: -1  ");
+  text.replace(text.find("pass_speed: 1.75"), 16, "pass_speed: -1  ");
   const LoadResult bad = load_config_text(text, "bad.yaml");
   ASSERT_FALSE(bad);
   EXPECT_EQ(bad.error().front().path, "planner.pass_speed") << bad.error().front().to_string();
@@ -109,6 +109,15 @@ TEST(PlannerSettings, UnsetPipelineSettingsAreRefusedByName) {
   s = pipeline_settings(site);
   s.pass_speed_max = NAN;
   EXPECT_NE(refusal(s).find("pass_speed_max = nan"), std::string::npos) << refusal(s);
+  s.pass_speed_max = 1.0;  // below the least, 1.5
+  EXPECT_NE(refusal(s).find("pass_speed_max = 1 (pass_speed 1.5)"), std::string::npos)
+      << refusal(s);
+  s = pipeline_settings(site);
+  s.pass_speed = -0.5;
+  EXPECT_NE(refusal(s).find("pass_speed = -0.5"), std::string::npos) << refusal(s);
+  s = pipeline_settings(site);
+  s.pass_speed_share = -0.5;
+  EXPECT_NE(refusal(s).find("pass_speed_share = -0.5"), std::string::npos) << refusal(s);
   s = pipeline_settings(site);
   s.takeoff_timeout = NAN;
   EXPECT_NE(refusal(s).find("takeoff_timeout = nan"), std::string::npos) << refusal(s);

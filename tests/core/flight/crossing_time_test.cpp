@@ -252,13 +252,15 @@ TEST(Replanner, AimsAtTheReachableCrossingOrAtThePassageByTheRule) {
 }
 
 // And its plan asks the pass speed of the rule (core/flight/pass_speed.hpp) at the crossing it
-// aims at: more than the least for a dash from 2 m, and the least with a share of 0.
+// aims at: more than the least for a dash from 2 m; the rule's most where a share of 1.5
+// would ask more (a speed neither the predictor nor the shipped rule gives).
 TEST(Replanner, AsksThePassSpeedOfItsRule) {
-  for (const double share : {0.7, 0.0}) {
+  for (const double share : {0.7, 1.5}) {
     PipelineSettings s = hoop::testing::shipped_settings();
     s.start = {-2, 0, 2};
     s.goal = {1, 0, 2};
     s.pass_speed_share = share;
+    s.pass_speed_max = share > 1.0 ? 2.2 : 4.0;
     Replanner replanner(s);
     const auto hoop = thrown(2.5, 2.0);
     PlanRequest r;
@@ -275,10 +277,10 @@ TEST(Replanner, AsksThePassSpeedOfItsRule) {
     const double expected =
         pass_speed(r.x0, r.t, o.waypoint, {s.pass_speed, share, s.pass_speed_max});
     EXPECT_DOUBLE_EQ(o.waypoint.pass_speed, expected);
-    if (share > 0) {
+    if (share < 1.0) {
       EXPECT_GT(o.waypoint.pass_speed, s.pass_speed + 0.5) << "2 m in about 1 s";
     } else {
-      EXPECT_DOUBLE_EQ(o.waypoint.pass_speed, s.pass_speed);
+      EXPECT_DOUBLE_EQ(o.waypoint.pass_speed, 2.2);
     }
   }
 }

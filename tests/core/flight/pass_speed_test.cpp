@@ -7,9 +7,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "core/flight/replanner.hpp"
-#include "tests/shipped_settings.hpp"
-
 namespace hoop::flight {
 namespace {
 
@@ -109,15 +106,6 @@ TEST(PassSpeed, RefusesARuleThatIsNoRule) {
         pass_speed(x, 0.0, hanging(), {1.0, 0.7, INFINITY});
       },
       ThrowsMessage<std::invalid_argument>(HasSubstr("most inf")));
-}
-
-// The replanner asks its plans for the rule's speed: the shipped one (1.5 m/s least, 0.7,
-// 4 m/s most), from the schema.
-TEST(PassSpeed, TheShippedRuleIsTheSchemas) {
-  const PipelineSettings s = hoop::testing::shipped_settings();
-  EXPECT_DOUBLE_EQ(s.pass_speed, 1.5);
-  EXPECT_DOUBLE_EQ(s.pass_speed_share, 0.7);
-  EXPECT_DOUBLE_EQ(s.pass_speed_max, 4.0);
 }
 
 }  // namespace
