@@ -221,6 +221,22 @@ TEST(CrossingTime, RefusesHeightsThatAreNotNumbersAndAnEnvelopeThatCannotHover) 
   EXPECT_THROW(CrossingTime(none, 2.0, 2.0), std::invalid_argument);
 }
 
+// A first (cold) plan request from rest at the settings' start, `lead` s before the hoop's
+// passage, the hoop observed on its projectile with its normal along x.
+PlanRequest cold_request_at_rest(const PipelineSettings& s,
+                                 const slq::ProjectileWaypoint::Params& hoop, double lead) {
+  PlanRequest r;
+  r.t = hoop.t_wp - lead;
+  r.x0 = at_rest(s.start);
+  r.hoop = {r.t,
+            slq::ProjectileWaypoint::centre(hoop, r.t),
+            hoop.velocity - Vector3d(0, 0, kG * r.t),
+            {1, 0, 0}};
+  r.cold = true;
+  r.thrust_max = s.vehicle.thrust_max;
+  return r;
+}
+
 // The planner task: with the rule `reachable` its plan aims at the moved crossing and says
 // where the passage is; with `passage` it aims at the passage, as the paper did.
 TEST(Replanner, AimsAtTheReachableCrossingOrAtThePassageByTheRule) {
@@ -231,15 +247,7 @@ TEST(Replanner, AimsAtTheReachableCrossingOrAtThePassageByTheRule) {
     s.crossing = rule;
     Replanner replanner(s);
     const auto hoop = thrown(2.5, 2.0);
-    PlanRequest r;
-    r.t = hoop.t_wp - 0.75;
-    r.x0 = at_rest(s.start);
-    r.hoop = {r.t,
-              slq::ProjectileWaypoint::centre(hoop, r.t),
-              hoop.velocity - Vector3d(0, 0, kG * r.t),
-              {1, 0, 0}};
-    r.cold = true;
-    r.thrust_max = s.vehicle.thrust_max;
+    const PlanRequest r = cold_request_at_rest(s, hoop, 0.75);
     const PlanOutcome o = replanner.solve(r);
     ASSERT_EQ(o.status, PlanStatus::kSolved);
     EXPECT_NEAR(o.waypoint.t_passage, hoop.t_wp, 1e-9);
@@ -263,15 +271,7 @@ TEST(Replanner, AsksThePassSpeedOfItsRule) {
     s.pass_speed_max = share > 1.0 ? 2.2 : 4.0;
     Replanner replanner(s);
     const auto hoop = thrown(2.5, 2.0);
-    PlanRequest r;
-    r.t = hoop.t_wp - 1.0;
-    r.x0 = at_rest(s.start);
-    r.hoop = {r.t,
-              slq::ProjectileWaypoint::centre(hoop, r.t),
-              hoop.velocity - Vector3d(0, 0, kG * r.t),
-              {1, 0, 0}};
-    r.cold = true;
-    r.thrust_max = s.vehicle.thrust_max;
+    const PlanRequest r = cold_request_at_rest(s, hoop, 1.0);
     const PlanOutcome o = replanner.solve(r);
     ASSERT_EQ(o.status, PlanStatus::kSolved);
     const double expected =
