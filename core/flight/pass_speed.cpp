@@ -8,8 +8,8 @@
 namespace hoop::flight {
 
 namespace {
-// s: under it 2 d / T is the division of two roundings (a plan's knot is 10 ms, and the commit
-// window stops replanning 50 ms before the crossing), so no speed is derived from it.
+// s: with less lead than this, 2 d / T divides by next to nothing. The commit window (50 ms)
+// ends replanning well before it, so only a request at or past the crossing meets it.
 constexpr double kLeastLead = 1e-3;
 }  // namespace
 
