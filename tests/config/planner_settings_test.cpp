@@ -61,21 +61,17 @@ TEST(PlannerSettings, PassSpeedAndThrowTimeoutReachThePipeline) {
   EXPECT_EQ(pipeline_settings(*shipped).throw_timeout, defaults.throw_timeout);
   std::string text(embedded_sim_config());
   text.replace(text.find("pass_speed: 1.5 "), 15, "pass_speed: 1.75");
+  EXPECT_EQ(pipeline_settings(*shipped).pass_speed_share, defaults.pass_speed_share);
+  EXPECT_EQ(pipeline_settings(*shipped).pass_speed_max, defaults.pass_speed_max);
   text.replace(text.find("throw_timeout: 30 "), 17, "throw_timeout: 12");
+  text.replace(text.find("pass_speed_share: 0.7 "), 21, "pass_speed_share: 0.4");
+  text.replace(text.find("pass_speed_max: 2 "), 17, "pass_speed_max: 3");
   const LoadResult set = load_config_text(text, "set.yaml");
   ASSERT_TRUE(set) << set.error().front().to_string();
   EXPECT_EQ(pipeline_settings(*set).pass_speed, 1.75);
   EXPECT_EQ(pipeline_settings(*set).throw_timeout, 12.0);
-  // The pass speed's share and most, too.
-  EXPECT_EQ(pipeline_settings(*shipped).pass_speed_share, defaults.pass_speed_share);
-  EXPECT_EQ(pipeline_settings(*shipped).pass_speed_max, defaults.pass_speed_max);
-  std::string more = text;
-  more.replace(more.find("pass_speed_share: 0.7 "), 21, "pass_speed_share: 0.4");
-  more.replace(more.find("pass_speed_max: 2 "), 17, "pass_speed_max: 3");
-  const LoadResult shared = load_config_text(more, "shared.yaml");
-  ASSERT_TRUE(shared) << shared.error().front().to_string();
-  EXPECT_EQ(pipeline_settings(*shared).pass_speed_share, 0.4);
-  EXPECT_EQ(pipeline_settings(*shared).pass_speed_max, 3.0);
+  EXPECT_EQ(pipeline_settings(*set).pass_speed_share, 0.4);
+  EXPECT_EQ(pipeline_settings(*set).pass_speed_max, 3.0);
   text.replace(text.find("pass_speed: 1.75"), 16, "pass_speed: -1  ");
   const LoadResult bad = load_config_text(text, "bad.yaml");
   ASSERT_FALSE(bad);
