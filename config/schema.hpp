@@ -98,10 +98,12 @@ struct PlannerConfig {
   // (core/flight/pass_speed.hpp); a share of 0 asks pass_speed of every crossing (the paper).
   double pass_speed = 1.5;        // m/s
   double pass_speed_share = 0.7;  // of the steady arrival speed
-  // 2 m/s: with a most of 2.5, 3 or 4 m/s a trial flown on mocap 50 ms late crossed at
-  // 4-5 m/s and its landing left the geofence (tests/faults/trial_faults_test.cpp); at 2 m/s
-  // it landed.
-  double pass_speed_max = 2.0;  // m/s
+  // 4 m/s: the combined-factor scenarios' best (docs/performance.md "Combined factors"). A
+  // crossing this fast is braked past the hoop with the loop's braking tilt
+  // (control::Reference::kBrakingTilt); without it a trial flown on mocap 50 ms late crossed at
+  // 4-5 m/s and its landing left the geofence (tests/faults/trial_faults_test.cpp), and the
+  // most had to be 2 m/s.
+  double pass_speed_max = 4.0;  // m/s
   // Virtual time: a plan requested at t is flown from the first control tick at or after
   // t + this (hoopsim trials --measured-delay uses each solve's measured time instead).
   double compute_delay = 0.003;  // s

@@ -8,10 +8,6 @@
 
 namespace hoop::control {
 
-namespace {
-constexpr double kTiltFloor = 10.0 * M_PI / 180.0;  // rad
-}  // namespace
-
 Reference hover_reference(const Eigen::Vector3d& position, double yaw, double hover_thrust) {
   Reference r;
   r.position = position;
@@ -111,15 +107,18 @@ AttitudeCommand PositionController::update(const Measurement& m, const Reference
   // Falling faster than the floor leaves room to brake: all of the limit, upright.
   const FloorGuard guard(guard_floor_,
                          FloorGuard::braking(thrust_max_, guard_hover_, guard_gravity_));
-  if (guard.must_brake(m.position[2], m.velocity[2])) {
-    wanted_vertical = std::max(wanted_vertical, thrust_max_);
-  }
+  const bool guard_braking = guard.must_brake(m.position[2], m.velocity[2]);
+  if (guard_braking) wanted_vertical = std::max(wanted_vertical, thrust_max_);
   // The tilt at which the limit still gives the vertical force wanted: beyond it the thrust
   // saturates and the height is what is lost (a climbing dash crossed the hoop low).
   const double commanded_tilt = std::acos(std::cos(out.roll) * std::cos(out.pitch));
   const double cos_allowed = std::clamp(wanted_vertical / thrust_max_, 0.0, 1.0);
-  // Never below 10°, where 1.5 % of the thrust is lost: a lateral error still gets an answer.
-  const double allowed_tilt = std::max(std::acos(cos_allowed), kTiltFloor);
+  // Never below the reference's least tilt: a lateral error still gets an answer. A fall the
+  // guard brakes keeps only the least of the dash's: the floor is nearer than the fence.
+  const double least =
+      guard_braking ? std::min(r.least_tilt, Reference::kHeightFirstTilt) : r.least_tilt;
+  const double allowed_tilt =
+      std::max(std::acos(cos_allowed), std::isfinite(least) ? least : Reference::kHeightFirstTilt);
   if (commanded_tilt > allowed_tilt && commanded_tilt > 0.0) {
     const double shrink = allowed_tilt / commanded_tilt;
     out.roll *= shrink;

@@ -6,6 +6,7 @@
 // encoding it as a Crazyflie setpoint is the wire layer's job. No allocation, no clocks.
 
 #include <Eigen/Core>
+#include <cmath>
 
 #include "core/control/attitude_command.hpp"
 #include "core/control/floor_guard.hpp"
@@ -22,6 +23,18 @@ struct Reference {
   double roll = 0.0;    // feed-forward, rad
   double pitch = 0.0;   // feed-forward, rad
   double yaw = 0.0;     // rad
+  // rad: the tilt a saturated thrust still leaves the horizontal loop (the height is what is
+  // given up beyond it). 10° loses 1.5 % of the thrust: in the dash the height comes first (a
+  // climbing dash crossed the hoop low). Past the crossing the fence comes first
+  // (kBrakingTilt).
+  double least_tilt = kHeightFirstTilt;
+
+  static constexpr double kHeightFirstTilt = 10.0 * M_PI / 180.0;
+  // 30° (13 % of the thrust): a 4 m/s crossing into a dive, on mocap 50 ms late, braked at
+  // under 3 m/s² with 10° and the landing after it left a 3 m fence; with 30° it stopped
+  // inside (tests/faults "delayed_50ms"). Raised in the dash instead, it cost the combined
+  // climbs 4 points of clean crossings (docs/performance.md).
+  static constexpr double kBrakingTilt = 30.0 * M_PI / 180.0;
 };
 
 // What the observers say.

@@ -69,17 +69,22 @@ control::Reference ReferenceGenerator::at(State state, double t, const slq::Plan
   switch (state) {
     case State::kTracking:
     case State::kCommitted:
-    case State::kGoalHover:
-      if (dry) return control::hover_reference(hold_, 0.0, hover_thrust_);  // held
-      if (flying.valid && t <= flying.time(flying.knots())) {
-        control::Reference r = control::reference_at(flying, t + lookahead_);
+    case State::kGoalHover: {
+      control::Reference r =
+          control::hover_reference(flying.valid ? goal : hold_, 0.0, hover_thrust_);
+      if (dry) {
+        r = control::hover_reference(hold_, 0.0, hover_thrust_);  // held
+      } else if (flying.valid && t <= flying.time(flying.knots())) {
+        r = control::reference_at(flying, t + lookahead_);
         const control::Reference ahead = control::reference_at(flying, t + feedforward_lookahead_);
         r.roll = ahead.roll;
         r.pitch = ahead.pitch;
         r.thrust = ahead.thrust;
-        return r;
       }
-      return control::hover_reference(flying.valid ? goal : hold_, 0.0, hover_thrust_);
+      // Past the hoop, the fence comes before the height (control::Reference::least_tilt).
+      if (state == State::kGoalHover) r.least_tilt = control::Reference::kBrakingTilt;
+      return r;
+    }
     case State::kTakingOff: {
       const Eigen::Vector3d path = hold_ - takeoff_from_;
       const double length = path.norm();
@@ -99,6 +104,7 @@ control::Reference ReferenceGenerator::at(State state, double t, const slq::Plan
       control::Reference r = control::hover_reference(p, 0.0, hover_thrust_);
       r.velocity = m.velocity;
       if (p[2] <= 0.0) r.velocity[2] = 0.0;
+      r.least_tilt = control::Reference::kBrakingTilt;  // it brakes what it was doing
       return r;
     }
     default:

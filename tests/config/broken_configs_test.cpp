@@ -159,9 +159,9 @@ const BrokenConfig kCases[] = {
     {"PassSpeedMaxBelowLeast",
      kBase + "planner:\n  pass_speed: 2\n  pass_speed_max: 1.8\n",
      {"t.yaml:10:3: planner.pass_speed_max: pass_speed_max 1.8 m/s is below pass_speed 2 m/s"}},
-    {"PassSpeedAboveTheDefaultMost",  // valid before pass_speed_max (2 m/s) was a key
+    {"PassSpeedAboveTheDefaultMost",  // valid before pass_speed_max (4 m/s) was a key
      kBase + "planner:\n  pass_speed: 5\n",
-     {"t.yaml:9:3: planner.pass_speed: pass_speed_max 2 m/s is below pass_speed 5 m/s"}},
+     {"t.yaml:9:3: planner.pass_speed: pass_speed_max 4 m/s is below pass_speed 5 m/s"}},
     {"TooManyKnots",
      kBase + "planner:\n  horizon: 12\n  step: 0.01\n",
      {"t.yaml:9:3: planner.horizon: horizon / step gives 1200 knots; expected 10..1000"}},

@@ -65,7 +65,7 @@ TEST(PlannerSettings, PassSpeedAndThrowTimeoutReachThePipeline) {
   EXPECT_EQ(pipeline_settings(*shipped).pass_speed_max, defaults.pass_speed_max);
   text.replace(text.find("throw_timeout: 30 "), 17, "throw_timeout: 12");
   text.replace(text.find("pass_speed_share: 0.7 "), 21, "pass_speed_share: 0.4");
-  text.replace(text.find("pass_speed_max: 2 "), 17, "pass_speed_max: 3");
+  text.replace(text.find("pass_speed_max: 4 "), 17, "pass_speed_max: 3");
   const LoadResult set = load_config_text(text, "set.yaml");
   ASSERT_TRUE(set) << set.error().front().to_string();
   EXPECT_EQ(pipeline_settings(*set).pass_speed, 1.75);

@@ -146,6 +146,43 @@ TEST(PositionController, AFallTheFloorGuardCannotStopGetsTheWholeLimitUpright) {
   EXPECT_GT(guarded.update(m, r, 0.01).pitch, 45.0 * M_PI / 180.0);
 }
 
+// A saturated thrust leaves the horizontal loop the reference's least tilt: 10° in the dash
+// (the height first), 30° past the crossing (the fence first). A fall the floor guard brakes
+// keeps only 10°, whatever the reference asks.
+TEST(PositionController, ASaturatedThrustLeavesTheReferencesLeastTilt) {
+  const double hover = 0.032 * 9.81;
+  Reference r = hover_reference({-1.0, 0, 2.0}, 0.0, 0.31);  // 1 m behind, 0.6 m above
+  Measurement m = at({0.0, 0, 1.4});
+  m.velocity = {4.0, 0, -1.5};  // still running on, and falling
+  auto tilt = [](const AttitudeCommand& c) {
+    return std::acos(std::cos(c.roll) * std::cos(c.pitch));
+  };
+
+  PositionController dash(TrackingGains{}, kThrustLimit, 0.15);
+  const AttitudeCommand height_first = dash.update(m, r, 0.01);
+  EXPECT_DOUBLE_EQ(height_first.thrust, kThrustLimit) << "the vertical alone saturates it";
+  EXPECT_NEAR(tilt(height_first), Reference::kHeightFirstTilt, 1e-9);
+
+  r.least_tilt = Reference::kBrakingTilt;
+  PositionController braking(TrackingGains{}, kThrustLimit, 0.15);
+  const AttitudeCommand fence_first = braking.update(m, r, 0.01);
+  EXPECT_NEAR(tilt(fence_first), Reference::kBrakingTilt, 1e-9);
+  EXPECT_LT(fence_first.pitch, 0.0) << "braking, back towards the reference";
+
+  // A least tilt that is not a number is the dash's, not a fault on the 100 Hz path.
+  r.least_tilt = NAN;
+  PositionController unset(TrackingGains{}, kThrustLimit, 0.15);
+  EXPECT_NEAR(tilt(unset.update(m, r, 0.01)), Reference::kHeightFirstTilt, 1e-9);
+
+  // Low and falling fast: the guard's upright brake keeps its 10°.
+  r.least_tilt = Reference::kBrakingTilt;
+  m.position[2] = 0.5;
+  m.velocity[2] = -3.0;
+  PositionController guarded(TrackingGains{}, kThrustLimit, 0.15);
+  guarded.set_floor_guard(0.3, hover, 9.81);
+  EXPECT_NEAR(tilt(guarded.update(m, r, 0.01)), Reference::kHeightFirstTilt, 1e-9);
+}
+
 TEST(PositionController, TiltIsLimitedAndYawTakesTheShortWayRound) {
   TrackingGains g;
   g.max_tilt_deg = 20;

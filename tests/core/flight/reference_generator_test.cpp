@@ -143,5 +143,27 @@ TEST(ReferenceGenerator, ATrialFliesThePlanWithItsLookAheadsAndHoldsTheGoalAfter
   EXPECT_EQ(g.at(State::kHovering, 10.3, p, kGoal, false).position, kStart);
 }
 
+// Until the crossing a saturated thrust keeps the height (the least tilt 10°); from the goal
+// hover on, and in every landing, it keeps the braking (30°: control::Reference::least_tilt).
+TEST(ReferenceGenerator, PastTheCrossingTheReferenceKeepsTheBrakingTilt) {
+  ReferenceGenerator g(kStart, kHover, 0.02, 0.05);
+  const slq::Plan p = moving();
+  for (const State s : {State::kTracking, State::kCommitted, State::kHovering, State::kTakingOff}) {
+    EXPECT_DOUBLE_EQ(g.at(s, 10.3, p, kGoal, false).least_tilt,
+                     control::Reference::kHeightFirstTilt)
+        << trial::to_string(s);
+  }
+  EXPECT_DOUBLE_EQ(g.at(State::kGoalHover, 10.3, p, kGoal, false).least_tilt,
+                   control::Reference::kBrakingTilt)
+      << "the plan's rest";
+  EXPECT_DOUBLE_EQ(g.at(State::kGoalHover, 11.5, p, kGoal, false).least_tilt,
+                   control::Reference::kBrakingTilt)
+      << "the goal's hover";
+  g.land({0.5, 0.0, 1.8}, {3.0, 0.0, -1.0});
+  g.stamp(State::kLanding, 10.0);
+  EXPECT_DOUBLE_EQ(g.at(State::kLanding, 10.2, p, kGoal, false).least_tilt,
+                   control::Reference::kBrakingTilt);
+}
+
 }  // namespace
 }  // namespace hoop::flight

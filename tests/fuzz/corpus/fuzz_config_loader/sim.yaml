@@ -46,7 +46,7 @@ planner:
                                   # waypoint asks for at the crossing
   pass_speed_share: 0.7           # 0..1.5, the speed asked is this share of the one a steady
                                   # acceleration to the crossing arrives with (0: pass_speed always)
-  pass_speed_max: 2               # m/s, 0..10, the most it asks
+  pass_speed_max: 4               # m/s, 0..10, the most it asks
   compute_delay: 0.003            # s; simulation only: a replan is flown this long after it
                                   # was asked for (hoopsim trials --measured-delay: its solve time)
   integrator: constant_acceleration  # model discretization: constant_acceleration (fast) or rk4
