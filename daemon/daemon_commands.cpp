@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "daemon/control/status_keys.hpp"
+#include "io/status/status_keys.hpp"
 
 namespace hoop::daemon {
 

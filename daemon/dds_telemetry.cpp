@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/scoring/crossing_scorer.hpp"
-#include "daemon/control/status_keys.hpp"
+#include "io/status/status_keys.hpp"
 #include "daemon/rt/clock.hpp"
 #include "daemon/status_json.hpp"
 

@@ -16,7 +16,7 @@
 namespace hoop::daemon {
 
 // The hoopd/msg/State sample of `snapshot` and `link`, made from the status answer: each State
-// field that daemon/control/status_keys.hpp says a status key feeds takes that key's value in
+// field that io/status/status_keys.hpp says a status key feeds takes that key's value in
 // status_json() (ms as s), so the DDS State and `hoopctl status` cannot say different things;
 // the DDS-only fields (daemon_time, armed, flying) come from the snapshot. Throws for a
 // described key the answer lacks, or a described DDS field this does not fill (one added to

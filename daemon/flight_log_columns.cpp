@@ -5,7 +5,7 @@
 #include <cmath>
 #include <iterator>
 
-#include "daemon/control/status_keys.hpp"
+#include "io/status/status_keys.hpp"
 
 namespace hoop::daemon {
 

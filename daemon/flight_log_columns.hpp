@@ -21,7 +21,7 @@ struct FlightLogColumn {
   std::string name;
   std::string unit;     // "" for a count, a flag or a name
   std::string meaning;  // one line, for the docs
-  // The status key that reports the same fact (daemon/control/status_keys.hpp), whose unit and
+  // The status key that reports the same fact (io/status/status_keys.hpp), whose unit and
   // meaning the column takes; "" when the status has none.
   std::string status;
   bool text = false;  // a name (the state, the fault), not a number

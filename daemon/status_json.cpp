@@ -3,13 +3,13 @@
 #include <cmath>
 
 #include "core/scoring/crossing_scorer.hpp"
-#include "daemon/control/status_keys.hpp"
+#include "io/status/status_keys.hpp"
 
 namespace hoop::daemon {
 
 namespace {
 
-// Every key through the status description (daemon/control/status_keys.hpp).
+// Every key through the status description (io/status/status_keys.hpp).
 #define K(path) std::string(status::status_key(path))
 
 // Every duration summary has frame_to_link_us's members; the table describes each one's.

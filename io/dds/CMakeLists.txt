@@ -9,6 +9,15 @@ find_package(CycloneDDS 0.10 REQUIRED)
 # compile again; take its generated .c files into one static library instead. The IDL files
 # include each other ("std_msgs.idl"), hence INCLUDES; every file is regenerated when any
 # changes (idlc_generate's dependencies are all the FILES).
+# hoopd/msg/State is not among them: the build writes it from the status description
+# (io/status/state_idl.hpp) into hoopd_state.idl, here in the build tree.
+set(hoop_state_idl_file ${CMAKE_CURRENT_BINARY_DIR}/generated/hoopd_state.idl)
+add_custom_command(
+  OUTPUT ${hoop_state_idl_file}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+  COMMAND hoop_state_idl ${hoop_state_idl_file}
+  DEPENDS hoop_state_idl
+  COMMENT "Writing hoopd/msg/State's IDL from the status description")
 set(hoop_dds_idl
   idl/builtin_interfaces.idl
   idl/std_msgs.idl
@@ -16,6 +25,7 @@ set(hoop_dds_idl
   idl/nav_msgs.idl
   idl/motion_capture_tracking_interfaces.idl
   idl/hoopd_msgs.idl
+  ${hoop_state_idl_file}
 )
 idlc_generate(TARGET hoop_dds_idl FILES ${hoop_dds_idl}
               INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/idl

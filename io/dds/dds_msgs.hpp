@@ -14,6 +14,7 @@
 #include "builtin_interfaces.h"
 #include "geometry_msgs.h"
 #include "hoopd_msgs.h"
+#include "hoopd_state.h"
 #include "motion_capture_tracking_interfaces.h"
 #include "nav_msgs.h"
 #include "std_msgs.h"

@@ -3,7 +3,7 @@
 // decided, in the units the table names, and leaves what is unknown empty.
 
 #include "daemon/flight_log_columns.hpp"
-#include "daemon/control/status_keys.hpp"
+#include "io/status/status_keys.hpp"
 #include "tests/doc_table.hpp"
 
 #include <gtest/gtest.h>

@@ -1,16 +1,15 @@
-// The status description (daemon/control/status_keys.hpp) against what it describes: every key
+// The status description (io/status/status_keys.hpp) against what it describes: every key
 // a status, stats or trial answer carries is in it, every key it says is always there is, the
-// docs' table is the table, the DDS State message's fields are the ones it names and carry the
-// answer's values. (That
-// the writer and hoopctl name only described keys, the compiler holds.)
+// docs' table is the table, and the DDS State message's fields carry the answer's values.
+// (That the writer and hoopctl name only described keys, the compiler holds; that the message
+// has the described fields, the build does: tests/io/dds/state_idl_test.cpp.)
 
-#include "daemon/control/status_keys.hpp"
+#include "io/status/status_keys.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <set>
 #include <string>
 
@@ -129,37 +128,6 @@ TEST(StatusKeys, TheDocsListEveryKeyInOrder) {
       hoop::testing::doc_table_rows(std::string(HOOP_SOURCE_DIR) + "/docs/status.md");
   ASSERT_TRUE(table) << "docs/status.md";
   EXPECT_EQ(*table, expected) << "docs/status.md's key table should read:\n" << expected;
-}
-
-// hoopd/msg/State's fields (after its header) are the description's DDS names, no more, no
-// fewer: the JSON and the DDS message carry the same facts under names the table ties.
-TEST(StatusKeys, TheDdsStateFieldsAreTheDescribedOnes) {
-  std::ifstream in(std::string(HOOP_SOURCE_DIR) + "/io/dds/idl/hoopd_msgs.idl");
-  ASSERT_TRUE(in);
-  std::string line;
-  bool inside = false;
-  std::set<std::string> idl;
-  while (std::getline(in, line)) {
-    if (line.find("struct State_") != std::string::npos) {
-      inside = true;
-      continue;
-    }
-    if (!inside) continue;
-    if (line.find("};") != std::string::npos) break;
-    const auto semi = line.find(';');
-    if (semi == std::string::npos || line.find("Header_") != std::string::npos) continue;
-    const auto start = line.find_last_of(' ', semi) + 1;
-    idl.insert(line.substr(start, semi - start));
-  }
-  std::set<std::string> described;
-  for (const auto& k : kKeys) {
-    if (!k.dds.empty()) {
-      EXPECT_TRUE(described.insert(std::string(k.dds)).second) << k.dds;
-    }
-  }
-  for (const auto& k : status::kDdsOnly) described.insert(std::string(k.dds));
-  EXPECT_EQ(idl.size(), 9u);
-  EXPECT_EQ(idl, described);
 }
 
 // The DDS State is made from the status answer (daemon/dds_telemetry.hpp state_sample), field by

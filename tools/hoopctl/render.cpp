@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "daemon/control/status_keys.hpp"
+#include "io/status/status_keys.hpp"
 
 namespace hoop::hoopctl {
 
@@ -16,9 +16,9 @@ namespace {
 
 using io::Json;
 
-// Every key is read through the status description (daemon/control/status_keys.hpp): a key it
+// Every key is read through the status description (io/status/status_keys.hpp): a key it
 // does not describe does not compile. The hoop's object has the quad's members.
-#define K(path) ::hoop::daemon::status::status_key(path)
+#define K(path) ::hoop::status::status_key(path)
 static_assert(K("hoop.tracked") == K("quad.tracked") && K("hoop.age_ms") == K("quad.age_ms") &&
               K("hoop.position") == K("quad.position"));
 

@@ -5,9 +5,13 @@ hoop_test(hoop_dds_tests
   dds_pose_source_test.cpp
   dds_test_support.cpp
   ros_conversions_test.cpp
+  state_idl_test.cpp
   telemetry_publisher_test.cpp
 )
-target_link_libraries(hoop_dds_tests PRIVATE hoop_dds)
+target_link_libraries(hoop_dds_tests PRIVATE hoop_dds hoop_status)
+# The State IDL the build wrote (io/dds/CMakeLists.txt), to compare with the description's.
+target_compile_definitions(hoop_dds_tests PRIVATE
+                           HOOP_STATE_IDL="${PROJECT_BINARY_DIR}/io/dds/generated/hoopd_state.idl")
 
 # motion_capture_tracking's stand-in in a separate process (dds_pose_source_test.cpp).
 add_executable(hoop_dds_mocap_publisher mocap_publisher_main.cpp)

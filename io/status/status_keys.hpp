@@ -1,12 +1,14 @@
 #pragma once
 // The daemon's status, described once: every key of the control socket's `status`, `stats` and
 // `trial` answers (docs/status.md), with its unit and meaning, and for the keys the DDS `State`
-// message carries, that message's field (io/dds/idl/hoopd_msgs.idl, hoopd/msg/State). The
+// message carries, that message's field, its IDL type and its unit there: the build writes
+// hoopd/msg/State's IDL from this table (io/status/state_idl.hpp), so the message has exactly
+// these fields, in this order (kDdsOnly's, then kKeys'). The
 // writer (daemon/status_json.cpp) and hoopctl's reader (tools/hoopctl/render.cpp) name every
 // key through status_key(), which does not compile for a key this table lacks; the tests hold
 // the other directions: every key a status carries is here, every key here that is always
-// present is in it, the docs' table is this table, and the IDL's State fields are the ones
-// named here, in order (tests/daemon/status_keys_test.cpp). The DDS State sample takes each
+// present is in it, and the docs' table is this table (tests/daemon/status_keys_test.cpp). The
+// DDS State sample takes each
 // field's value from the answer's key named here (daemon/dds_telemetry.hpp state_sample).
 //
 // A path names a key from the answer's root: objects joined by '.', an array's elements by
@@ -16,47 +18,52 @@
 #include <array>
 #include <string_view>
 
-namespace hoop::daemon::status {
+namespace hoop::status {
 
 struct Key {
   std::string_view path;
-  std::string_view unit;      // "" for a flag, a count, a name or an object
-  std::string_view meaning;   // one line, for the docs
-  bool always = true;         // present in every answer that has its parent
-  std::string_view dds = {};  // the hoopd/msg/State field it feeds, if any
+  std::string_view unit;           // "" for a flag, a count, a name or an object
+  std::string_view meaning;        // one line, for the docs
+  bool always = true;              // present in every answer that has its parent
+  std::string_view dds = {};       // the hoopd/msg/State field it feeds, if any
+  std::string_view dds_type = {};  // that field's IDL type: boolean, double or string
+  std::string_view dds_unit = {};  // and its unit there ("" as for `unit`)
 };
 
 // State fields the DDS message has and the JSON does not (the sample's own time and two flags
 // the operator reads off `state`).
 inline constexpr std::array kDdsOnly{
-    Key{"(dds) daemon_time", "s", "daemon time of the sample", true, "daemon_time"},
-    Key{"(dds) armed", "", "the state is not Disarmed", true, "armed"},
-    Key{"(dds) flying", "", "a state in which the vehicle may be in the air", true, "flying"},
+    Key{"(dds) daemon_time", "s", "daemon time of the sample", true, "daemon_time", "double", "s"},
+    Key{"(dds) armed", "", "the state is not Disarmed", true, "armed", "boolean"},
+    Key{"(dds) flying", "", "a state in which the vehicle may be in the air", true, "flying",
+        "boolean"},
 };
 
 inline constexpr std::array kKeys{
-    Key{"state", "", "the trial state: Disarmed, Armed, TakingOff, Hovering, ...", true, "state"},
+    Key{"state", "", "the trial state: Disarmed, Armed, TakingOff, Hovering, ...", true, "state",
+        "string"},
     Key{"uptime_s", "s", "since hoopd started"},
     Key{"config", "", "the config file it runs, or the built-in one"},
     Key{"realtime.fifo", "", "the real-time threads run SCHED_FIFO"},
     Key{"realtime.memory_locked", "", "mlockall succeeded"},
     Key{"realtime.warnings", "", "what real-time setup could not do, one line each"},
     Key{"quad.tracked", "", "the quad's last believed pose is younger than failsafes.mocap_stale",
-        true, "mocap_fresh"},
+        true, "mocap_fresh", "boolean"},
     Key{"quad.age_ms", "ms", "age of the quad's last believed pose (null before the first)", true,
-        "mocap_age"},
+        "mocap_age", "double", "s"},
     Key{"quad.position", "m", "the quad's last believed position [x, y, z]"},
     Key{"hoop.tracked", "", "the hoop's last believed pose is younger than failsafes.mocap_stale"},
     Key{"hoop.age_ms", "ms", "age of the hoop's last believed pose (null before the first)"},
     Key{"hoop.position", "m", "the hoop's last believed position [x, y, z]"},
     Key{"link.uri", "", "transports.link"},
-    Key{"link.alive", "", "the vehicle answered within failsafes.link_loss", true, "link_alive"},
+    Key{"link.alive", "", "the vehicle answered within failsafes.link_loss", true, "link_alive",
+        "boolean"},
     Key{"link.quality", "", "share of packets acknowledged, 0 to 1 (null: not measured)", true,
-        "link_quality"},
+        "link_quality", "double"},
     Key{"link.sent", "", "setpoints sent"},
     Key{"link.lost", "", "setpoints the link knows were lost"},
     Key{"link.battery_v", "V", "the vehicle's battery as its link reported it (unknown until then)",
-        true, "battery_voltage"},
+        true, "battery_voltage", "double", "V"},
     Key{"link.received", "", "packets received from the vehicle"},
     Key{"link.retries", "", "radio retransmissions"},
     Key{"link.up_per_s", "1/s", "packets up to the vehicle, per second"},
@@ -152,8 +159,7 @@ consteval bool described(std::string_view path) {
 // The member name of the described key at `path` (its last segment), for writing or reading
 // it in its parent object. Does not compile for a path the table lacks.
 consteval std::string_view status_key(std::string_view path) {
-  if (!described(path))
-    throw "not a key of the status description (daemon/control/status_keys.hpp)";
+  if (!described(path)) throw "not a key of the status description (io/status/status_keys.hpp)";
   const auto dot = path.rfind('.');
   return dot == std::string_view::npos ? path : path.substr(dot + 1);
 }
@@ -164,7 +170,7 @@ consteval Key key(std::string_view path) {
   for (const Key& k : kKeys) {
     if (k.path == path) return k;
   }
-  throw "not a key of the status description (daemon/control/status_keys.hpp)";
+  throw "not a key of the status description (io/status/status_keys.hpp)";
 }
 
-}  // namespace hoop::daemon::status
+}  // namespace hoop::status
