@@ -14,9 +14,6 @@ flight::PoseStreamSettings pose_stream_settings(const Config& c) {
 
 RuntimeLimits runtime_limits(const Config& c) {
   RuntimeLimits limits;
-  limits.hoop_radius = c.trial.hoop_radius;
-  limits.tube_radius = c.trial.hoop_tube_radius;
-  limits.quad_radius = c.vehicle.radius;
   limits.tick_on_mocap = c.scheduler.tick_on_mocap;
   limits.pose_stream = pose_stream_settings(c);
   const double log_rate = c.logging.telemetry_rate_hz;
@@ -25,6 +22,16 @@ RuntimeLimits runtime_limits(const Config& c) {
           ? 0
           : std::max(1, static_cast<int>(std::lround(c.scheduler.control_rate_hz / log_rate)));
   return limits;
+}
+
+scoring::TrialFollowerSettings trial_scoring(const Config& c) {
+  scoring::TrialFollowerSettings s;
+  s.hoop_radius = c.trial.hoop_radius;
+  s.tube_radius = c.trial.hoop_tube_radius;
+  s.quad_radius = c.vehicle.radius;
+  s.gravity = c.vehicle.model.gravity;
+  s.passage_height = c.trial.passage_height;
+  return s;
 }
 
 TrialSettings trial_settings(const Config& c, bool measured_delay) {

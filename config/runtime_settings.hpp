@@ -11,16 +11,14 @@
 
 #include "config/schema.hpp"
 #include "core/flight/pose_stream.hpp"
+#include "core/scoring/trial_follower.hpp"
 
 namespace hoop::config {
 
 // Unset, a number is NaN and the runtime refuses to be built on it; a count or a flag reads 0
 // or false (no rows, the timer's ticks only), which is no claim about the config's default.
 struct RuntimeLimits {
-  double hoop_radius = NAN;  // m: trial.hoop_radius
-  double tube_radius = NAN;  // m: trial.hoop_tube_radius, for scoring a crossing from mocap
-  double quad_radius = NAN;  // m: vehicle.radius
-  int telemetry_every = 0;   // control ticks per telemetry row; 0 = none (logging.*)
+  int telemetry_every = 0;  // control ticks per telemetry row; 0 = none (logging.*)
   // Tick on every mocap frame (the control period is then the longest wait), or only on the
   // control period's timer (scheduler.tick_on_mocap).
   bool tick_on_mocap = false;
@@ -48,10 +46,12 @@ struct TrialSettings {
 
 // transports.pose_rate_hz and transports.stream_pose.
 flight::PoseStreamSettings pose_stream_settings(const Config& config);
-// trial.hoop_radius, trial.hoop_tube_radius, vehicle.radius, scheduler.tick_on_mocap, the pose
-// stream, and a telemetry row every round(control rate / logging.telemetry_rate_hz) ticks (none
-// without logging.directory or with a rate of 0).
+// scheduler.tick_on_mocap, the pose stream, and a telemetry row every round(control rate /
+// logging.telemetry_rate_hz) ticks (none without logging.directory or with a rate of 0).
 RuntimeLimits runtime_limits(const Config& config);
+// What a real trial is scored by from mocap: trial.hoop_radius, trial.hoop_tube_radius,
+// vehicle.radius, vehicle.gravity and trial.passage_height.
+scoring::TrialFollowerSettings trial_scoring(const Config& config);
 // planner.compute_delay (`measured`: each solve's own time instead), the pose stream and
 // failsafes.link_loss.
 TrialSettings trial_settings(const Config& config, bool measured_delay = false);

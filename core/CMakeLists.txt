@@ -12,6 +12,7 @@ add_library(hoop_core STATIC
   flight/pipeline_settings.cpp
   flight/reference_generator.cpp
   flight/replanner.cpp
+  flight/flight_software.cpp
   flight/crossing_time.cpp
   flight/pass_speed.cpp
   flight/pose_stream.cpp

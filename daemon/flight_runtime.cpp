@@ -18,23 +18,20 @@ constexpr std::int64_t kAnswerPollNs = 200'000;
 
 }  // namespace
 
-FlightRuntime::FlightRuntime(const flight::PipelineSettings& settings, const RuntimeLimits& limits,
+FlightRuntime::FlightRuntime(flight::FlightSoftware& flight, const RuntimeLimits& limits,
                              io::VehicleLink& link, TrialHooks* hooks, const rt::TimeSource& time)
     : time_(time),
-      settings_(settings),
+      flight_(flight),
+      pipeline_(flight.pipeline()),
       limits_(limits),
       link_(link),
       hooks_(hooks),
-      pipeline_(settings),
-      replanner_(settings, &rt::monotonic_ns),
-      channel_(settings.planner.knots),
+      channel_(pipeline_.settings().planner.knots),
       control_(pipeline_, channel_, *this, this, limits.tick_on_mocap ? &control_wake_ : nullptr,
                this),
       // Real time has already passed when the answer is posted: no modelled delay.
-      planner_(replanner_, channel_, ComputeDelay{0.0, false}, kPlannerPoll, this),
-      radio_(*this, limits.pose_stream),
-      trials_({limits.hoop_radius, limits.tube_radius, limits.quad_radius, settings.vehicle.gravity,
-               settings.passage_height}) {}
+      planner_(flight.replanner(), channel_, ComputeDelay{0.0, false}, kPlannerPoll, this),
+      radio_(*this, limits.pose_stream) {}
 
 void FlightRuntime::seed_last_trial(const TrialRecord& trial) {
   view_.last_trial = trial;
@@ -148,7 +145,7 @@ void FlightRuntime::before_tick(double now) {
   while (frames_.pop(r)) {
     newest_received_ns_ = r.received_ns;
     const flight::MocapFrame frame = from_record(r);
-    observe(frame, pipeline_.on_mocap(frame));
+    observe(frame, flight_.on_mocap(frame));
   }
   if (!started_) {
     // Nothing is sent until the pipeline knows whether the vehicle stands or flies.
@@ -169,10 +166,9 @@ CommandAck FlightRuntime::apply(const CommandMsg& m, double now) {
     const std::string_view why = hooks_->trigger_refusal();
     if (!why.empty()) return refuse(why);
   }
-  const auto next = pipeline_.command(event, m.dry);
+  const auto next = flight_.command(event, m.dry);
   if (!next) return refuse(next.error().reason);
   if (event == Event::kTrigger) {
-    trials_.begin(m.dry);
     if (hooks_) hooks_->on_trigger(now);
     trigger_pending_.store(true, std::memory_order_release);
   }
@@ -189,10 +185,6 @@ void FlightRuntime::observe(const flight::MocapFrame& f, flight::MocapEstimator:
   // trial is scored on the same poses, so a marker swap is no crossing or passage.
   if (taken.quad) keep(view_.quad, f.quad);
   if (taken.hoop) keep(view_.hoop, f.hoop);
-  if (taken.hoop) {
-    trials_.hoop(f.capture_time, f.hoop.position, f.hoop.attitude * Eigen::Vector3d::UnitX());
-  }
-  if (taken.quad) trials_.quad(f.capture_time, f.quad.position);
 }
 
 void FlightRuntime::send(double t, const firmware::LegacySetpoint& setpoint) {
@@ -206,11 +198,7 @@ void FlightRuntime::send(double t, const firmware::LegacySetpoint& setpoint) {
 
 void FlightRuntime::on_plan(const slq::Plan& plan) {
   if (!plan.valid || plan.knots() <= 0) return;
-  if (trials_.active() && pipeline_.waypoint()) {
-    const slq::ProjectileWaypoint& w = *pipeline_.waypoint();
-    trials_.forecast(plan.t0, w.passage_time(),
-                     slq::ProjectileWaypoint::centre(w.params(), w.passage_time()));
-  }
+  flight_.on_plan(plan);
   const int knots = plan.knots();
   const int stride = (knots + PlanPath::kPoints - 2) / (PlanPath::kPoints - 1);
   ++path_.number;
@@ -227,7 +215,7 @@ void FlightRuntime::on_plan(const slq::Plan& plan) {
 
 void FlightRuntime::after_tick(double now, const firmware::LegacySetpoint& setpoint) {
   // A trial that ended is recorded at once, so that `hoopctl trial` has it.
-  (void)trials_.follow(pipeline_.state(), now, pipeline_.stats().replans, view_.last_trial);
+  (void)flight_.after_tick(now, view_.last_trial);
 
   const flight::MocapEstimator& seen = pipeline_.estimator();
   auto body = [&](BodyStatus& b, const estimation::VelocityObserver& o, bool tracked) {

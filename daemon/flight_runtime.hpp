@@ -5,7 +5,9 @@
 // through a ring (ingest → control), plans through a LockFreePlanChannel, setpoints through a
 // ring (control → radio), commands and their answers through rings (control socket ↔
 // control), the state on a latest-value board. The schedulers and threads that run them are
-// the caller's (daemon/session.cpp); nothing here allocates after construction.
+// the caller's (daemon/session.cpp); so is the flight software itself (core/flight/
+// flight_software.hpp: the pipeline, the replanner and the trial's score), which the tasks run
+// and which this only carries to them. Nothing here allocates after construction.
 
 #include <array>
 #include <atomic>
@@ -14,9 +16,7 @@
 #include <string_view>
 
 #include "config/runtime_settings.hpp"
-#include "core/flight/flight_pipeline.hpp"
-#include "core/flight/replanner.hpp"
-#include "core/scoring/trial_follower.hpp"
+#include "core/flight/flight_software.hpp"
 #include "daemon/ack_reason.hpp"
 #include "daemon/flight_tasks.hpp"
 #include "daemon/frame_record.hpp"
@@ -129,11 +129,11 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
   // s: the link's service period; a setpoint wakes the radio thread at once.
   static constexpr double kRadioPeriod = 0.001;
 
-  // `time` stamps frames, times kills and bounds command(): the system's clock in the daemon,
-  // virtual time in tests. It must outlive the runtime.
-  FlightRuntime(const flight::PipelineSettings& settings, const RuntimeLimits& limits,
-                io::VehicleLink& link, TrialHooks* hooks,
-                const rt::TimeSource& time = rt::system_time());
+  // `flight` is run by the control task (the pipeline and the trial's score) and the planner
+  // task (the replanner); `time` stamps frames, times kills and bounds command(): the system's
+  // clock in the daemon, virtual time in tests. Both must outlive the runtime.
+  FlightRuntime(flight::FlightSoftware& flight, const RuntimeLimits& limits, io::VehicleLink& link,
+                TrialHooks* hooks, const rt::TimeSource& time = rt::system_time());
 
   Task& control_task() { return control_; }
   Task& planner_task() { return planner_; }
@@ -227,12 +227,11 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
   void observe(const flight::MocapFrame& frame, flight::MocapEstimator::Taken taken);
 
   const rt::TimeSource& time_;
-  flight::PipelineSettings settings_;
+  flight::FlightSoftware& flight_;
+  flight::FlightPipeline& pipeline_;  // flight_'s, for the control thread
   RuntimeLimits limits_;
   io::VehicleLink& link_;
   TrialHooks* hooks_;
-  flight::FlightPipeline pipeline_;
-  flight::Replanner replanner_;
   LockFreePlanChannel channel_;
   ControlTask control_;
   PlannerTask planner_;
@@ -267,7 +266,6 @@ class FlightRuntime final : private ControlHooks, private SetpointSink, private 
   ControlSnapshot view_;
   bool started_ = false;  // the pipeline's start_up() has decided: setpoints go out
   std::int64_t newest_received_ns_ = 0, consumed_received_ns_ = 0;
-  scoring::TrialFollower trials_;
 };
 
 }  // namespace hoop::daemon

@@ -134,8 +134,9 @@ Result<bool> Session::open(const std::string& socket) {
   }
 
   const RuntimeLimits limits = config::runtime_limits(config_);
-  runtime_ = std::make_unique<FlightRuntime>(config::pipeline_settings(config_), limits, *link_,
-                                             hooks_.get());
+  flight_ = std::make_unique<flight::FlightSoftware>(
+      config::pipeline_settings(config_), config::trial_scoring(config_), &rt::monotonic_ns);
+  runtime_ = std::make_unique<FlightRuntime>(*flight_, limits, *link_, hooks_.get());
   if (options_.last_trial.number > 0) runtime_->seed_last_trial(options_.last_trial);
 
   scheduler_ = std::make_unique<rt::RealtimeScheduler>(clock_, rt_.fifo_permitted);

@@ -57,6 +57,7 @@ class Session {
   std::unique_ptr<io::MocapSource> mocap_;
   std::unique_ptr<io::VehicleLink> link_;
   std::unique_ptr<TrialHooks> hooks_;
+  std::unique_ptr<flight::FlightSoftware> flight_;  // run by runtime_'s tasks
   std::unique_ptr<FlightRuntime> runtime_;
   std::unique_ptr<rt::RealtimeScheduler> scheduler_;
   std::unique_ptr<DaemonCommands> commands_;

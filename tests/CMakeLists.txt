@@ -35,6 +35,7 @@ if(HOOP_BUILD_TESTS)
     core/flight/failsafe_test.cpp
     core/flight/mocap_estimator_test.cpp
     core/flight/flight_pipeline_test.cpp
+    core/flight/flight_software_test.cpp
     core/estimation/velocity_observer_test.cpp
     core/math/euler_zyx_test.cpp
     core/model/quad_model_test.cpp

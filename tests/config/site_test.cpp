@@ -87,10 +87,14 @@ TEST(RuntimeSettings, TheDaemonsSettingsComeFromTheirKeys) {
   c.logging.telemetry_rate_hz = 50;
   c.planner.compute_delay = 0.004;
   c.failsafes.link_loss = 0.7;
+  c.vehicle.model.gravity = 9.79;
+  const scoring::TrialFollowerSettings scoring = trial_scoring(c);
+  EXPECT_EQ(scoring.hoop_radius, 0.3);
+  EXPECT_EQ(scoring.tube_radius, 0.02);
+  EXPECT_EQ(scoring.quad_radius, 0.07);
+  EXPECT_EQ(scoring.gravity, 9.79);
+  EXPECT_EQ(scoring.passage_height, 1.7);
   const RuntimeLimits limits = runtime_limits(c);
-  EXPECT_EQ(limits.hoop_radius, 0.3);
-  EXPECT_EQ(limits.tube_radius, 0.02);
-  EXPECT_EQ(limits.quad_radius, 0.07);
   EXPECT_FALSE(limits.tick_on_mocap);
   EXPECT_EQ(limits.telemetry_every, 2) << "100 Hz control, a row at 50 Hz";
   EXPECT_EQ(limits.pose_stream.rate_hz, 60.0);

@@ -21,7 +21,8 @@ using namespace testing;
 TEST(FlightRuntimeThreads, CommandsFromTwoThreadsAreEachAnsweredWithTheirOwnAnswer) {
   FakeLink link;
   link.alive = false;  // arming is refused (no mocap, no link); a landing on the ground too
-  FlightRuntime runtime(settings(), hoop::testing::shipped_limits(), link, nullptr);
+  flight::FlightSoftware flight = hoop::testing::flight_software(settings());
+  FlightRuntime runtime(flight, hoop::testing::shipped_limits(), link, nullptr);
   std::atomic<bool> stop{false};
   std::thread control([&] {
     const rt::TimeSource& time = rt::system_time();

@@ -69,7 +69,8 @@ TEST(RealtimeAllocation, AWholeTrialAllocatesNothingInTheFlightThreads) {
   // the failsafe would end the trial that the test needs to see through.
   flight::PipelineSettings settings = config::pipeline_settings(*config);
   settings.mocap_stale = 0.5;
-  FlightRuntime runtime(settings, hoop::testing::shipped_limits(), link, &thrower);
+  flight::FlightSoftware flight = hoop::testing::flight_software(settings);
+  FlightRuntime runtime(flight, hoop::testing::shipped_limits(), link, &thrower);
 
   Counted control(runtime.control_task()), planner(runtime.planner_task()),
       radio(runtime.radio_task()), room(world);

@@ -125,7 +125,9 @@ class TickingTime final : public rt::TimeSource {
 struct Rig {
   explicit Rig(FakeLink& l, RuntimeLimits limits = hoop::testing::shipped_limits(),
                TrialHooks* hooks = nullptr)
-      : link(l), runtime(settings(), limits, link, hooks, time) {}
+      : link(l),
+        flight(hoop::testing::flight_software(settings())),
+        runtime(flight, limits, link, hooks, time) {}
   // Frames through the ingest loop into the ring, then ticks of control and radio.
   void feed(std::deque<flight::MocapFrame> frames) {
     std::atomic<bool> stop{false};
@@ -164,6 +166,7 @@ struct Rig {
   }
   TickingTime time;
   FakeLink& link;
+  flight::FlightSoftware flight;
   FlightRuntime runtime;
 };
 

@@ -13,6 +13,15 @@ inline daemon::RuntimeLimits shipped_limits() {
   return config::runtime_limits(config::Config{});
 }
 
+// The flight software on `settings`, scored with the schema's hoop and vehicle radii (the
+// settings' own gravity and passage height). The replanner is untimed, as in virtual time.
+inline flight::FlightSoftware flight_software(const flight::PipelineSettings& settings) {
+  scoring::TrialFollowerSettings scoring = config::trial_scoring(config::Config{});
+  scoring.gravity = settings.vehicle.gravity;
+  scoring.passage_height = settings.passage_height;
+  return flight::FlightSoftware(settings, scoring);
+}
+
 inline daemon::TrialOptions shipped_trial_options() {
   return daemon::TrialOptions(config::trial_settings(config::Config{}));
 }

@@ -64,8 +64,9 @@ hoop::flight::MocapFrame frame(double t) {
 void BM_ControlTick(benchmark::State& state) {
   const auto config = hoop::config::load_embedded_sim_config();
   NullLink link;
-  FlightRuntime runtime(hoop::config::pipeline_settings(*config),
-                        hoop::config::runtime_limits(*config), link, nullptr);
+  hoop::flight::FlightSoftware flight(hoop::config::pipeline_settings(*config),
+                                      hoop::config::trial_scoring(*config));
+  FlightRuntime runtime(flight, hoop::config::runtime_limits(*config), link, nullptr);
   double t = 0.0;
   auto step = [&] {
     std::atomic<bool> stop{false};
