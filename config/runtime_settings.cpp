@@ -39,6 +39,7 @@ TrialSettings trial_settings(const Config& c, bool measured_delay) {
   o.compute_delay = {c.planner.compute_delay, measured_delay};
   o.pose_stream = pose_stream_settings(c);
   o.link_loss = c.failsafes.link_loss;
+  o.throw_delay = c.sim.throw_delay;
   return o;
 }
 

@@ -42,6 +42,8 @@ struct TrialSettings {
   // s of silence after which the daemon's link reports itself down (failsafes.link_loss): when
   // a scenario's injected link loss reaches the link-lost failsafe.
   double link_loss = NAN;
+  // s from the accepted trigger to the throw (sim.throw_delay), as under sim:// and serve.
+  double throw_delay = NAN;
 };
 
 // transports.pose_rate_hz and transports.stream_pose.
@@ -52,8 +54,8 @@ RuntimeLimits runtime_limits(const Config& config);
 // What a real trial is scored by from mocap: trial.hoop_radius, trial.hoop_tube_radius,
 // vehicle.radius, vehicle.gravity and trial.passage_height.
 scoring::TrialFollowerSettings trial_scoring(const Config& config);
-// planner.compute_delay (`measured`: each solve's own time instead), the pose stream and
-// failsafes.link_loss.
+// planner.compute_delay (`measured`: each solve's own time instead), the pose stream,
+// failsafes.link_loss and sim.throw_delay.
 TrialSettings trial_settings(const Config& config, bool measured_delay = false);
 
 }  // namespace hoop::config

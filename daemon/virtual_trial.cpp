@@ -13,10 +13,9 @@ namespace hoop::daemon {
 
 namespace {
 
-constexpr double kArmAt = 0.1;              // s: mocap has been flowing for a while
-constexpr double kSettleBeforeThrow = 0.5;  // s of hovering before the hoop is thrown
-constexpr double kAfterCrossing = 1.0;      // s flown after the crossing
-constexpr double kMaxTrial = 20.0;          // s, unless an injected fault's window is open
+constexpr double kArmAt = 0.1;          // s: mocap has been flowing for a while
+constexpr double kAfterCrossing = 1.0;  // s flown after the crossing
+constexpr double kMaxTrial = 20.0;      // s, unless an injected fault's window is open
 // s after an injected fault begins within which its failsafe must have ended the flight: a
 // landing from the geofence's top at 0.4 m/s takes under 10 s.
 constexpr double kFailsafeWindow = 15.0;
@@ -94,6 +93,8 @@ sim::TrialResult run_trial(const sim::Scenario& sc, const flight::PipelineSettin
                            const TrialOptions& options) {
   HOOP_CHECK(std::isfinite(options.link_loss) && options.link_loss > 0.0,
              "link_loss = " << options.link_loss << " s (config::trial_settings() fills it)");
+  HOOP_CHECK(std::isfinite(options.throw_delay) && options.throw_delay >= 0.0,
+             "throw_delay = " << options.throw_delay << " s (config::trial_settings() fills it)");
   const flight::PipelineSettings s = config::flown_at_scenario_site(settings, sc);
 
   sim::SimWorld world(sc, s.vehicle, rotors, sim::trial_rng(seed, index));
@@ -146,7 +147,7 @@ sim::TrialResult run_trial(const sim::Scenario& sc, const flight::PipelineSettin
           pipeline.on_vehicle(health);
 
           // The operator: arm and take off once (a trial that lands on a failsafe stays down),
-          // trigger once hovering, and throw the hoop a little later.
+          // trigger once hovering, and throw the hoop sim.throw_delay later.
           if (!armed && t >= kArmAt && pipeline.command(trial::Event::kArm)) {
             armed = true;
             (void)pipeline.command(trial::Event::kTakeoff);
@@ -154,7 +155,7 @@ sim::TrialResult run_trial(const sim::Scenario& sc, const flight::PipelineSettin
           scheduler.run_due(t);
           if (pipeline.state() == trial::State::kHovering && !world.thrown()) {
             (void)pipeline.command(trial::Event::kTrigger, options.dry);
-            const double release = t + kSettleBeforeThrow;
+            const double release = t + options.throw_delay;
             world.throw_hoop_at(release);
             fault.schedule(release);
           }

@@ -19,14 +19,18 @@ struct HoopObservation {
       Eigen::Vector3d::UnitX();  // plane normal (either sign); need not be unit
 };
 
+// Every number is required (NaN until set: flight::predictor_settings() maps the config's),
+// so that no default competes with the schema's; only the two below that are the caller's
+// model, not the config's, have one.
 struct HoopPredictorSettings {
-  double gravity = 9.81;
-  double horizontal_velocity_factor = 1.0;
-  double passage_height = 2.0;  // m
-  // m/s along the normal at the crossing (required): the least one, which the replanner
-  // raises to follow the dash (core/flight/pass_speed.hpp).
+  double gravity = NAN;                     // m/s²: vehicle.gravity
+  double horizontal_velocity_factor = NAN;  // planner.horizontal_velocity_factor
+  double passage_height = NAN;              // m: trial.passage_height
+  // m/s along the normal at the crossing: the least one, which the replanner raises to follow
+  // the dash (core/flight/pass_speed.hpp).
   double pass_speed = NAN;
-  double velocity_match = 0.0;  // fraction of the hoop's in-plane velocity to match (waypoint.hpp)
+  // Fraction of the hoop's in-plane velocity to match (waypoint.hpp): planner.hoop_velocity_match.
+  double velocity_match = NAN;
   // The velocity observer's lag τ = 1/(2π f_c) (s). A first-order low-pass follows a body in
   // free fall τ late, so its vertical speed reads g τ high (0.16 m/s at 10 Hz, which moves the
   // predicted crossing by tens of milliseconds); the hoop's acceleration is known, so the

@@ -87,6 +87,7 @@ TEST(RuntimeSettings, TheDaemonsSettingsComeFromTheirKeys) {
   c.logging.telemetry_rate_hz = 50;
   c.planner.compute_delay = 0.004;
   c.failsafes.link_loss = 0.7;
+  c.sim.throw_delay = 0.8;
   c.vehicle.model.gravity = 9.79;
   const scoring::TrialFollowerSettings scoring = trial_scoring(c);
   EXPECT_EQ(scoring.hoop_radius, 0.3);
@@ -110,6 +111,7 @@ TEST(RuntimeSettings, TheDaemonsSettingsComeFromTheirKeys) {
   EXPECT_EQ(trial.compute_delay.seconds, 0.004);
   EXPECT_TRUE(trial.compute_delay.measured);
   EXPECT_EQ(trial.link_loss, 0.7);
+  EXPECT_EQ(trial.throw_delay, 0.8);
   EXPECT_EQ(trial.pose_stream.rate_hz, 60.0);
 }
 

@@ -143,6 +143,26 @@ TEST_F(Trials, ALongComputeDelayMeansFewerPlans) {
   EXPECT_EQ(late.draw.hoop.position, quick.draw.hoop.position) << "the same trial";
 }
 
+// The hoop is thrown sim.throw_delay after the trigger, as under sim:// and hoopsim serve; a
+// delay left unset is refused by name.
+TEST_F(Trials, TheThrowComesTheConfigsDelayAfterTheTrigger) {
+  const auto settings = config::pipeline_settings(config);
+  const auto rotors = config::rotor_params(config.vehicle);
+  const sim::TrialResult soon =
+      daemon::run_trial(scenario, settings, rotors, 1, 0, hoop::testing::shipped_trial_options());
+  daemon::TrialOptions later = hoop::testing::shipped_trial_options();
+  later.throw_delay += 0.4;
+  const sim::TrialResult late = daemon::run_trial(scenario, settings, rotors, 1, 0, later);
+  EXPECT_NEAR(late.release_time - soon.release_time, 0.4, 1e-9);
+  later.throw_delay = NAN;
+  try {
+    (void)daemon::run_trial(scenario, settings, rotors, 1, 0, later);
+    FAIL() << "a trial without a throw delay was flown";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("throw_delay = nan"), std::string::npos) << e.what();
+  }
+}
+
 // Tuned for the task, not for the file: the same throws with the quad flying along y through a
 // hoop facing y (start and goal, and the hoop's yaw, turned by 90 degrees) must do as well.
 TEST_F(Trials, TheSameTaskTurnedNinetyDegreesDoesAsWell) {

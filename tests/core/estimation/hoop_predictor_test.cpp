@@ -14,11 +14,41 @@ using Eigen::Vector3d;
 
 constexpr double kG = 9.81;
 
-// The settings have no pass speed of their own (the config's planner.pass_speed is the one).
+// The settings have no numbers of their own (the config's are the ones): these tests' own.
 HoopPredictorSettings settings() {
   HoopPredictorSettings s;
+  s.gravity = kG;
+  s.horizontal_velocity_factor = 1.0;
+  s.passage_height = 2.0;
   s.pass_speed = 1.5;
+  s.velocity_match = 0.0;
   return s;
+}
+
+// A setting left unset is refused, naming it.
+TEST(HoopPredictor, RefusesEachSettingLeftUnset) {
+  EXPECT_NO_THROW(HoopPredictor{settings()});
+  const auto refusal = [](HoopPredictorSettings s) -> std::string {
+    try {
+      HoopPredictor p(s);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  HoopPredictorSettings s = settings();
+  s.gravity = NAN;
+  EXPECT_NE(refusal(s).find("gravity = nan"), std::string::npos) << refusal(s);
+  s = settings();
+  s.horizontal_velocity_factor = NAN;
+  EXPECT_NE(refusal(s).find("horizontal_velocity_factor = nan"), std::string::npos) << refusal(s);
+  s = settings();
+  s.passage_height = NAN;
+  EXPECT_NE(refusal(s).find("passage_height = nan"), std::string::npos) << refusal(s);
+  s = settings();
+  s.velocity_match = NAN;
+  EXPECT_NE(refusal(s).find("velocity_match = nan"), std::string::npos) << refusal(s);
+  EXPECT_NE(refusal(HoopPredictorSettings{}).find("gravity = nan"), std::string::npos);
 }
 
 Vector3d projectile(const Vector3d& p0, const Vector3d& v0, double t) {
