@@ -52,6 +52,7 @@ flight::PipelineSettings pipeline_settings(const Config& c) {
   s.pass_speed = c.planner.pass_speed;
   s.pass_speed_share = c.planner.pass_speed_share;
   s.pass_speed_max = c.planner.pass_speed_max;
+  s.reach_delay = c.planner.reach_delay;
   s.commit_after_replans = c.planner.commit.after_replans;
   s.commit_window = c.planner.commit.window;
   s.crossing = c.planner.crossing;

@@ -8,6 +8,7 @@ namespace hoop::config {
 flight::PoseStreamSettings pose_stream_settings(const Config& c) {
   flight::PoseStreamSettings p;
   p.rate_hz = c.transports.pose_rate_hz;
+  p.max_age = c.transports.pose_max_age;
   p.enabled = c.transports.stream_pose;
   return p;
 }

@@ -46,7 +46,7 @@ struct TrialSettings {
   double throw_delay = NAN;
 };
 
-// transports.pose_rate_hz and transports.stream_pose.
+// transports.pose_rate_hz, transports.pose_max_age and transports.stream_pose.
 flight::PoseStreamSettings pose_stream_settings(const Config& config);
 // scheduler.tick_on_mocap, the pose stream, and a telemetry row every round(control rate /
 // logging.telemetry_rate_hz) ticks (none without logging.directory or with a rate of 0).

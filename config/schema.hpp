@@ -107,6 +107,9 @@ struct PlannerConfig {
   // Virtual time: a plan requested at t is flown from the first control tick at or after
   // t + this (hoopsim trials --measured-delay uses each solve's measured time instead).
   double compute_delay = 0.003;  // s
+  // What the reachable crossing time counts on before a new plan moves the quad: the radio,
+  // the attitude loop and the motors' lag (core/flight/crossing_time.hpp).
+  double reach_delay = 0.08;  // s
   // The model's discretization in the planner: one evaluation per step, or RK4's four.
   slq::Integrator integrator = slq::Integrator::kConstantAcceleration;
   // The crossing a plan aims at: the passage, or the reachable time nearest it.
@@ -154,6 +157,9 @@ struct TransportConfig {
   // mocap frame, else at most this rate, which must be at least 50 Hz
   // (core/flight/pose_stream.hpp).
   double pose_rate_hz = 0.0;
+  // A pose captured longer ago than this when it could go out is not sent: the vehicle's
+  // filter would fuse it as if it were new (core/flight/pose_stream.hpp).
+  double pose_max_age = 0.1;  // s
   // false: no pose is streamed and the estimator is left as the vehicle has it (a positioning
   // deck of its own; or flying as the paper did, on the complementary filter).
   bool stream_pose = true;

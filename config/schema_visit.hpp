@@ -146,6 +146,7 @@ void visit(V& v, PlannerConfig& c) {
   v.number("pass_speed_share", c.pass_speed_share, between(0.0, 1.5), "", kOptional);
   v.number("pass_speed_max", c.pass_speed_max, between(0.0, 10.0), "m/s", kOptional);
   v.number("compute_delay", c.compute_delay, between(0.0, 1.0), "s", kOptional);
+  v.number("reach_delay", c.reach_delay, between(0.0, 0.5), "s", kOptional);
   v.choice("integrator", c.integrator, kIntegrators);
   v.choice("crossing", c.crossing, kCrossingRules);
   v.section("weights", c.weights, kOptional);
@@ -204,6 +205,7 @@ void visit(V& v, TransportConfig& c) {
   v.text("trigger_param", c.trigger_param);
   // 0 or 50..1000: the gap below 50 is check_consistency's (a range has one interval).
   v.number("pose_rate_hz", c.pose_rate_hz, between(0.0, 1000.0), "Hz", kOptional);
+  v.number("pose_max_age", c.pose_max_age, positive_up_to(1.0), "s", kOptional);
   v.flag("stream_pose", c.stream_pose);
 }
 

@@ -49,6 +49,8 @@ planner:
   pass_speed_max: 4               # m/s, 0..10, the most it asks
   compute_delay: 0.003            # s; simulation only: a replan is flown this long after it
                                   # was asked for (hoopsim trials --measured-delay: its solve time)
+  reach_delay: 0.08               # s, 0..0.5, before a new plan moves the quad (radio, attitude
+                                  # loop, motors): what the reachable crossing time counts on
   integrator: constant_acceleration  # model discretization: constant_acceleration (fast) or rk4
   crossing: reachable             # the crossing plans aim at: passage (the hoop at trial.passage_height,
                                   # as the paper) or reachable (the time nearest it the quad can make)
@@ -118,6 +120,7 @@ transports:
                                   # trigger (hoopsim serve: "hoopsim.throw"); "" = a person throws
   pose_rate_hz: 0                 # Hz the quad's mocap pose goes to the vehicle's Kalman filter
                                   # (external pose); 0 = every mocap frame, else at least 50
+  pose_max_age: 0.1               # s, a pose older than this when it could go out is not sent
   stream_pose: true               # false: no pose streamed and the estimator left as the vehicle
                                   # has it (a positioning deck; the paper's complementary filter)
 

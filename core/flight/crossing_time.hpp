@@ -21,15 +21,17 @@ namespace hoop::flight {
 enum class CrossingRule { kPassage, kReachable };
 
 // What the quad can do, as the position loop flies it; reach_envelope() (replanner.hpp) fills
-// it from the pipeline's settings, whose defaults are the config's.
+// it from the pipeline's settings, whose defaults are the config's (none here: unset, the
+// crossing time refuses it).
 struct ReachEnvelope {
   double mass = 0.0;        // kg
-  double gravity = 9.81;    // m/s^2
+  double gravity = NAN;     // m/s^2
   double thrust_max = 0.0;  // N: collective thrust a plan may use
   double thrust_min = 0.0;  // N: the least a trial commands
   double max_tilt = 0.0;    // rad: the loop's roll and pitch limit
   // s before a new plan moves the quad: radio, the attitude loop and the motors' lag
-  double delay = 0.08;
+  // (planner.reach_delay)
+  double delay = NAN;
   // The floor guard's (core/control/floor_guard.hpp): the height it stops above (NaN: none)
   // and the rotors' most, which it brakes with (N: the cap at 60000, above thrust_max).
   double floor = NAN;

@@ -26,6 +26,7 @@ void check_settings(const PipelineSettings& s) {
   HOOP_CHECK(set(s.pass_speed_max) && s.pass_speed_max >= s.pass_speed,
              "pass_speed_max = " << s.pass_speed_max << " (pass_speed " << s.pass_speed << ")");
   HOOP_CHECK(set(s.hoop_velocity_match), "hoop_velocity_match = " << s.hoop_velocity_match);
+  HOOP_CHECK(set(s.reach_delay) && s.reach_delay >= 0, "reach_delay = " << s.reach_delay);
   HOOP_CHECK(set(s.start_threshold), "start_threshold = " << s.start_threshold);
   HOOP_CHECK(set(s.passage_height), "passage_height = " << s.passage_height);
   HOOP_CHECK(s.start.allFinite(), "start = " << s.start.transpose());

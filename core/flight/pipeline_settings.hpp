@@ -44,6 +44,7 @@ struct PipelineSettings {
   double pass_speed = kUnset;                  // m/s along the hoop's normal: planner.pass_speed
   double pass_speed_share = kUnset;            // of the steady arrival: planner.pass_speed_share
   double pass_speed_max = kUnset;              // m/s: planner.pass_speed_max
+  double reach_delay = kUnset;                 // s: planner.reach_delay
   double hoop_velocity_match = kUnset;  // share of the hoop's in-plane velocity matched there
   double start_threshold = kUnset;      // m: trial.start_threshold
   double passage_height = kUnset;       // m: trial.passage_height

@@ -20,11 +20,11 @@
 
 namespace hoop::flight {
 
-// config::pose_stream_settings() (config/runtime_settings.hpp) fills the config's two; max_age has
-// no key. Unset, the rate is NaN (refused) and the stream off.
+// config::pose_stream_settings() (config/runtime_settings.hpp) fills them from the config.
+// Unset, the rate and the age are NaN (refused) and the stream off.
 struct PoseStreamSettings {
   double rate_hz = NAN;  // 0: every frame; else at least kMinRateHz (transports.pose_rate_hz)
-  double max_age = 0.1;  // s from capture to send
+  double max_age = NAN;  // s from capture to send (transports.pose_max_age)
   bool enabled = false;  // false: nothing is ever due (transports.stream_pose)
 };
 

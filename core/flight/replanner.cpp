@@ -28,6 +28,7 @@ ReachEnvelope reach_envelope(const PipelineSettings& s) {
   e.thrust_max = s.vehicle.thrust_max;
   e.thrust_min = s.vehicle.thrust_min;
   e.max_tilt = s.tracking.max_tilt_deg * M_PI / 180.0;
+  e.delay = s.reach_delay;
   e.floor = control::FloorGuard::floor_over(s.geofence_min[2]);
   e.thrust_cap = s.thrust_map.collective_max();
   return e;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/flight/replanner.hpp"
+
 #include "config/loader.hpp"
 #include "core/flight/flight_pipeline.hpp"
 #include "core/slq/slq_solver.hpp"
@@ -66,12 +68,17 @@ TEST(PlannerSettings, PassSpeedAndThrowTimeoutReachThePipeline) {
   text.replace(text.find("throw_timeout: 30 "), 17, "throw_timeout: 12");
   text.replace(text.find("pass_speed_share: 0.7 "), 21, "pass_speed_share: 0.4");
   text.replace(text.find("pass_speed_max: 4 "), 17, "pass_speed_max: 3");
+  text.replace(text.find("reach_delay: 0.08 "), 17, "reach_delay: 0.12");
   const LoadResult set = load_config_text(text, "set.yaml");
   ASSERT_TRUE(set) << set.error().front().to_string();
   EXPECT_EQ(pipeline_settings(*set).pass_speed, 1.75);
   EXPECT_EQ(pipeline_settings(*set).throw_timeout, 12.0);
   EXPECT_EQ(pipeline_settings(*set).pass_speed_share, 0.4);
   EXPECT_EQ(pipeline_settings(*set).pass_speed_max, 3.0);
+  EXPECT_EQ(pipeline_settings(*set).reach_delay, 0.12);
+  EXPECT_EQ(flight::reach_envelope(pipeline_settings(*set)).delay, 0.12)
+      << "what the crossing counts on";
+  EXPECT_EQ(pipeline_settings(*shipped).reach_delay, defaults.reach_delay);
   text.replace(text.find("pass_speed: 1.75"), 16, "pass_speed: -1  ");
   const LoadResult bad = load_config_text(text, "bad.yaml");
   ASSERT_FALSE(bad);
@@ -108,6 +115,9 @@ TEST(PlannerSettings, UnsetPipelineSettingsAreRefusedByName) {
   s.pass_speed_max = 1.0;  // below the least, 1.5
   EXPECT_NE(refusal(s).find("pass_speed_max = 1 (pass_speed 1.5)"), std::string::npos)
       << refusal(s);
+  s = pipeline_settings(site);
+  s.reach_delay = NAN;
+  EXPECT_NE(refusal(s).find("reach_delay = nan"), std::string::npos) << refusal(s);
   s = pipeline_settings(site);
   s.pass_speed = -0.5;
   EXPECT_NE(refusal(s).find("pass_speed = -0.5"), std::string::npos) << refusal(s);

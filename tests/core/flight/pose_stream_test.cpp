@@ -112,9 +112,18 @@ TEST(PoseStream, AStalePoseIsDroppedNotSent) {
 }
 
 TEST(PoseStream, RatesBelowTheMinimumAreRefused) {
-  EXPECT_THROW(PoseStream({.rate_hz = 49.0}), std::invalid_argument);
+  EXPECT_THROW(PoseStream({.rate_hz = 49.0, .max_age = 0.1}), std::invalid_argument);
   EXPECT_EQ(PoseStream::kMinRateHz, 50.0);  // config/consistency.cpp refuses below the same
-  EXPECT_NO_THROW(PoseStream({.rate_hz = PoseStream::kMinRateHz}));
+  EXPECT_NO_THROW(PoseStream({.rate_hz = PoseStream::kMinRateHz, .max_age = 0.1}));
+}
+
+// The age limit is the config's (transports.pose_max_age): unset or not above 0, refused.
+TEST(PoseStream, AnAgeLimitLeftUnsetIsRefused) {
+  EXPECT_THROW(PoseStream({.rate_hz = 0.0}), std::invalid_argument);
+  EXPECT_THROW(PoseStream({.rate_hz = 0.0, .max_age = 0.0}), std::invalid_argument);
+  config::Config c;
+  c.transports.pose_max_age = 0.04;
+  EXPECT_EQ(config::pose_stream_settings(c).max_age, 0.04);
 }
 
 }  // namespace
