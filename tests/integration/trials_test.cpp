@@ -51,6 +51,12 @@ class Trials : public ::testing::Test {
     }
     return r;
   }
+  // The paper's trial 0 of seed 1 on the shipped config, with `options`.
+  sim::TrialResult first_trial(
+      const daemon::TrialOptions& options = hoop::testing::shipped_trial_options()) const {
+    return daemon::run_trial(scenario, config::pipeline_settings(config),
+                             config::rotor_params(config.vehicle), 1, 0, options);
+  }
   config::Config config;
   sim::Scenario scenario;
 };
@@ -131,13 +137,10 @@ TEST_F(Trials, FiftyPaperTrialsBeatThePapersOwnSchedule) {
 // The virtual scheduler models the planner's compute delay: a delay longer than the replan
 // period leaves the planner busy for every other slot, so fewer plans are flown.
 TEST_F(Trials, ALongComputeDelayMeansFewerPlans) {
-  const auto settings = config::pipeline_settings(config);
-  const auto rotors = config::rotor_params(config.vehicle);
-  const sim::TrialResult quick =
-      daemon::run_trial(scenario, settings, rotors, 1, 0, hoop::testing::shipped_trial_options());
+  const sim::TrialResult quick = first_trial();
   daemon::TrialOptions slow = hoop::testing::shipped_trial_options();
-  slow.compute_delay.seconds = 1.5 * settings.replan_period;
-  const sim::TrialResult late = daemon::run_trial(scenario, settings, rotors, 1, 0, slow);
+  slow.compute_delay.seconds = 1.5 * config::pipeline_settings(config).replan_period;
+  const sim::TrialResult late = first_trial(slow);
   ASSERT_GT(quick.replans, 6);
   EXPECT_LT(late.replans, quick.replans - 3);
   EXPECT_EQ(late.draw.hoop.position, quick.draw.hoop.position) << "the same trial";
@@ -146,17 +149,14 @@ TEST_F(Trials, ALongComputeDelayMeansFewerPlans) {
 // The hoop is thrown sim.throw_delay after the trigger, as under sim:// and hoopsim serve; a
 // delay left unset is refused by name.
 TEST_F(Trials, TheThrowComesTheConfigsDelayAfterTheTrigger) {
-  const auto settings = config::pipeline_settings(config);
-  const auto rotors = config::rotor_params(config.vehicle);
-  const sim::TrialResult soon =
-      daemon::run_trial(scenario, settings, rotors, 1, 0, hoop::testing::shipped_trial_options());
+  const sim::TrialResult soon = first_trial();
   daemon::TrialOptions later = hoop::testing::shipped_trial_options();
   later.throw_delay += 0.4;
-  const sim::TrialResult late = daemon::run_trial(scenario, settings, rotors, 1, 0, later);
+  const sim::TrialResult late = first_trial(later);
   EXPECT_NEAR(late.release_time - soon.release_time, 0.4, 1e-9);
   later.throw_delay = NAN;
   try {
-    (void)daemon::run_trial(scenario, settings, rotors, 1, 0, later);
+    (void)first_trial(later);
     FAIL() << "a trial without a throw delay was flown";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("throw_delay = nan"), std::string::npos) << e.what();
