@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "core/scoring/crossing_scorer.hpp"
-#include "io/status/status_keys.hpp"
 #include "daemon/rt/clock.hpp"
 #include "daemon/status_json.hpp"
+#include "io/status/status_keys.hpp"
 
 namespace hoop::daemon {
 
