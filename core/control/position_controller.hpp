@@ -31,9 +31,9 @@ struct Reference {
 
   static constexpr double kHeightFirstTilt = 10.0 * M_PI / 180.0;
   // 30° (13 % of the thrust): a 4 m/s crossing into a dive, on mocap 50 ms late, braked at
-  // under 3 m/s² with 10° and the landing after it left a 3 m fence; with 30° it stopped
-  // inside (tests/faults "delayed_50ms"). Raised in the dash instead, it cost the combined
-  // climbs 4 points of clean crossings (docs/performance.md).
+  // under 3 m/s² for 0.3 s with 10° and the landing after it left a 3 m fence; with 30° it
+  // stopped inside (tests/faults "delayed_50ms"). Raised in the dash too, it cost mixed_climb
+  // 4 points of clean crossings (docs/performance.md, the change table).
   static constexpr double kBrakingTilt = 30.0 * M_PI / 180.0;
 };
 
