@@ -52,11 +52,13 @@ class OneFrame final : public hoop::io::MocapSource {
   std::atomic<bool>& stop_;
 };
 
-hoop::flight::MocapFrame frame(double t) {
+// The quad at its start, on the floor (`height` 0) or at the hover point: a daemon that starts
+// up seeing it in the air takes it over into a landing, and no arm is accepted.
+hoop::flight::MocapFrame frame(double t, double height) {
   hoop::flight::MocapFrame f;
   f.capture_time = t;
   f.quad.valid = f.hoop.valid = true;
-  f.quad.position = {-1, 0, 2};
+  f.quad.position = {-1, 0, height};
   f.hoop.position = {0, 0, 1.1};
   return f;
 }
@@ -67,10 +69,10 @@ void BM_ControlTick(benchmark::State& state) {
   hoop::flight::FlightSoftware flight(hoop::config::pipeline_settings(*config),
                                       hoop::config::trial_scoring(*config));
   FlightRuntime runtime(flight, hoop::config::runtime_limits(*config), link, nullptr);
-  double t = 0.0;
+  double t = 0.0, height = 0.0;
   auto step = [&] {
     std::atomic<bool> stop{false};
-    OneFrame source(frame(t), stop);
+    OneFrame source(frame(t, height), stop);
     runtime.ingest(source, stop);
     runtime.control_task().run(t);
     for (int i = 0; i < 10; ++i) runtime.radio_task().run(t + 0.001 * i);  // 1 kHz
@@ -83,6 +85,7 @@ void BM_ControlTick(benchmark::State& state) {
     const auto ack = answer.get();
     if (!ack.ok) state.SkipWithError(std::string(ack.reason).c_str());
   }
+  height = 2.0;
   for (int i = 0; i < 100; ++i) step();  // at the hover point
   if (state.range(0) == kHot) {
     for (auto _ : state) step();
