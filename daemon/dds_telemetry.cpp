@@ -53,13 +53,13 @@ io::StateSample state_sample(const ControlSnapshot& s, const io::LinkStatus& lin
     } else if (k.dds == "mocap_fresh") {
       st.mocap_fresh = v.get<bool>();
     } else if (k.dds == "mocap_age") {
-      st.mocap_age_s = number_of(v) * 1e-3;  // the answer's ms
+      st.mocap_age_s = number_of(v) * status::dds_scale(k);
     } else if (k.dds == "link_alive") {
       st.link_alive = v.get<bool>();
     } else if (k.dds == "link_quality") {
-      st.link_quality = number_of(v);
+      st.link_quality = number_of(v) * status::dds_scale(k);
     } else if (k.dds == "battery_voltage") {
-      st.battery_v = number_of(v);
+      st.battery_v = number_of(v) * status::dds_scale(k);
     } else {
       throw std::logic_error("the DDS State field " + std::string(k.dds) + " is not filled");
     }

@@ -18,7 +18,6 @@ target_link_libraries(hoop_wire PUBLIC hoop_core nlohmann_json::nlohmann_json)
 # build writes from it; hoop_state_idl is that build step (io/dds/CMakeLists.txt runs it).
 add_library(hoop_status STATIC status/state_idl.cpp)
 target_link_libraries(hoop_status PUBLIC hoop_options)
-target_include_directories(hoop_status PUBLIC ${PROJECT_SOURCE_DIR})
 if(NOT HOOP_FUZZ)
   add_executable(hoop_state_idl status/generate_state_idl.cpp)
   target_link_libraries(hoop_state_idl PRIVATE hoop_status)

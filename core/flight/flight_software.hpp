@@ -36,6 +36,8 @@ class FlightSoftware {
   void on_plan(const slq::Plan& plan);
   // After each tick at `now`: a trial that ended goes into `record` (true).
   bool after_tick(double now, scoring::TrialRecord& record);
+  // A trial is being scored: from an accepted trigger until after_tick() has ended it.
+  bool scoring_trial() const { return trials_.active(); }
 
  private:
   FlightPipeline pipeline_;

@@ -3,12 +3,11 @@
 // `trial` answers (docs/status.md), with its unit and meaning, and for the keys the DDS `State`
 // message carries, that message's field, its IDL type and its unit there: the build writes
 // hoopd/msg/State's IDL from this table (io/status/state_idl.hpp), so the message has exactly
-// these fields, in this order (kDdsOnly's, then kKeys'). The
-// writer (daemon/status_json.cpp) and hoopctl's reader (tools/hoopctl/render.cpp) name every
-// key through status_key(), which does not compile for a key this table lacks; the tests hold
-// the other directions: every key a status carries is here, every key here that is always
-// present is in it, and the docs' table is this table (tests/daemon/status_keys_test.cpp). The
-// DDS State sample takes each
+// these fields, in this order (kDdsOnly's, then kKeys'). The writer (daemon/status_json.cpp)
+// and hoopctl's reader (tools/hoopctl/render.cpp) name every key through status_key(), which
+// does not compile for a key this table lacks; the tests hold the other directions: every key
+// a status carries is here, every key here that is always present is in it, and the docs'
+// table is this table (tests/daemon/status_keys_test.cpp). The DDS State sample takes each
 // field's value from the answer's key named here (daemon/dds_telemetry.hpp state_sample).
 //
 // A path names a key from the answer's root: objects joined by '.', an array's elements by
@@ -16,6 +15,7 @@
 // the `trial` answer is that object at its root.
 
 #include <array>
+#include <limits>
 #include <string_view>
 
 namespace hoop::status {
@@ -162,6 +162,15 @@ consteval std::string_view status_key(std::string_view path) {
   if (!described(path)) throw "not a key of the status description (io/status/status_keys.hpp)";
   const auto dot = path.rfind('.');
   return dot == std::string_view::npos ? path : path.substr(dot + 1);
+}
+
+// What a DDS field's value is in its own unit per unit of the answer's: 1 where the two
+// units agree (or the field has none), 1e-3 from ms to s; NaN for a pair with no conversion
+// here (tests/daemon/status_keys_test.cpp holds every described field to a finite one).
+constexpr double dds_scale(const Key& k) {
+  if (k.unit == k.dds_unit || k.dds_unit.empty()) return 1.0;
+  if (k.unit == "ms" && k.dds_unit == "s") return 1e-3;
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 // The described key at `path` itself, for another description of the same fact (a flight

@@ -2,10 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include "core/flight/replanner.hpp"
-
 #include "config/loader.hpp"
 #include "core/flight/flight_pipeline.hpp"
+#include "core/flight/replanner.hpp"
 #include "core/slq/slq_solver.hpp"
 #include "tests/core/slq/slq_fixtures.hpp"
 

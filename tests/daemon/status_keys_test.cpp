@@ -130,6 +130,20 @@ TEST(StatusKeys, TheDocsListEveryKeyInOrder) {
   EXPECT_EQ(*table, expected) << "docs/status.md's key table should read:\n" << expected;
 }
 
+// Every DDS field converts from the answer's unit to its own (status::dds_scale): the age is
+// the one in another unit, ms to s; a pair with no conversion is NaN, so a field given one
+// fails here rather than sending a wrong number.
+TEST(StatusKeys, EveryDdsFieldConvertsFromTheAnswersUnit) {
+  for (const auto& k : kKeys) {
+    if (!k.dds.empty()) {
+      EXPECT_TRUE(std::isfinite(status::dds_scale(k))) << k.path;
+    }
+  }
+  EXPECT_EQ(status::dds_scale(status::key("quad.age_ms")), 1e-3);
+  EXPECT_EQ(status::dds_scale(status::key("link.battery_v")), 1.0);
+  EXPECT_TRUE(std::isnan(status::dds_scale({"x", "ms", "made up", true, "x", "double", "V"})));
+}
+
 // The DDS State is made from the status answer (daemon/dds_telemetry.hpp state_sample), field by
 // described key: it says what `hoopctl status` says, in its own units.
 TEST(StatusKeys, TheDdsStateSaysWhatTheStatusSays) {

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <optional>
 
 #include "tests/shipped_settings.hpp"
@@ -31,11 +32,13 @@ struct Bench {
   int records = 0, plans = 0;
   bool in_air = false;
   double thrown_at = 1e9;
+  double glitch_at = -1.0;  // one frame's quad 1.5 m ahead, across the hoop's plane
   MocapFrame at(double t) const {
     MocapFrame f;
     f.capture_time = t;
     f.quad.valid = f.hoop.valid = true;
     f.quad.position = in_air ? s.start : Eigen::Vector3d(s.start.x(), s.start.y(), 0.0);
+    if (std::abs(t - glitch_at) < 0.005) f.quad.position.x() += 1.5;
     const double tau = std::max(0.0, t - thrown_at);
     f.hoop.position = {0, 0, 1.1 + 5.2 * tau - 0.5 * 9.81 * tau * tau};
     return f;
@@ -71,10 +74,26 @@ TEST(FlightSoftware, ARefusedTriggerBeginsNoTrial) {
   Bench b;
   b.run(0.0, 0.02);
   EXPECT_FALSE(b.flight.command(Event::kTrigger)) << "not hovering";
+  EXPECT_FALSE(b.flight.scoring_trial());
   b.thrown_at = 0.1;
   b.run(0.03, 3.0);
   EXPECT_EQ(b.records, 0);
   EXPECT_EQ(b.record.number, 0u);
+}
+
+// The score is fed the poses the pipeline believed: a marker swap that put the quad across the
+// hoop's plane for one frame is no crossing (fed the raw frame, the score would have one).
+TEST(FlightSoftware, AOneFrameGlitchAcrossThePlaneIsNoCrossing) {
+  Bench b;
+  b.hover();
+  ASSERT_TRUE(b.flight.command(Event::kTrigger));
+  EXPECT_TRUE(b.flight.scoring_trial());
+  b.thrown_at = 2.2;
+  b.glitch_at = 2.6;
+  b.run(2.01, 6.0);
+  ASSERT_EQ(b.records, 1);
+  EXPECT_FALSE(b.flight.scoring_trial()) << "recorded, so ended";
+  EXPECT_FALSE(b.record.crossed);
 }
 
 TEST(FlightSoftware, AnAcceptedTriggerIsScoredAndRecordedOnceWithItsReplans) {
