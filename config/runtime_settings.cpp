@@ -44,4 +44,16 @@ TrialSettings trial_settings(const Config& c, bool measured_delay) {
   return o;
 }
 
+uri::LinkOptions link_options(const Config& c) {
+  uri::LinkOptions o;
+  o.link_loss = c.failsafes.link_loss;
+  o.trigger_param = c.transports.trigger_param;
+  o.select_kalman = c.transports.stream_pose;
+  return o;
+}
+
+uri::MocapBodies mocap_bodies(const Config& c) {
+  return {c.transports.quad_body, c.transports.hoop_body};
+}
+
 }  // namespace hoop::config

@@ -12,6 +12,7 @@
 #include "config/schema.hpp"
 #include "core/flight/pose_stream.hpp"
 #include "core/scoring/trial_follower.hpp"
+#include "core/uri/transport_options.hpp"
 
 namespace hoop::config {
 
@@ -54,6 +55,11 @@ RuntimeLimits runtime_limits(const Config& config);
 // What a real trial is scored by from mocap: trial.hoop_radius, trial.hoop_tube_radius,
 // vehicle.radius, vehicle.gravity and trial.passage_height.
 scoring::TrialFollowerSettings trial_scoring(const Config& config);
+// What the link is opened with: failsafes.link_loss, transports.trigger_param, and the Kalman
+// filter selected at connect when transports.stream_pose is on.
+uri::LinkOptions link_options(const Config& config);
+// transports.quad_body and transports.hoop_body.
+uri::MocapBodies mocap_bodies(const Config& config);
 // planner.compute_delay (`measured`: each solve's own time instead), the pose stream,
 // failsafes.link_loss and sim.throw_delay.
 TrialSettings trial_settings(const Config& config, bool measured_delay = false);

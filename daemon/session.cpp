@@ -110,17 +110,13 @@ Result<bool> Session::open(const std::string& socket) {
     if (config_.transports.stream_pose) world_->select_kalman();
     hooks_ = std::make_unique<SimThrower>(*world_, config_.sim.throw_delay);
   } else {
-    io::LinkOptions lo;
-    lo.link_loss = config_.failsafes.link_loss;
-    lo.trigger_param = config_.transports.trigger_param;
-    lo.select_kalman = config_.transports.stream_pose;
-    auto link = io::open_link(*link_uri, lo);
+    auto link = io::open_link(*link_uri, config::link_options(config_));
     if (!link)
       return Error{"transports.link " + config_.transports.link + ": " + link.error().message};
     link_ = std::move(link).value();
     auto mocap =
-        io::open_mocap(*mocap_uri, {config_.transports.quad_body, config_.transports.hoop_body},
-                       io::TimeBase{clock_.epoch_ns()}, [](bool warning, std::string_view text) {
+        io::open_mocap(*mocap_uri, config::mocap_bodies(config_), io::TimeBase{clock_.epoch_ns()},
+                       [](bool warning, std::string_view text) {
                          if (warning) {
                            spdlog::warn("mocap: {}", text);
                          } else {

@@ -1,5 +1,6 @@
 #include "io/link/link_factory.hpp"
 
+#include <cmath>
 #include <string>
 #include <utility>
 #include <variant>
@@ -48,6 +49,10 @@ Result<std::unique_ptr<PacketPipe>> open_pipe(const uri::LinkEndpoint& endpoint)
 }  // namespace
 
 Result<CrtpLinkOptions> crtp_link_options(const LinkOptions& options) {
+  if (!(std::isfinite(options.link_loss) && options.link_loss > 0.0)) {
+    return Error{"link_loss: expected a positive number of seconds, found " +
+                 std::to_string(options.link_loss) + " (config::link_options fills it)"};
+  }
   CrtpLinkOptions o;
   o.link_loss_s = options.link_loss;
   // The onboard Kalman filter (2) fuses the streamed external pose; the default complementary

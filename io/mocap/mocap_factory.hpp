@@ -8,16 +8,16 @@
 #include <string_view>
 
 #include "core/uri/endpoint.hpp"
+#include "core/uri/transport_options.hpp"
 #include "core/util/result.hpp"
 #include "io/mocap_source.hpp"
 #include "io/monotonic_clock.hpp"
 
 namespace hoop::io {
 
-struct MocapBodies {
-  std::string quad;  // rigid-body name, or its numeric id (transports.quad_body)
-  std::string hoop;
-};
+// The bodies are core's (core/uri/transport_options.hpp), filled from the config by
+// config::mocap_bodies.
+using uri::MocapBodies;
 
 // Rare events worth a log line (the server's version learned, a body not in the model,
 // malformed datagrams); called on the receiving thread.

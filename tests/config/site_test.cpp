@@ -115,5 +115,26 @@ TEST(RuntimeSettings, TheDaemonsSettingsComeFromTheirKeys) {
   EXPECT_EQ(trial.pose_stream.rate_hz, 60.0);
 }
 
+// The transports are opened with the config's values: the link's loss time and connect
+// parameters, and the bodies mocap follows (daemon/session.cpp opens them with these).
+TEST(RuntimeSettings, TheTransportsAreOpenedWithTheConfigsValues) {
+  Config c;
+  c.failsafes.link_loss = 0.4;
+  c.transports.trigger_param = "hoopsim.throw";
+  c.transports.stream_pose = false;
+  c.transports.quad_body = "cf7";
+  c.transports.hoop_body = "12";
+  const uri::LinkOptions link = link_options(c);
+  EXPECT_EQ(link.link_loss, 0.4);
+  EXPECT_EQ(link.trigger_param, "hoopsim.throw");
+  EXPECT_FALSE(link.select_kalman);
+  c.transports.stream_pose = true;
+  EXPECT_TRUE(link_options(c).select_kalman) << "a streamed pose needs the Kalman filter";
+  const uri::MocapBodies bodies = mocap_bodies(c);
+  EXPECT_EQ(bodies.quad, "cf7");
+  EXPECT_EQ(bodies.hoop, "12");
+  EXPECT_EQ(link_options(Config{}).link_loss, Config{}.failsafes.link_loss);
+}
+
 }  // namespace
 }  // namespace hoop::config

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+
 #include "io/link/crtp_link.hpp"
 #include "io/link/link_factory.hpp"
 #include "tests/io/link/emulated_pipe.hpp"
@@ -12,7 +15,8 @@ namespace hoop::io {
 namespace {
 
 TEST(LinkOptions, TheKalmanEstimatorIsSelectedAtConnect) {
-  auto options = crtp_link_options({.link_loss = 0.25, .trigger_param = "hoopsim.throw"});
+  auto options = crtp_link_options(
+      {.link_loss = 0.25, .trigger_param = "hoopsim.throw", .select_kalman = true});
   ASSERT_TRUE(options) << options.error().message;
   CrazyflieEmulator cf;
   ASSERT_EQ(cf.params().estimator(), 0);  // the firmware's default choice
@@ -33,6 +37,7 @@ TEST(LinkOptions, TheKalmanEstimatorIsSelectedAtConnect) {
 // transports.stream_pose false: no pose goes out, so the estimator is left as the vehicle has it.
 TEST(LinkOptions, WithoutAPoseStreamTheEstimatorIsLeftAlone) {
   LinkOptions without;
+  without.link_loss = 0.25;
   without.select_kalman = false;
   auto options = crtp_link_options(without);
   ASSERT_TRUE(options) << options.error().message;
@@ -49,7 +54,21 @@ TEST(LinkOptions, WithoutAPoseStreamTheEstimatorIsLeftAlone) {
 }
 
 TEST(LinkOptions, ABadTriggerParamIsAnError) {
-  EXPECT_FALSE(crtp_link_options({.trigger_param = "nodot"}));
+  const auto options = crtp_link_options({.link_loss = 0.25, .trigger_param = "nodot"});
+  ASSERT_FALSE(options);
+  EXPECT_NE(options.error().message.find("trigger_param"), std::string::npos)
+      << options.error().message;
+}
+
+// The options have no default of their own (core/uri/transport_options.hpp): a link loss the
+// config did not fill is refused, naming it, rather than flown on.
+TEST(LinkOptions, ALinkLossLeftUnsetIsAnError) {
+  for (const double loss : {std::nan(""), 0.0, -1.0}) {
+    const auto options = crtp_link_options({.link_loss = loss, .trigger_param = ""});
+    ASSERT_FALSE(options) << loss;
+    EXPECT_NE(options.error().message.find("link_loss"), std::string::npos)
+        << options.error().message;
+  }
 }
 
 }  // namespace
