@@ -110,7 +110,7 @@ TEST(Loading, AMinimalConfigTakesDefaultsForEverythingElse) {
   ASSERT_TRUE(r) << r.error().front().to_string();
   EXPECT_EQ(r->planner.knots(), 100);
   EXPECT_EQ(r->vehicle, VehicleConfig{});
-  EXPECT_EQ(r->tracking, TrackingConfig{});
+  EXPECT_EQ(r->tracking, Config{}.tracking);
 }
 
 TEST(Loading, PoseRateIsEveryFrameByDefaultOrAtLeastFiftyHertz) {

@@ -39,7 +39,7 @@ TEST(PlannerSettings, TheSolversKnobsReachTheSolver) {
   const slq::SlqSettings s = slq_settings(p);
   EXPECT_EQ(s.solver.line_search_steps, 4);
   EXPECT_EQ(s.solver.regularization_growth, 3.0);
-  EXPECT_EQ(s.solver.seed_position_error_limit, slq::SolverKnobs{}.seed_position_error_limit);
+  EXPECT_EQ(s.solver.seed_position_error_limit, PlannerConfig{}.solver.seed_position_error_limit);
 }
 
 TEST(PlannerSettings, TheCrossingRuleReachesThePipeline) {

@@ -15,12 +15,12 @@ namespace {
 using Eigen::Vector3d;
 
 struct Loop {
-  model::QuadParams body;
+  model::QuadParams body = hoop::testing::shipped_vehicle();
   RotorParams rotors = hoop::testing::shipped_rotors();
   CrazyfliePlant plant{body, rotors};
   // The current firmware's linear power path (0.120 N per motor at full scale).
   firmware::ThrustMap map{firmware::PowerPath::kLinear120, {}};
-  control::PositionController controller{control::TrackingGains{}, map.collective_max()};
+  control::PositionController controller{hoop::testing::shipped_gains(), map.collective_max()};
 
   void hold(const Vector3d& target, double yaw, double seconds) {
     const control::Reference r = control::hover_reference(target, yaw, body.hover_thrust());

@@ -2,9 +2,12 @@
 #include <benchmark/benchmark.h>
 
 #include "core/model/quad_model.hpp"
+#include "tests/shipped_settings.hpp"
 
 namespace hoop::model {
 namespace {
+
+using hoop::testing::shipped_vehicle;
 
 State sample_state() {
   State x;
@@ -13,7 +16,7 @@ State sample_state() {
 }
 
 void BM_ModelDerivative(benchmark::State& state) {
-  const QuadModel model{QuadParams{}};
+  const QuadModel model{shipped_vehicle()};
   State x = sample_state();
   const Input u = model.hover_input();
   for (auto _ : state) {
@@ -24,7 +27,7 @@ void BM_ModelDerivative(benchmark::State& state) {
 BENCHMARK(BM_ModelDerivative);
 
 void BM_ModelJacobians(benchmark::State& state) {
-  const QuadModel model{QuadParams{}};
+  const QuadModel model{shipped_vehicle()};
   State x = sample_state();
   const Input u = model.hover_input();
   Jacobians jac;
@@ -37,7 +40,7 @@ void BM_ModelJacobians(benchmark::State& state) {
 BENCHMARK(BM_ModelJacobians);
 
 void BM_Rk4Step(benchmark::State& state) {
-  const QuadModel model{QuadParams{}};
+  const QuadModel model{shipped_vehicle()};
   State x = sample_state();
   const Input u = model.hover_input();
   for (auto _ : state) {
@@ -48,7 +51,7 @@ void BM_Rk4Step(benchmark::State& state) {
 BENCHMARK(BM_Rk4Step);
 
 void BM_Rk4StepWithJacobians(benchmark::State& state) {
-  const QuadModel model{QuadParams{}};
+  const QuadModel model{shipped_vehicle()};
   State x = sample_state();
   const Input u = model.hover_input();
   Jacobians jac;

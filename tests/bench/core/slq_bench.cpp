@@ -10,12 +10,14 @@
 namespace hoop::slq {
 namespace {
 
+using hoop::testing::shipped_vehicle;
+
 // One iteration as solve() runs it from cold: the seed rollout, linearization and cost
 // expansion, the backward pass and the line search.
 void BM_SlqIteration(benchmark::State& state) {
   SlqSettings settings = testing::sim_settings(1);
   settings.knots = static_cast<int>(state.range(0));
-  SlqSolver solver(model::QuadParams{}, settings);
+  SlqSolver solver(shipped_vehicle(), settings);
   const testing::FallingHoop hoop;
   const SlqProblem problem = hoop.problem();
   for (auto _ : state) {
@@ -43,7 +45,7 @@ double crossing_time(const Eigen::Vector3d& p, const Eigen::Vector3d& v, double 
 void BM_Replan(benchmark::State& state) {
   SlqSettings settings = testing::sim_settings(1);
   settings.knots = static_cast<int>(state.range(0));
-  SlqSolver solver(model::QuadParams{}, settings);
+  SlqSolver solver(shipped_vehicle(), settings);
   const testing::FallingHoop throw_;
   const ProjectileWaypoint::Params launch = testing::FallingHoop::params();
   SlqProblem problem = throw_.problem();

@@ -7,11 +7,13 @@
 #include "core/firmware/thrust_map.hpp"
 #include "core/math/euler_zyx.hpp"
 #include "core/model/quad_model.hpp"
+#include "tests/shipped_settings.hpp"
 
 namespace hoop::control {
 namespace {
 
 using Eigen::Vector3d;
+using hoop::testing::shipped_gains;
 
 constexpr double kThrustLimit = 0.557;
 
@@ -23,7 +25,7 @@ Measurement at(const Vector3d& p, double yaw = 0.0) {
 }
 
 TEST(PositionController, OnTheReferenceItReturnsTheFeedForward) {
-  PositionController c(TrackingGains{}, kThrustLimit);
+  PositionController c(shipped_gains(), kThrustLimit);
   Reference r = hover_reference({1, 2, 3}, 0.4, 0.31);
   r.roll = 0.05;
   r.pitch = -0.1;
@@ -42,7 +44,7 @@ TEST(PositionController, TiltsTheThrustTowardsTheErrorAtAnyYaw) {
   std::mt19937 rng(12);
   std::uniform_real_distribution<double> yaw(-M_PI, M_PI), offset(-0.5, 0.5);
   for (int trial = 0; trial < 200; ++trial) {
-    PositionController c(TrackingGains{}, kThrustLimit);
+    PositionController c(shipped_gains(), kThrustLimit);
     const double psi = yaw(rng);
     const Vector3d error(offset(rng), offset(rng), 0.0);
     const AttitudeCommand cmd =
@@ -58,7 +60,7 @@ TEST(PositionController, TiltsTheThrustTowardsTheErrorAtAnyYaw) {
 // A vehicle still tilting into the plan's attitude gets the thrust that keeps the plan's
 // vertical force, not the plan's thrust (which would climb while the attitude lags).
 TEST(PositionController, ThrustKeepsThePlannedVerticalForceAtTheActualTilt) {
-  PositionController c(TrackingGains{}, kThrustLimit);
+  PositionController c(shipped_gains(), kThrustLimit);
   Reference r = hover_reference({0, 0, 2}, 0, 0.4);
   r.pitch = 0.6;
   const AttitudeCommand cmd = c.update(at({0, 0, 2}), r, 0.01);  // still level
@@ -66,7 +68,7 @@ TEST(PositionController, ThrustKeepsThePlannedVerticalForceAtTheActualTilt) {
 }
 
 TEST(PositionController, AltitudeErrorRaisesThrustAndTheIntegralIsClamped) {
-  TrackingGains g;
+  TrackingGains g = shipped_gains();
   PositionController c(g, kThrustLimit);
   const Reference r = hover_reference({0, 0, 2}, 0, 0.31);
   const AttitudeCommand low = c.update(at({0, 0, 1.9}), r, 0.01);
@@ -84,7 +86,7 @@ TEST(PositionController, AltitudeErrorRaisesThrustAndTheIntegralIsClamped) {
 // The integral set from outside (the thrust scale taking it over) stays within its clamp, and
 // a value that is not a number leaves it alone: the 100 Hz path never throws.
 TEST(PositionController, ASetIntegralIsClampedAndANonFiniteOneIgnored) {
-  TrackingGains g;
+  TrackingGains g = shipped_gains();
   PositionController c(g, kThrustLimit);
   c.set_integral(-0.01);
   EXPECT_DOUBLE_EQ(c.integral(), -0.01);
@@ -101,16 +103,16 @@ TEST(PositionController, ASetIntegralIsClampedAndANonFiniteOneIgnored) {
 // A quad far above its reference is not sent the firmware's motor cut: the floor holds its
 // attitude loop alive (a descent's plan asked for it, and the vehicle tumbled to 66°).
 TEST(PositionController, AQuadAboveItsReferenceKeepsTheThrustFloor) {
-  PositionController c(TrackingGains{}, kThrustLimit, 0.15);
+  PositionController c(shipped_gains(), kThrustLimit, 0.15);
   const Reference r = hover_reference({0, 0, 2}, 0, 0.31);
   EXPECT_DOUBLE_EQ(c.update(at({0, 0, 9}), r, 0.01).thrust, 0.15);
   c.set_thrust_limit(0.1);  // a scale so high that the cap is under the floor
   EXPECT_DOUBLE_EQ(c.update(at({0, 0, 9}), r, 0.01).thrust, 0.1) << "never above the limit";
   c.set_thrust_floor(0.0);  // a take-off or a landing: the whole range
   EXPECT_DOUBLE_EQ(c.update(at({0, 0, 9}), r, 0.01).thrust, 0.0);
-  EXPECT_THROW(PositionController(TrackingGains{}, kThrustLimit, kThrustLimit),
+  EXPECT_THROW(PositionController(shipped_gains(), kThrustLimit, kThrustLimit),
                std::invalid_argument);
-  EXPECT_THROW(PositionController(TrackingGains{}, kThrustLimit, -0.1), std::invalid_argument);
+  EXPECT_THROW(PositionController(shipped_gains(), kThrustLimit, -0.1), std::invalid_argument);
 }
 
 // A dive the floor has no room left to brake: the whole limit, upright (the 10° the loop always
@@ -125,12 +127,12 @@ TEST(PositionController, AFallTheFloorGuardCannotStopGetsTheWholeLimitUpright) {
   m.velocity = r.velocity;
   m.euler = {0, r.pitch, 0};
 
-  PositionController diving(TrackingGains{}, kThrustLimit, 0.15);
+  PositionController diving(shipped_gains(), kThrustLimit, 0.15);
   const AttitudeCommand passed = diving.update(m, r, 0.01);
   EXPECT_GT(passed.pitch, 45.0 * M_PI / 180.0);
   EXPECT_LT(passed.thrust * std::cos(passed.pitch), hover);
 
-  PositionController guarded(TrackingGains{}, kThrustLimit, 0.15);
+  PositionController guarded(shipped_gains(), kThrustLimit, 0.15);
   guarded.set_floor_guard(0.3, hover, 9.81);
   const AttitudeCommand braked = guarded.update(m, r, 0.01);
   EXPECT_DOUBLE_EQ(braked.thrust, kThrustLimit);
@@ -158,33 +160,33 @@ TEST(PositionController, ASaturatedThrustLeavesTheReferencesLeastTilt) {
     return std::acos(std::cos(c.roll) * std::cos(c.pitch));
   };
 
-  PositionController dash(TrackingGains{}, kThrustLimit, 0.15);
+  PositionController dash(shipped_gains(), kThrustLimit, 0.15);
   const AttitudeCommand height_first = dash.update(m, r, 0.01);
   EXPECT_DOUBLE_EQ(height_first.thrust, kThrustLimit) << "the vertical alone saturates it";
   EXPECT_NEAR(tilt(height_first), Reference::kHeightFirstTilt, 1e-9);
 
   r.least_tilt = Reference::kBrakingTilt;
-  PositionController braking(TrackingGains{}, kThrustLimit, 0.15);
+  PositionController braking(shipped_gains(), kThrustLimit, 0.15);
   const AttitudeCommand fence_first = braking.update(m, r, 0.01);
   EXPECT_NEAR(tilt(fence_first), Reference::kBrakingTilt, 1e-9);
   EXPECT_LT(fence_first.pitch, 0.0) << "braking, back towards the reference";
 
   // A least tilt that is not a number is the dash's, not a fault on the 100 Hz path.
   r.least_tilt = NAN;
-  PositionController unset(TrackingGains{}, kThrustLimit, 0.15);
+  PositionController unset(shipped_gains(), kThrustLimit, 0.15);
   EXPECT_NEAR(tilt(unset.update(m, r, 0.01)), Reference::kHeightFirstTilt, 1e-9);
 
   // Low and falling fast: the guard's upright brake keeps its 10°.
   r.least_tilt = Reference::kBrakingTilt;
   m.position[2] = 0.5;
   m.velocity[2] = -3.0;
-  PositionController guarded(TrackingGains{}, kThrustLimit, 0.15);
+  PositionController guarded(shipped_gains(), kThrustLimit, 0.15);
   guarded.set_floor_guard(0.3, hover, 9.81);
   EXPECT_NEAR(tilt(guarded.update(m, r, 0.01)), Reference::kHeightFirstTilt, 1e-9);
 }
 
 TEST(PositionController, TiltIsLimitedAndYawTakesTheShortWayRound) {
-  TrackingGains g;
+  TrackingGains g = shipped_gains();
   g.max_tilt_deg = 20;
   PositionController c(g, kThrustLimit);
   const AttitudeCommand cmd =
@@ -197,9 +199,9 @@ TEST(PositionController, TiltIsLimitedAndYawTakesTheShortWayRound) {
 TEST(PositionController, ClosesTheLoopOnThePlanningModel) {
   // Not the plant (that is the simulated world's job): a sanity check that the gains and
   // signs hold a hover and remove an offset when attitude follows the command at once.
-  const model::QuadParams params;
+  const model::QuadParams params = hoop::testing::shipped_vehicle();
   const model::QuadModel quad(params);
-  PositionController c(TrackingGains{}, kThrustLimit);
+  PositionController c(shipped_gains(), kThrustLimit);
   model::State x = model::QuadModel::hover_state({0.4, -0.3, 1.7});
   const Reference r = hover_reference({0, 0, 2}, 0, params.hover_thrust());
   for (int i = 0; i < 800; ++i) {

@@ -5,10 +5,13 @@
 #include <cmath>
 #include <random>
 
+#include "tests/shipped_settings.hpp"
+
 namespace hoop::model {
 namespace {
 
 using Eigen::Vector3d;
+using hoop::testing::shipped_vehicle;
 
 // Entry-wise relative error against a reference, scaled per row: a row is one state
 // derivative and shares its units, so its largest entry sets the scale for its small ones.
@@ -72,7 +75,7 @@ Jacobians central_differences(F&& f, const State& x, const Input& u, const QuadP
 
 class QuadModelTest : public ::testing::Test {
  protected:
-  QuadParams params;
+  QuadParams params = shipped_vehicle();
   QuadModel model{params};
 };
 
@@ -215,7 +218,7 @@ TEST_F(QuadModelTest, RollTorqueAtLevelTiltsAboutXOnly) {
 }
 
 TEST(QuadModelParams, InvalidParametersThrowNamingTheValue) {
-  QuadParams p;
+  QuadParams p = shipped_vehicle();
   p.mass = -0.1;
   try {
     QuadModel bad(p);
@@ -225,10 +228,10 @@ TEST(QuadModelParams, InvalidParametersThrowNamingTheValue) {
               std::string::npos)
         << e.what();
   }
-  QuadParams weak;
+  QuadParams weak = shipped_vehicle();
   weak.thrust_max = 0.2;  // below m g = 0.314 N
   EXPECT_THROW(QuadModel{weak}, std::invalid_argument);
-  QuadParams odd;
+  QuadParams odd = shipped_vehicle();
   odd.inertia = {1e-6, 1e-6, 5e-6};
   EXPECT_FALSE(validate(odd).empty());
 }

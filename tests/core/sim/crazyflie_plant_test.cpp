@@ -19,7 +19,7 @@ constexpr double kDeg = M_PI / 180.0;
 
 // The rotors' nominal figures are the config's: unset, the plant is not built.
 TEST(Plant, RotorsLeftUnsetAreRefusedByName) {
-  const model::QuadParams body;
+  const model::QuadParams body = hoop::testing::shipped_vehicle();
   using ::testing::HasSubstr;
   using ::testing::ThrowsMessage;
   EXPECT_THAT([&] { CrazyfliePlant plant(body, RotorParams{}); },
@@ -32,7 +32,7 @@ TEST(Plant, RotorsLeftUnsetAreRefusedByName) {
 
 class PlantTest : public ::testing::Test {
  protected:
-  model::QuadParams body;
+  model::QuadParams body = hoop::testing::shipped_vehicle();
   RotorParams rotors = hoop::testing::shipped_rotors();
   CrazyfliePlant plant{body, rotors};
 

@@ -30,7 +30,7 @@ Scenario throwing_scenario() {
 }
 
 TEST(VehicleTruth, TheDefaultSectionIsTheNominalVehicleAndDrawsNothing) {
-  const model::QuadParams nominal;
+  const model::QuadParams nominal = hoop::testing::shipped_vehicle();
   const RotorParams rotors = hoop::testing::shipped_rotors();
   Rng rng(7);
   const Rng before = rng;
@@ -54,7 +54,7 @@ TEST(VehicleTruth, EachFactorActsOnItsNominal) {
                      Distribution::fixed(0.02)};
   v.firmware = "2025.02";
   v.battery_charge = Distribution::fixed(0.6);
-  model::QuadParams nominal;
+  model::QuadParams nominal = hoop::testing::shipped_vehicle();
   nominal.mass = 0.030;
   RotorParams rotors = hoop::testing::shipped_rotors();
   rotors.time_constant = 0.05;
@@ -77,10 +77,11 @@ TEST(VehicleTruth, WideDrawsStayPhysical) {
   v.mass_factor = Distribution::normal(1.0, 5.0);
   v.motor_lag_s = Distribution::normal(0.06, 1.0);
   v.battery_charge = Distribution::normal(0.5, 3.0);
+  const model::QuadParams nominal = hoop::testing::shipped_vehicle();
   Rng rng(3);
   for (int i = 0; i < 200; ++i) {
-    const VehicleTruth t = draw_vehicle_truth(v, {}, {}, rng);
-    ASSERT_GE(t.body.mass, kMinFactor * model::QuadParams{}.mass);
+    const VehicleTruth t = draw_vehicle_truth(v, nominal, hoop::testing::shipped_rotors(), rng);
+    ASSERT_GE(t.body.mass, kMinFactor * nominal.mass);
     ASSERT_GE(t.rotors.time_constant, 0.0);
     ASSERT_GE(t.battery_charge, 0.0);
     ASSERT_LE(t.battery_charge, 1.0);
@@ -122,7 +123,7 @@ TEST(VehicleTruth, TheWorldDrawsItLastAndFliesIt) {
   Scenario mismatched = plain;
   mismatched.vehicle.mass_factor = Distribution::uniform(0.9, 1.1);
   mismatched.vehicle.motor_lag_s = Distribution::uniform(0.04, 0.09);
-  const model::QuadParams nominal;
+  const model::QuadParams nominal = hoop::testing::shipped_vehicle();
   for (int i = 0; i < 5; ++i) {
     const SimWorld a(plain, nominal, hoop::testing::shipped_rotors(), trial_rng(1, i));
     const SimWorld b(mismatched, nominal, hoop::testing::shipped_rotors(), trial_rng(1, i));
@@ -141,7 +142,8 @@ TEST(VehicleTruth, MocapReportsTheMarkerBodyNotTheCentreOfMass) {
   sc.mocap.latency_s = Distribution::fixed(0.0);
   sc.vehicle.marker_offset = {Distribution::fixed(0.01), Distribution::fixed(0.0),
                               Distribution::fixed(0.02)};
-  SimWorld world(sc, {}, hoop::testing::shipped_rotors(), trial_rng(1, 0));
+  SimWorld world(sc, hoop::testing::shipped_vehicle(), hoop::testing::shipped_rotors(),
+                 trial_rng(1, 0));
   std::optional<flight::MocapFrame> last;
   world.advance(
       0.05, [&](const flight::MocapFrame& f) { last = f; }, [] {});

@@ -9,8 +9,10 @@
 namespace hoop::slq {
 namespace {
 
+using hoop::testing::shipped_vehicle;
+
 TEST(Dare, SolvesTheRiccatiEquationAndStabilizesHover) {
-  const model::QuadModel quad{model::QuadParams{}};
+  const model::QuadModel quad{shipped_vehicle()};
   model::Jacobians jac;
   quad.step_constant_acceleration(model::QuadModel::hover_state({0, 0, 1}), quad.hover_input(),
                                   0.01, jac);

@@ -1,11 +1,13 @@
 #pragma once
 // Shared set-ups for the SLQ tests and benchmarks: the shipped planner settings (through the
-// config, whose schema declares them) and the paper's two waypoint scenarios.
+// config, whose schema declares them; the vehicle is hoop::testing::shipped_vehicle()) and the
+// paper's two waypoint scenarios.
 
 #include <cmath>
 
 #include "config/planner_settings.hpp"
 #include "core/slq/slq_solver.hpp"
+#include "tests/shipped_settings.hpp"
 
 namespace hoop::slq::testing {
 

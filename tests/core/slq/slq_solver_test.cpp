@@ -10,6 +10,7 @@
 namespace hoop::slq {
 namespace {
 
+using hoop::testing::shipped_vehicle;
 using model::Input;
 using model::kEuler;
 using model::kPos;
@@ -34,7 +35,7 @@ Eigen::Vector3d position_at(const Plan& plan, double t) {
 TEST(SlqSolver, Fig2OneIterationPassesTheWaypointTheSeedMisses) {
   const Fig2 fig;
   const Eigen::Vector3d waypoint = position(fig.waypoint.at(1.0));
-  SlqSolver solver(model::QuadParams{}, Fig2::settings(1));
+  SlqSolver solver(shipped_vehicle(), Fig2::settings(1));
 
   const auto seed = solver.begin(fig.problem(), Start::kCold);
   ASSERT_TRUE(seed);
@@ -54,7 +55,7 @@ TEST(SlqSolver, Fig2MoreIterationsLowerTheCostMonotonically) {
   const Fig2 fig;
   SlqSettings settings = Fig2::settings(8);
   settings.tolerance = 0.0;
-  SlqSolver solver(model::QuadParams{}, settings);
+  SlqSolver solver(shipped_vehicle(), settings);
   const auto report = solver.solve(fig.problem(), Start::kCold);
   ASSERT_TRUE(report);
   ASSERT_EQ(report->iterations, 8);
@@ -70,7 +71,7 @@ TEST(SlqSolver, Rk4DiscretizationSolvesFig2Too) {
   const Fig2 fig;
   SlqSettings settings = Fig2::settings(1);
   settings.integrator = Integrator::kRk4;
-  SlqSolver solver(model::QuadParams{}, settings);
+  SlqSolver solver(shipped_vehicle(), settings);
   ASSERT_TRUE(solver.solve(fig.problem(), Start::kCold));
   EXPECT_LT((position_at(solver.plan(), 1.0) - position(fig.waypoint.at(1.0))).norm(), 0.05);
 }
@@ -81,7 +82,7 @@ TEST(SlqSolver, MeetsAFallingHoopInPositionAndAlongItsNormal) {
   // weighted like a hard target, the velocity must come out along the normal.
   SlqSettings settings = testing::sim_settings(1);
   settings.weights.w_p.segment<3>(kVel).setConstant(50.0);
-  SlqSolver solver(model::QuadParams{}, settings);
+  SlqSolver solver(shipped_vehicle(), settings);
   const auto report = solver.solve(hoop.problem(), Start::kCold);
   ASSERT_TRUE(report) << report.error().describe();
   const double t_wp = FallingHoop::crossing_time();
@@ -106,7 +107,7 @@ TEST(SlqSolver, FeedForwardIsADescentDirection) {
   for (const bool moving : {false, true}) {
     const Fig2 fig;
     const FallingHoop hoop;
-    SlqSolver solver(model::QuadParams{}, moving ? testing::sim_settings() : Fig2::settings());
+    SlqSolver solver(shipped_vehicle(), moving ? testing::sim_settings() : Fig2::settings());
     ASSERT_TRUE(solver.begin(moving ? hoop.problem() : fig.problem(), Start::kCold));
     solver.linearize();
     ASSERT_TRUE(solver.backward());
@@ -121,7 +122,7 @@ TEST(SlqSolver, FeedForwardIsADescentDirection) {
 }
 
 TEST(SlqSolver, InputsStayWithinLimitsAndAnUnreachableGoalSaturatesGracefully) {
-  model::QuadParams params;
+  const model::QuadParams params = shipped_vehicle();
   SlqSettings settings = testing::sim_settings(10);
   settings.tolerance = 0.0;
   SlqSolver solver(params, settings);
@@ -150,7 +151,7 @@ TEST(SlqSolver, InputsStayWithinLimitsAndAnUnreachableGoalSaturatesGracefully) {
 // A weak vehicle (the thrust scale learned in hover) gets a plan within what it can give; the
 // bound is kept between just above hover and the vehicle's thrust_max.
 TEST(SlqSolver, AProblemsThrustBoundCapsThePlan) {
-  model::QuadParams params;
+  const model::QuadParams params = shipped_vehicle();
   SlqSettings settings = testing::sim_settings(10);
   SlqSolver solver(params, settings);
   SlqProblem problem;
@@ -173,7 +174,7 @@ TEST(SlqSolver, WarmStartReachesTheConvergedCostInFewerIterations) {
   const FallingHoop hoop;
   SlqSettings settings = testing::sim_settings(30);
   settings.tolerance = 1e-9;
-  SlqSolver solver(model::QuadParams{}, settings);
+  SlqSolver solver(shipped_vehicle(), settings);
   ASSERT_TRUE(solver.solve(hoop.problem(), Start::kCold));
 
   // 0.2 s later, from where the plan said the quad would be, nudged as a real flight would be.
@@ -183,7 +184,7 @@ TEST(SlqSolver, WarmStartReachesTheConvergedCostInFewerIterations) {
   later.x0[kPos + 1] += 0.02;
   later.x0[kVel + 0] -= 0.05;
 
-  SlqSolver cold_solver(model::QuadParams{}, settings);
+  SlqSolver cold_solver(shipped_vehicle(), settings);
   const auto cold = cold_solver.solve(later, Start::kCold);
   const auto warm = solver.solve(later, Start::kWarm);
   ASSERT_TRUE(cold && warm);
@@ -206,7 +207,7 @@ TEST(SlqSolver, WarmStartReachesTheConvergedCostInFewerIterations) {
 // 0.6 s and the quad flew the stale first plan. The two requests are the flight's own; a
 // warm seed that diverges is now replaced by the cold one.
 TEST(SlqSolver, AWarmSeedThatDivergesIsSeededColdInstead) {
-  SlqSolver solver(model::QuadParams{}, testing::sim_settings(1));
+  SlqSolver solver(shipped_vehicle(), testing::sim_settings(1));
   const auto waypoint = [](const Eigen::Vector3d& p, const Eigen::Vector3d& v, double t_anchor,
                            double t_wp, const Eigen::Vector3d& n) {
     ProjectileWaypoint::Params w;
@@ -262,8 +263,8 @@ TEST(SlqSolver, AWarmSeedThatDivergesIsSeededColdInstead) {
 
 TEST(SlqSolver, SameInputsGiveTheSamePlanBitForBit) {
   const FallingHoop hoop;
-  SlqSolver a(model::QuadParams{}, testing::sim_settings(3));
-  SlqSolver b(model::QuadParams{}, testing::sim_settings(3));
+  SlqSolver a(shipped_vehicle(), testing::sim_settings(3));
+  SlqSolver b(shipped_vehicle(), testing::sim_settings(3));
   ASSERT_TRUE(a.solve(hoop.problem(), Start::kCold));
   ASSERT_TRUE(b.solve(hoop.problem(), Start::kCold));
   EXPECT_EQ(a.plan().states, b.plan().states);
@@ -283,7 +284,7 @@ class NonFiniteWaypoint final : public WaypointTrajectory {
 
 TEST(SlqSolver, NonFiniteInputsAreErrorsNeverNanPlans) {
   const Fig2 fig;
-  SlqSolver solver(model::QuadParams{}, Fig2::settings());
+  SlqSolver solver(shipped_vehicle(), Fig2::settings());
   ASSERT_TRUE(solver.solve(fig.problem(), Start::kCold));
   const Plan good = solver.plan();
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -329,12 +330,12 @@ TEST(SlqSolver, NonFiniteInputsAreErrorsNeverNanPlans) {
 
   SlqSettings broken = Fig2::settings();
   broken.weights.q[0] = inf;
-  EXPECT_THROW(SlqSolver(model::QuadParams{}, broken), std::invalid_argument);
+  EXPECT_THROW(SlqSolver(shipped_vehicle(), broken), std::invalid_argument);
 }
 
 TEST(SlqSolver, SetWeightsRetunesWithoutRebuilding) {
   const Fig2 fig;
-  SlqSolver solver(model::QuadParams{}, Fig2::settings());
+  SlqSolver solver(shipped_vehicle(), Fig2::settings());
   SlqWeights loose = Fig2::settings().weights;
   loose.w_p *= 1e-3;
   ASSERT_FALSE(solver.set_weights(loose).has_value());

@@ -12,6 +12,8 @@
 namespace hoop::slq {
 namespace {
 
+using hoop::testing::shipped_vehicle;
+
 TEST(SolverAllocation, CountingAllocatorSeesAllocations) {
   const hoop::testing::AllocationCounter counter;
   const std::vector<int> v(100, 7);
@@ -22,7 +24,7 @@ TEST(SolverAllocation, CountingAllocatorSeesAllocations) {
 TEST(SolverAllocation, SolveAllocatesNothing) {
   const testing::FallingHoop hoop;
   SlqSettings settings = testing::sim_settings(5);
-  SlqSolver solver(model::QuadParams{}, settings);
+  SlqSolver solver(shipped_vehicle(), settings);
   SlqProblem problem = hoop.problem();
 
   const hoop::testing::AllocationCounter counter;
