@@ -6,6 +6,9 @@
 // Defaults are the values of config/sim.yaml (a test holds the two together), so a config file
 // need only say what differs. The keys that describe a site and have no safe default are
 // required: transports.mocap, transports.link, trial.start, trial.goal and trial.geofence.
+// The core structs embedded here whole (model::QuadParams, control::TrackingGains,
+// slq::SolverKnobs) carry no defaults of their own (their numbers are NaN until the config
+// fills them): theirs are given here, where the schema embeds them, with their reasons.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -35,8 +38,31 @@ struct RotorConfig {
 
 struct VehicleConfig {
   std::string name = "cf1";  // namespaces DDS topics and logs; [A-Za-z0-9_]
-  model::QuadParams model;   // mass, inertia, drag, gravity, thrust and torque limits
-  double radius = 0.065;     // m, collision radius including propellers
+  // The planning model's vehicle: the Crazyflie 2.x with mocap markers
+  // (docs/protocols/crazyflie.md).
+  model::QuadParams model{
+      .mass = 0.032,  // kg; 27 g bare + markers, as the paper scales it
+      // Principal moments of inertia Ixx, Iyy, Izz (kg m^2), Förster 2015.
+      .inertia = {16.57e-6, 16.66e-6, 29.26e-6},
+      // Translational drag A (N s/m, diagonal, world frame): the rotor-drag coefficients of
+      // docs/protocols/crazyflie.md times the summed rotor speed at hover for 32 g (about
+      // 8200 rad/s).
+      .drag = {7.5e-3, 7.5e-3, 8.5e-3},
+      .gravity = 9.81,  // m/s^2
+      // N. On the default power path (linear_0.120) the legacy setpoint's 60000 cap gives
+      // 4 x 0.1099 = 0.4395 N: 0.43 leaves the tracking loop 0.0095 N (3 % of the 0.314 N
+      // hover) and the plan a thrust-to-weight of 1.37, which a climb of 0.8 m needs
+      // (docs/configuration.md, "Thrust and tilt limits").
+      .thrust_max = 0.43,
+      // N. The paper's bound was 0, and its plans cut the thrust to dive: at a legacy command
+      // under the firmware's 1000 cut the motors stop, and with them the attitude loop, which
+      // steers by thrust differences. A descent's first plan did that, and the vehicle,
+      // uncontrolled, went on to 66° of pitch against a commanded 40°. 0.15 N is about half
+      // the hover thrust.
+      .thrust_min = 0.15,
+      .torque_max = {0.01, 0.01, 0.002},  // N m
+  };
+  double radius = 0.065;  // m, collision radius including propellers
   // What a legacy thrust command means on the vehicle's firmware (core/firmware/release.hpp);
   // the link refuses to arm a vehicle whose release runs another one.
   firmware::PowerPath power_path = firmware::PowerPath::kLinear120;
@@ -116,15 +142,38 @@ struct PlannerConfig {
   flight::CrossingRule crossing = flight::CrossingRule::kReachable;
   PlannerWeights weights;
   CommitRule commit;
-  slq::SolverKnobs solver;  // the seed's limit, the line search, the regularization
-  int knots() const;        // round(horizon / step)
+  // The seed's limit, the line search, the regularization (core/slq/slq_settings.hpp).
+  slq::SolverKnobs solver{
+      .seed_position_error_limit = 1.0,  // m per axis
+      .line_search_steps = 10,
+      .line_search_factor = 0.5,
+      .regularization_min = 1e-8,
+      .regularization_growth = 10.0,
+      .regularization_max = 1e6,
+  };
+  int knots() const;  // round(horizon / step)
   bool operator==(const PlannerConfig&) const = default;
 };
 
-// The position loop's gains are the controller's own struct.
+// The position loop's gains are the controller's own struct, which has no defaults: a
+// TrackingConfig{} is unset. Config::tracking starts from these.
 using AltitudeGains = control::AltitudeGains;
 using LateralGains = control::LateralGains;
 using TrackingConfig = control::TrackingGains;
+inline constexpr TrackingConfig kTrackingDefaults{
+    .altitude = {.kp = 0.4, .ki = 0.1, .kd = 0.2, .i_limit = 0.05},  // N/m, N/(m s), N s/m, N
+    .lateral = {.kp = 0.35, .kd = 0.2},                              // rad/m, rad s/m
+    .yaw_kp = 2.0,                                                   // 1/s
+    .lookahead = 0.0,                                                // s
+    .feedforward_lookahead = 0.03,                                   // s
+    // Beyond 44.4° the 0.4395 N of linear_0.120 no longer holds the hover, and the loop's
+    // height-first rule (position_controller.cpp) takes the tilt back whenever height is
+    // wanted: the rest is for a plan that dives (docs/configuration.md "Thrust and tilt
+    // limits": 52° against 44° took far_start.yaml from 77.5 to 93.5 % clean, 56° with the
+    // floor guard's 0.65 and 0.3 s against 52° from 94.3 to 95.4 % and descent.yaml from 97.5
+    // to 98.5 %, 1000 trials).
+    .max_tilt_deg = 56.0,  // deg
+};
 
 struct Geofence {
   Vec3 min{0, 0, 0};
@@ -247,7 +296,7 @@ struct Config {
   VehicleConfig vehicle;
   EstimationConfig estimation;
   PlannerConfig planner;
-  TrackingConfig tracking;
+  TrackingConfig tracking = kTrackingDefaults;
   TrialConfig trial;
   TransportConfig transports;
   FailsafeConfig failsafes;

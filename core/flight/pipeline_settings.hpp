@@ -6,9 +6,10 @@
 // replanner refuse it when they are built (check_settings), naming the field. A choice (the
 // crossing rule, the failsafe action) cannot be unset: it holds its type's first value until
 // the config sets it, which is no claim about the default (the schema's). The nested core
-// structs are the schema's own: it embeds model::QuadParams and control::TrackingGains, and
-// config::slq_settings() fills slq::SlqSettings from planner.*. Tests take the schema's
-// defaults through config as well (tests/shipped_settings.hpp).
+// structs are unset in the same way: the schema embeds model::QuadParams and
+// control::TrackingGains and gives their defaults where it does, and config::slq_settings()
+// fills slq::SlqSettings from planner.*. Tests take the schema's defaults through config as
+// well (tests/shipped_settings.hpp).
 
 #include <Eigen/Core>
 #include <cmath>

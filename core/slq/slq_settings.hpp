@@ -1,10 +1,9 @@
 #pragma once
 // What the SLQ solver is asked to do: the horizon, the cost weights, the iteration's knobs.
-// The horizon, step, iterations, tolerance, integrator and weights are the config's
-// (planner.*, filled by config::slq_settings: the schema declares their defaults once); here
-// they are unset (0, NaN) and the solver refuses them so. The solver's own knobs (the seed's
-// limit, the line search, the regularization) are SolverKnobs, which the schema embeds as
-// planner.solver (as it embeds model::QuadParams): their defaults are declared there once.
+// All of it is the config's (planner.*, filled by config::slq_settings: the schema declares
+// each default once); here it is unset (0, NaN) and the solver refuses it so. The solver's own
+// knobs (the seed's limit, the line search, the regularization) are SolverKnobs, which the
+// schema embeds whole as planner.solver and gives its defaults there.
 #include <cmath>
 
 #include "core/model/quad_model.hpp"
@@ -24,18 +23,20 @@ struct SlqWeights {
 
 struct SolverKnobs {
   // The cold seed's LQR acts on the position error saturated to this many metres per axis:
-  // LQR about hover is only meaningful near hover, and a far goal must not make it flip.
-  double seed_position_error_limit = 1.0;
-  // Line search: α = 1, then times `line_search_factor`, at most `line_search_steps` tries.
-  int line_search_steps = 10;
-  double line_search_factor = 0.5;
+  // LQR about hover is only meaningful near hover, and a far goal must not make it flip
+  // (planner.solver.seed_position_error_limit).
+  double seed_position_error_limit = NAN;
+  // Line search: α = 1, then times `line_search_factor`, at most `line_search_steps` tries
+  // (planner.solver.line_search_steps, .line_search_factor).
+  int line_search_steps = 0;
+  double line_search_factor = NAN;
   // Regularization of the backward pass's input Hessian, as a fraction of its largest diagonal
   // entry: 0 until a Cholesky fails or a line search finds no lower cost, then raised by
   // `regularization_growth` from `regularization_min` (and lowered again after successes);
-  // past `regularization_max` the solve stops with no progress.
-  double regularization_min = 1e-8;
-  double regularization_growth = 10.0;
-  double regularization_max = 1e6;
+  // past `regularization_max` the solve stops with no progress (planner.solver.regularization_*).
+  double regularization_min = NAN;
+  double regularization_growth = NAN;
+  double regularization_max = NAN;
   bool operator==(const SolverKnobs&) const = default;
 };
 

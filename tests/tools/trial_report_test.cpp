@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "io/wire/json.hpp"
+#include "tests/shipped_settings.hpp"
 
 namespace hoop::tools {
 namespace {
@@ -19,6 +20,7 @@ sim::TrialResult trial(int index, sim::Outcome outcome, double error, bool cross
   t.solve_ms[0] = 0.3;
   t.solve_ms[1] = 0.5;
   t.simulated_seconds = 4.0;
+  t.draw.vehicle.body = hoop::testing::shipped_vehicle();  // the nominal vehicle, undrawn
   return t;
 }
 
