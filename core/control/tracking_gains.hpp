@@ -1,7 +1,8 @@
 #pragma once
 // Gains of the 100 Hz position loop (paper §IV-C). The config's `tracking` section fills them:
 // its schema (config/schema.hpp) declares their defaults and what they were measured against.
-// Here they are NaN until it does.
+// Here they are NaN until it does, and PositionController (the gains and the tilt) and
+// flight::check_settings (the look-aheads) refuse them so.
 
 #include <cmath>
 

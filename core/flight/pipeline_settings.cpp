@@ -1,5 +1,7 @@
 #include "core/flight/pipeline_settings.hpp"
 
+#include <sstream>
+
 #include "core/util/check.hpp"
 
 namespace hoop::flight {
@@ -27,6 +29,12 @@ void check_settings(const PipelineSettings& s) {
              "pass_speed_max = " << s.pass_speed_max << " (pass_speed " << s.pass_speed << ")");
   HOOP_CHECK(set(s.hoop_velocity_match), "hoop_velocity_match = " << s.hoop_velocity_match);
   HOOP_CHECK(set(s.reach_delay) && s.reach_delay >= 0, "reach_delay = " << s.reach_delay);
+  // The position loop checks its gains when it is built; the reference generator, which looks
+  // ahead into the plan by these, does not.
+  HOOP_CHECK(set(s.tracking.lookahead) && s.tracking.lookahead >= 0,
+             "tracking.lookahead = " << s.tracking.lookahead);
+  HOOP_CHECK(set(s.tracking.feedforward_lookahead) && s.tracking.feedforward_lookahead >= 0,
+             "tracking.feedforward_lookahead = " << s.tracking.feedforward_lookahead);
   HOOP_CHECK(set(s.start_threshold), "start_threshold = " << s.start_threshold);
   HOOP_CHECK(set(s.passage_height), "passage_height = " << s.passage_height);
   HOOP_CHECK(s.start.allFinite(), "start = " << s.start.transpose());
@@ -46,6 +54,14 @@ void check_settings(const PipelineSettings& s) {
   HOOP_CHECK(set(s.startup_hold) && s.startup_hold > 0, "startup_hold = " << s.startup_hold);
   HOOP_CHECK(set(s.control_period) && s.control_period > 0,
              "control_period = " << s.control_period);
+  // The vehicle's invariants, which the loop's thrust floor, the references' hover thrust and
+  // the estimator's gravity count on: every problem at once, as the model names them.
+  const std::vector<model::ParamProblem> problems = model::validate(s.vehicle);
+  std::ostringstream vehicle;
+  for (const model::ParamProblem& p : problems) {
+    vehicle << (&p == &problems.front() ? "" : "; ") << p.message;
+  }
+  HOOP_CHECK(problems.empty(), "vehicle: " << vehicle.str());
   const double most = s.thrust_map.collective_max();
   HOOP_CHECK(set(most) && most > 0, "thrust_map gives " << most << " N at its cap");
 }

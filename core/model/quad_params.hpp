@@ -2,7 +2,8 @@
 // Physical parameters of the planning model. The config's `vehicle` section fills them: its
 // schema (config/schema.hpp) declares the nominal vehicle's figures (the Crazyflie 2.x with
 // mocap markers) and why they are what they are. Here they are NaN until it does, and
-// validate() (and so QuadModel) refuses them so, naming the field.
+// validate() (and with it QuadModel and flight::check_settings) refuses them so, naming the
+// field; the simulated plant refuses the mass, gravity and inertia it flies on.
 
 #include <Eigen/Core>
 #include <cmath>

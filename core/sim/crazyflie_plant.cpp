@@ -24,6 +24,13 @@ CrazyfliePlant::CrazyfliePlant(const model::QuadParams& body, const RotorParams&
       firmware_(firmware),
       battery_(battery),
       inertia_inv_(body.inertia.cwiseInverse()) {
+  // What the physics divides by. Not model::validate(): the thrust and torque limits are the
+  // planner's, not the plant's, and a drawn truth may be heavier than they allow.
+  HOOP_CHECK(std::isfinite(body.mass) && body.mass > 0.0, "body.mass = " << body.mass << " kg");
+  HOOP_CHECK(std::isfinite(body.gravity) && body.gravity > 0.0,
+             "body.gravity = " << body.gravity << " m/s^2");
+  HOOP_CHECK(body.inertia.allFinite() && (body.inertia.array() > 0.0).all(),
+             "body.inertia = [" << body.inertia.transpose() << "] kg m^2");
   // A lag of 0 is a motor without lag (a scenario may draw one); below 0 or unset is not a motor.
   HOOP_CHECK(std::isfinite(rotors.time_constant) && rotors.time_constant >= 0.0,
              "rotors.time_constant = " << rotors.time_constant << " s");

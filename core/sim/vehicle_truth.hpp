@@ -15,6 +15,7 @@
 namespace hoop::sim {
 
 struct VehicleTruth {
+  // Drawn around the nominal vehicle and rotors; unset (NaN) until draw_vehicle_truth fills them.
   model::QuadParams body;
   RotorParams rotors;
   Eigen::Vector3d marker_offset = Eigen::Vector3d::Zero();  // body frame, m

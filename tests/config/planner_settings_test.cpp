@@ -124,6 +124,20 @@ TEST(PlannerSettings, UnsetPipelineSettingsAreRefusedByName) {
   s.pass_speed_share = -0.5;
   EXPECT_NE(refusal(s).find("pass_speed_share = -0.5"), std::string::npos) << refusal(s);
   s = pipeline_settings(site);
+  s.tracking.feedforward_lookahead = NAN;
+  EXPECT_NE(refusal(s).find("tracking.feedforward_lookahead = nan"), std::string::npos)
+      << refusal(s);
+  s = pipeline_settings(site);
+  s.vehicle = model::QuadParams{};
+  EXPECT_NE(refusal(s).find("vehicle: mass must be a positive finite number, is nan"),
+            std::string::npos)
+      << refusal(s);
+  s = pipeline_settings(site);
+  s.vehicle.thrust_min = NAN;
+  EXPECT_NE(refusal(s).find("thrust_min must be a non-negative finite number, is nan"),
+            std::string::npos)
+      << refusal(s);
+  s = pipeline_settings(site);
   s.takeoff_timeout = NAN;
   EXPECT_NE(refusal(s).find("takeoff_timeout = nan"), std::string::npos) << refusal(s);
   s = pipeline_settings(site);

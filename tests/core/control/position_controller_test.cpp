@@ -185,6 +185,28 @@ TEST(PositionController, ASaturatedThrustLeavesTheReferencesLeastTilt) {
   EXPECT_NEAR(tilt(guarded.update(m, r, 0.01)), Reference::kHeightFirstTilt, 1e-9);
 }
 
+// The gains are the config's (tracking.*): left unset, the loop is not built, and the refusal
+// carries the values.
+TEST(PositionController, UnsetGainsAreRefusedWithTheirValues) {
+  const auto refusal = [](const TrackingGains& g) -> std::string {
+    try {
+      PositionController c(g, kThrustLimit);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(refusal(shipped_gains()), "");
+  EXPECT_NE(refusal(TrackingGains{}).find("altitude gains kp nan"), std::string::npos)
+      << refusal(TrackingGains{});
+  TrackingGains g = shipped_gains();
+  g.lateral.kd = NAN;
+  EXPECT_NE(refusal(g).find("kd nan"), std::string::npos) << refusal(g);
+  g = shipped_gains();
+  g.max_tilt_deg = NAN;
+  EXPECT_NE(refusal(g).find("max_tilt_deg = nan"), std::string::npos) << refusal(g);
+}
+
 TEST(PositionController, TiltIsLimitedAndYawTakesTheShortWayRound) {
   TrackingGains g = shipped_gains();
   g.max_tilt_deg = 20;

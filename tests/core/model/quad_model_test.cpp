@@ -236,5 +236,27 @@ TEST(QuadModelParams, InvalidParametersThrowNamingTheValue) {
   EXPECT_FALSE(validate(odd).empty());
 }
 
+// The vehicle's figures are the config's (vehicle.*): left unset, the model is not built, and the
+// refusal names each field with its value.
+TEST(QuadModelParams, AnUnsetVehicleIsRefusedNamingEachField) {
+  EXPECT_TRUE(validate(shipped_vehicle()).empty());
+  try {
+    QuadModel unset{QuadParams{}};
+    FAIL() << "an unset vehicle was accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    for (const char* expected :
+         {"mass must be a positive finite number, is nan", "gravity", "thrust_max", "inertia.x",
+          "torque_max.z", "drag.y must be a non-negative finite number, is nan"}) {
+      EXPECT_NE(what.find(expected), std::string::npos) << expected << " in " << what;
+    }
+  }
+  QuadParams no_floor = shipped_vehicle();
+  no_floor.thrust_min = NAN;
+  const std::vector<ParamProblem> problems = validate(no_floor);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].field, "thrust_min");
+}
+
 }  // namespace
 }  // namespace hoop::model

@@ -30,6 +30,23 @@ TEST(Plant, RotorsLeftUnsetAreRefusedByName) {
               ThrowsMessage<std::invalid_argument>(HasSubstr("arm_length")));
 }
 
+// So is the body's (the config's vehicle.*, or a truth drawn around it).
+TEST(Plant, ABodyLeftUnsetIsRefusedWithItsValue) {
+  using ::testing::HasSubstr;
+  using ::testing::ThrowsMessage;
+  const RotorParams rotors = hoop::testing::shipped_rotors();
+  EXPECT_THAT([&] { CrazyfliePlant plant(model::QuadParams{}, rotors); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("body.mass = nan kg")));
+  model::QuadParams no_inertia = hoop::testing::shipped_vehicle();
+  no_inertia.inertia[1] = NAN;
+  EXPECT_THAT([&] { CrazyfliePlant plant(no_inertia, rotors); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("body.inertia")));
+  model::QuadParams no_gravity = hoop::testing::shipped_vehicle();
+  no_gravity.gravity = NAN;
+  EXPECT_THAT([&] { CrazyfliePlant plant(no_gravity, rotors); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("body.gravity = nan")));
+}
+
 class PlantTest : public ::testing::Test {
  protected:
   model::QuadParams body = hoop::testing::shipped_vehicle();

@@ -333,6 +333,35 @@ TEST(SlqSolver, NonFiniteInputsAreErrorsNeverNanPlans) {
   EXPECT_THROW(SlqSolver(shipped_vehicle(), broken), std::invalid_argument);
 }
 
+// The solver's own knobs are the config's (planner.solver.*): left unset, the solver is not
+// built, and the refusal carries the value.
+TEST(SlqSolver, UnsetKnobsAreRefusedWithTheirValues) {
+  const auto refusal = [](const SolverKnobs& knobs) -> std::string {
+    SlqSettings settings = testing::sim_settings();
+    settings.solver = knobs;
+    try {
+      SlqSolver solver(shipped_vehicle(), settings);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(refusal(testing::sim_settings().solver), "");
+  EXPECT_NE(refusal(SolverKnobs{}).find("line_search_steps = 0"), std::string::npos)
+      << refusal(SolverKnobs{});
+  SolverKnobs knobs = testing::sim_settings().solver;
+  knobs.seed_position_error_limit = NAN;
+  EXPECT_NE(refusal(knobs).find("seed_position_error_limit = nan"), std::string::npos)
+      << refusal(knobs);
+  knobs = testing::sim_settings().solver;
+  knobs.regularization_max = NAN;
+  EXPECT_NE(refusal(knobs).find("regularization_max = nan"), std::string::npos) << refusal(knobs);
+  knobs = testing::sim_settings().solver;
+  knobs.regularization_growth = NAN;
+  EXPECT_NE(refusal(knobs).find("regularization_growth = nan"), std::string::npos)
+      << refusal(knobs);
+}
+
 TEST(SlqSolver, SetWeightsRetunesWithoutRebuilding) {
   const Fig2 fig;
   SlqSolver solver(shipped_vehicle(), Fig2::settings());

@@ -43,6 +43,8 @@ inline constexpr const char* kThrowParamGroup = "hoopsim";
 inline constexpr const char* kThrowParamName = "throw";
 
 struct ServeWorldSettings {
+  // The config's nominal vehicle (vehicle.*; the rotors through config::rotor_params): unset
+  // until serve fills them, and the world's plant refuses them so.
   model::QuadParams vehicle;
   sim::RotorParams rotors;
   std::uint64_t seed = 1;
