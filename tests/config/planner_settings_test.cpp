@@ -39,7 +39,7 @@ TEST(PlannerSettings, TheSolversKnobsReachTheSolver) {
   const slq::SlqSettings s = slq_settings(p);
   EXPECT_EQ(s.solver.line_search_steps, 4);
   EXPECT_EQ(s.solver.regularization_growth, 3.0);
-  EXPECT_EQ(s.solver.seed_position_error_limit, slq::SolverKnobs{}.seed_position_error_limit);
+  EXPECT_EQ(s.solver.seed_position_error_limit, PlannerConfig{}.solver.seed_position_error_limit);
 }
 
 TEST(PlannerSettings, TheCrossingRuleReachesThePipeline) {
@@ -123,6 +123,20 @@ TEST(PlannerSettings, UnsetPipelineSettingsAreRefusedByName) {
   s = pipeline_settings(site);
   s.pass_speed_share = -0.5;
   EXPECT_NE(refusal(s).find("pass_speed_share = -0.5"), std::string::npos) << refusal(s);
+  s = pipeline_settings(site);
+  s.tracking.feedforward_lookahead = NAN;
+  EXPECT_NE(refusal(s).find("tracking.feedforward_lookahead = nan"), std::string::npos)
+      << refusal(s);
+  s = pipeline_settings(site);
+  s.vehicle = model::QuadParams{};
+  EXPECT_NE(refusal(s).find("vehicle: mass must be a positive finite number, is nan"),
+            std::string::npos)
+      << refusal(s);
+  s = pipeline_settings(site);
+  s.vehicle.thrust_min = NAN;
+  EXPECT_NE(refusal(s).find("thrust_min must be a non-negative finite number, is nan"),
+            std::string::npos)
+      << refusal(s);
   s = pipeline_settings(site);
   s.takeoff_timeout = NAN;
   EXPECT_NE(refusal(s).find("takeoff_timeout = nan"), std::string::npos) << refusal(s);

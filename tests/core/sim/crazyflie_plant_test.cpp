@@ -19,7 +19,7 @@ constexpr double kDeg = M_PI / 180.0;
 
 // The rotors' nominal figures are the config's: unset, the plant is not built.
 TEST(Plant, RotorsLeftUnsetAreRefusedByName) {
-  const model::QuadParams body;
+  const model::QuadParams body = hoop::testing::shipped_vehicle();
   using ::testing::HasSubstr;
   using ::testing::ThrowsMessage;
   EXPECT_THAT([&] { CrazyfliePlant plant(body, RotorParams{}); },
@@ -30,9 +30,26 @@ TEST(Plant, RotorsLeftUnsetAreRefusedByName) {
               ThrowsMessage<std::invalid_argument>(HasSubstr("arm_length")));
 }
 
+// So is the body's (the config's vehicle.*, or a truth drawn around it).
+TEST(Plant, ABodyLeftUnsetIsRefusedWithItsValue) {
+  using ::testing::HasSubstr;
+  using ::testing::ThrowsMessage;
+  const RotorParams rotors = hoop::testing::shipped_rotors();
+  EXPECT_THAT([&] { CrazyfliePlant plant(model::QuadParams{}, rotors); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("body.mass = nan kg")));
+  model::QuadParams no_inertia = hoop::testing::shipped_vehicle();
+  no_inertia.inertia[1] = NAN;
+  EXPECT_THAT([&] { CrazyfliePlant plant(no_inertia, rotors); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("body.inertia")));
+  model::QuadParams no_gravity = hoop::testing::shipped_vehicle();
+  no_gravity.gravity = NAN;
+  EXPECT_THAT([&] { CrazyfliePlant plant(no_gravity, rotors); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("body.gravity = nan")));
+}
+
 class PlantTest : public ::testing::Test {
  protected:
-  model::QuadParams body;
+  model::QuadParams body = hoop::testing::shipped_vehicle();
   RotorParams rotors = hoop::testing::shipped_rotors();
   CrazyfliePlant plant{body, rotors};
 
