@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "tools/hoopsim/serve/throw_control.hpp"
 
@@ -48,6 +50,18 @@ TEST(ThrowControl, NoTimerWithoutThrowAfterAndNoneAfterAnotherTrigger) {
   ThrowControl after_param(start, 0.5, 0.0);
   EXPECT_TRUE(after_param.request(ThrowTrigger::kParam, 0.1).accepted);
   for (double t = 0.2; t < 3; t += 0.1) EXPECT_FALSE(after_param.observe(t, start));
+}
+
+// The delay is the config's (sim.throw_delay) or the command line's, never the thrower's own.
+TEST(ThrowControl, ADelayLeftUnsetIsRefusedWithItsValue) {
+  for (const double delay : {std::nan(""), -0.1}) {
+    try {
+      ThrowControl c({0, 0, 1}, delay, -1.0);
+      ADD_FAILURE() << "accepted a throw delay of " << delay;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("throw delay"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

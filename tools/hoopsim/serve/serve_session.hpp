@@ -18,6 +18,7 @@
 // Events are reported through `log`, one line each.
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -47,8 +48,10 @@ struct ServeWorldSettings {
   // until serve fills them, and the world's plant refuses them so.
   model::QuadParams vehicle;
   sim::RotorParams rotors;
-  std::uint64_t seed = 1;
-  double throw_delay_s = 0.5;
+  // sim.seed and sim.throw_delay, or the command line's: serve fills them (a seed has no unset
+  // value; the delay is NaN until then, and the thrower refuses it so).
+  std::uint64_t seed = 0;
+  double throw_delay_s = NAN;
   double throw_after_s = -1.0;  // < 0: no timer
   std::int64_t epoch_ns = 0;    // CLOCK_MONOTONIC of world time 0 (the NatNet stamps)
   ServedBodies bodies;          // the config's (natnet_frames.hpp)

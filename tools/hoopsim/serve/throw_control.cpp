@@ -2,6 +2,10 @@
 
 #include "tools/hoopsim/serve/throw_control.hpp"
 
+#include <cmath>
+
+#include "core/util/check.hpp"
+
 namespace hoop::tools {
 
 const char* to_string(ThrowTrigger trigger) {
@@ -17,7 +21,10 @@ const char* to_string(ThrowTrigger trigger) {
 }
 
 ThrowControl::ThrowControl(const Eigen::Vector3d& start, double throw_delay_s, double throw_after_s)
-    : start_(start), delay_(throw_delay_s), after_(throw_after_s) {}
+    : start_(start), delay_(throw_delay_s), after_(throw_after_s) {
+  HOOP_CHECK(std::isfinite(throw_delay_s) && throw_delay_s >= 0.0,
+             "throw delay " << throw_delay_s << " s (sim.throw_delay or --throw-delay)");
+}
 
 ThrowDecision ThrowControl::request(ThrowTrigger trigger, double t) {
   if (release_) return {false, *release_};
