@@ -83,7 +83,7 @@ struct CrtpLinkStats {
 class CrtpLink final : public VehicleLink {
  public:
   // `pipe` must outlive the link.
-  explicit CrtpLink(PacketPipe& pipe, const CrtpLinkOptions& options = {});
+  CrtpLink(PacketPipe& pipe, const CrtpLinkOptions& options);
 
   void send(double t, const firmware::LegacySetpoint& setpoint) override;
   void send_stop(double t) override;

@@ -4,6 +4,7 @@
 // link copies them at construction and never allocates afterwards.
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -50,8 +51,10 @@ struct CrtpLinkOptions {
   static constexpr std::size_t kMaxQualityWindow = 256;
 
   // Alive while the vehicle answered within this time (an ack on acknowledging pipes, any
-  // packet on the others).
-  double link_loss_s = 0.25;
+  // packet on the others): failsafes.link_loss, through crtp_link_options (link_factory.hpp).
+  // NaN until then, and the link refuses it so. The knobs below have no config key: they are
+  // the protocol's own.
+  double link_loss_s = NAN;
   // The pm.vbat log block's period.
   std::uint16_t battery_log_period_ms = 100;
   std::uint8_t battery_log_block = 1;

@@ -22,7 +22,7 @@ using testing::Rig;
 io::LinkStatus connected_to(std::string_view version) {
   io::CrazyflieEmulator cf({.firmware_version = version});
   io::testing::EmulatedPipe pipe(cf, {});
-  io::CrtpLink link(pipe);
+  io::CrtpLink link(pipe, io::testing::test_link_options());
   for (int ms = 1; ms <= 1000; ++ms) {
     pipe.now = ms * 1e-3;
     link.service(pipe.now);

@@ -31,7 +31,7 @@ void no_allocation_after_construction(bool acknowledging) {
   CrazyflieEmulator cf;
   ASSERT_TRUE(cf.params().add("hoopsim", "throw", wire::ParamType::kUint8, 0));
   EmulatedPipe pipe(cf, {.acknowledges = acknowledging, .uplink_loss = 0.1, .downlink_loss = 0.1});
-  CrtpLinkOptions o;
+  CrtpLinkOptions o = testing::test_link_options();
   ASSERT_TRUE(
       o.add_param(*CrtpParamSetting::make("stabilizer.estimator", wire::ParamType::kUint8, 2)));
   o.trigger_param = *CrtpParamSetting::make("hoopsim.throw", wire::ParamType::kUint8, 1);

@@ -20,7 +20,9 @@ using wire::CrtpPacket;
 
 struct Rig {
   Rig(bool acknowledging, std::string_view version, int blocked_port = -1)
-      : cf({.firmware_version = version}), pipe(cf, {.acknowledges = acknowledging}), link(pipe) {
+      : cf({.firmware_version = version}),
+        pipe(cf, {.acknowledges = acknowledging}),
+        link(pipe, testing::test_link_options()) {
     pipe.record = &sent;
     pipe.blocked_port = blocked_port;
   }

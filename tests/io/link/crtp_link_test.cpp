@@ -26,7 +26,8 @@ using wire::CrtpPacket;
 // A link, its pipe and the vehicle, run in 1 ms steps of daemon time.
 struct Rig {
   explicit Rig(bool acknowledging, CrazyflieEmulatorOptions vehicle = {},
-               CrtpLinkOptions link_options = {}, EmulatedPipe::Options pipe_options = {})
+               CrtpLinkOptions link_options = testing::test_link_options(),
+               EmulatedPipe::Options pipe_options = {})
       : cf(vehicle), pipe(cf, with_ack(pipe_options, acknowledging)), link(pipe, link_options) {
     pipe.record = &sent;
   }
@@ -96,7 +97,7 @@ TEST_P(CrtpLinkBothPipes, ConnectSequenceCompletesAndBatteryArrives) {
 }
 
 TEST_P(CrtpLinkBothPipes, ParamsAreAppliedAndRefusalsReported) {
-  CrtpLinkOptions o;
+  CrtpLinkOptions o = testing::test_link_options();
   ASSERT_TRUE(
       o.add_param(*CrtpParamSetting::make("stabilizer.estimator", wire::ParamType::kUint8, 2)));
   ASSERT_TRUE(o.add_param(
@@ -220,7 +221,7 @@ TEST_P(CrtpLinkBothPipes, LinkLostWhenSilentAndAliveWhenBack) {
 }
 
 TEST_P(CrtpLinkBothPipes, AfterARebootTheConnectSequenceRunsAgain) {
-  CrtpLinkOptions o;
+  CrtpLinkOptions o = testing::test_link_options();
   ASSERT_TRUE(
       o.add_param(*CrtpParamSetting::make("stabilizer.estimator", wire::ParamType::kUint8, 2)));
   Rig rig(GetParam(), {}, o);
@@ -238,7 +239,7 @@ TEST_P(CrtpLinkBothPipes, AfterARebootTheConnectSequenceRunsAgain) {
 }
 
 TEST(CrtpLink, QualityUnder30PercentLossAcking) {
-  Rig rig(true, {}, {}, {.uplink_loss = 0.3, .seed = 3});
+  Rig rig(true, {}, testing::test_link_options(), {.uplink_loss = 0.3, .seed = 3});
   rig.run_until(3.0, LegacySetpoint{0, 0, 0, 30000});
   const LinkStatus s = rig.link.status(rig.t());
   EXPECT_TRUE(s.alive);
@@ -253,7 +254,7 @@ TEST(CrtpLink, QualityUnder30PercentLossAcking) {
 
 TEST(CrtpLink, QualityUnder30PercentLossNotAcking) {
   // Uplink loss only: the echo's round trip then succeeds 70 % of the time.
-  Rig rig(false, {}, {}, {.uplink_loss = 0.3, .seed = 5});
+  Rig rig(false, {}, testing::test_link_options(), {.uplink_loss = 0.3, .seed = 5});
   rig.run_until(3.0, LegacySetpoint{0, 0, 0, 30000});
   const LinkStatus s = rig.link.status(rig.t());
   EXPECT_TRUE(s.alive);
@@ -302,7 +303,7 @@ TEST(CrtpLink, IdlePollsOnlyOnAcknowledgingPipesAndEchoesOnTheOthers) {
 }
 
 TEST_P(CrtpLinkBothPipes, TriggerParameterIsSet) {
-  CrtpLinkOptions o;
+  CrtpLinkOptions o = testing::test_link_options();
   o.trigger_param = *CrtpParamSetting::make("hoopsim.throw", wire::ParamType::kUint8, 1);
   Rig rig(GetParam(), {}, o);
   ASSERT_TRUE(rig.cf.params().add("hoopsim", "throw", wire::ParamType::kUint8, 0));
@@ -315,7 +316,7 @@ TEST_P(CrtpLinkBothPipes, TriggerParameterIsSet) {
 }
 
 TEST(CrtpLink, TriggerParameterTheVehicleLacksIsRefused) {
-  CrtpLinkOptions o;
+  CrtpLinkOptions o = testing::test_link_options();
   o.trigger_param = *CrtpParamSetting::make("hoopsim.throw", wire::ParamType::kUint8, 1);
   Rig rig(true, {}, o);
   rig.run_until(1.0);
@@ -333,7 +334,7 @@ TEST(CrtpLink, ParamSettingsAreCheckedWhenMade) {
       CrtpParamSetting::make("abcdefghijklmno", "abcdefghijklmno", wire::ParamType::kUint8, 1);
   ASSERT_FALSE(long_name.ok());
   EXPECT_NE(long_name.error().message.find("30"), std::string::npos);
-  CrtpLinkOptions o;
+  CrtpLinkOptions o = testing::test_link_options();
   for (std::size_t i = 0; i < CrtpLinkOptions::kMaxParams; ++i) {
     EXPECT_TRUE(o.add_param(*CrtpParamSetting::make("g.n", wire::ParamType::kUint8, 1)));
   }
@@ -343,12 +344,19 @@ TEST(CrtpLink, ParamSettingsAreCheckedWhenMade) {
 TEST(CrtpLink, InvalidOptionsAreRefused) {
   CrazyflieEmulator cf;
   EmulatedPipe pipe(cf, {});
-  CrtpLinkOptions o;
+  CrtpLinkOptions o = testing::test_link_options();
   o.quality_window = 0;
   EXPECT_THROW(CrtpLink(pipe, o), std::invalid_argument);
-  o = {};
+  o = testing::test_link_options();
   o.link_loss_s = 0;
   EXPECT_THROW(CrtpLink(pipe, o), std::invalid_argument);
+  // No link loss of its own: one the config did not fill is refused, naming it.
+  try {
+    CrtpLink unset(pipe, CrtpLinkOptions{});
+    ADD_FAILURE() << "a link built on an unset link loss";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("link_loss_s = nan"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

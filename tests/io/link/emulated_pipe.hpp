@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "io/emulation/crazyflie_emulator.hpp"
+#include "io/link/crtp_link_options.hpp"
 #include "io/link/packet_pipe.hpp"
 #include "io/wire/crtp_link_bits.hpp"
 
@@ -106,5 +107,13 @@ class EmulatedPipe final : public PacketPipe {
   std::array<wire::CrtpPacket, kQueue> queue_{};
   std::size_t head_ = 0, tail_ = 0;
 };
+
+// The link's options for a test: a link loss of 0.25 s (the daemon's comes from
+// failsafes.link_loss), the protocol's own knobs as they are.
+inline CrtpLinkOptions test_link_options() {
+  CrtpLinkOptions o;
+  o.link_loss_s = 0.25;
+  return o;
+}
 
 }  // namespace hoop::io::testing
