@@ -56,4 +56,12 @@ uri::MocapBodies mocap_bodies(const Config& c) {
   return {c.transports.quad_body, c.transports.hoop_body};
 }
 
+ControlSocketSettings control_socket_settings(const Config& c, const std::string& socket) {
+  ControlSocketSettings s;
+  s.path = socket.empty() ? c.control.socket : socket;
+  s.group = c.control.group;
+  s.max_clients = c.control.max_clients;
+  return s;
+}
+
 }  // namespace hoop::config

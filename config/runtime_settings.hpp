@@ -8,6 +8,7 @@
 // each default: the structs below carry none of their own.
 
 #include <cmath>
+#include <string>
 
 #include "config/schema.hpp"
 #include "core/flight/pose_stream.hpp"
@@ -47,6 +48,14 @@ struct TrialSettings {
   double throw_delay = NAN;
 };
 
+// The control socket's options that are the config's: none of their own (an empty path and a
+// most of 0 are refused when the socket opens; an empty group is the daemon's own primary one).
+struct ControlSocketSettings {
+  std::string path;     // control.socket, or hoopd --socket
+  std::string group;    // control.group: may connect, with root and the daemon's own user
+  int max_clients = 0;  // control.max_clients
+};
+
 // transports.pose_rate_hz, transports.pose_max_age and transports.stream_pose.
 flight::PoseStreamSettings pose_stream_settings(const Config& config);
 // scheduler.tick_on_mocap, the pose stream, and a telemetry row every round(control rate /
@@ -60,6 +69,8 @@ scoring::TrialFollowerSettings trial_scoring(const Config& config);
 uri::LinkOptions link_options(const Config& config);
 // transports.quad_body and transports.hoop_body.
 uri::MocapBodies mocap_bodies(const Config& config);
+// control.*, with `socket` for control.socket when it is not empty (hoopd --socket).
+ControlSocketSettings control_socket_settings(const Config& config, const std::string& socket = "");
 // planner.compute_delay (`measured`: each solve's own time instead), the pose stream,
 // failsafes.link_loss and sim.throw_delay.
 TrialSettings trial_settings(const Config& config, bool measured_delay = false);

@@ -167,9 +167,8 @@ Result<bool> Session::open(const std::string& socket) {
                                                std::move(facts), log_writer_.get());
 
   control_socket::ControlServerOptions so;
-  so.path = socket;
-  so.group = config_.control.group;
-  so.max_clients = config_.control.max_clients;
+  static_cast<config::ControlSocketSettings&>(so) =
+      config::control_socket_settings(config_, socket);
   auto server = control_socket::ControlServer::open(so, *commands_, server_log());
   if (!server) return Error{"control socket: " + server.error().message};
   server_ = std::move(server).value();

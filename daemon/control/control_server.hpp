@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "config/runtime_settings.hpp"
 #include "core/util/result.hpp"
 #include "daemon/control/log.hpp"
 #include "daemon/control/peer.hpp"
@@ -36,10 +37,10 @@
 
 namespace hoop::control_socket {
 
-struct ControlServerOptions {
-  std::string path = "/run/hoopd/control.sock";
-  std::string group = "hoop";
-  int max_clients = 8;
+// The path, the group and the most clients are the config's (config::ControlSocketSettings,
+// filled by config::control_socket_settings). The rest have no config key: they are the
+// protocol's bounds.
+struct ControlServerOptions : config::ControlSocketSettings {
   std::size_t max_line = kMaxRequestBytes;
   std::size_t max_pending_output = kMaxReplyBytes;
   double idle_timeout_s = 300;   // no request for this long: closed

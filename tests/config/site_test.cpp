@@ -136,5 +136,19 @@ TEST(RuntimeSettings, TheTransportsAreOpenedWithTheConfigsValues) {
   EXPECT_EQ(link_options(Config{}).link_loss, Config{}.failsafes.link_loss);
 }
 
+// The control socket is opened where the config says, unless hoopd --socket names another.
+TEST(RuntimeSettings, TheControlSocketIsTheConfigsUnlessOverridden) {
+  Config c;
+  c.control.socket = "/run/lab/hoopd.sock";
+  c.control.group = "lab";
+  c.control.max_clients = 3;
+  const ControlSocketSettings s = control_socket_settings(c);
+  EXPECT_EQ(s.path, "/run/lab/hoopd.sock");
+  EXPECT_EQ(s.group, "lab");
+  EXPECT_EQ(s.max_clients, 3);
+  EXPECT_EQ(control_socket_settings(c, "/tmp/t.sock").path, "/tmp/t.sock");
+  EXPECT_EQ(ControlSocketSettings{}.max_clients, 0) << "no default of its own";
+}
+
 }  // namespace
 }  // namespace hoop::config

@@ -206,6 +206,21 @@ TEST(ControlServer, ErrorsNameThePathAndTheReason) {
             std::string::npos);
 }
 
+// The options have no path or client count of their own (the config's control.*): left
+// unset, each is refused by name rather than opened somewhere.
+TEST(ControlServer, OptionsLeftUnsetAreRefused) {
+  TempDir dir;
+  FakeHandler handler;
+  auto server = ControlServer::open(ControlServerOptions{}, handler, {});
+  ASSERT_FALSE(server.ok());
+  EXPECT_EQ(server.error().message, "control socket: max_clients must be at least 1");
+  ControlServerOptions options;
+  options.max_clients = 8;
+  server = ControlServer::open(options, handler, {});
+  ASSERT_FALSE(server.ok());
+  EXPECT_EQ(server.error().message, "the control socket path is empty");
+}
+
 TEST(ControlServer, RunLooksAtStopWithoutAWakeUp) {
   TempDir dir;
   FakeHandler handler;

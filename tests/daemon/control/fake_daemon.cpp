@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   hoop::control_socket::ControlServerOptions options;
   options.path = argv[1];
   options.group = "";
+  options.max_clients = 8;
   auto server = hoop::control_socket::ControlServer::open(
       options, handler,
       [](hoop::control_socket::LogLevel, std::string_view line) { std::cerr << line << "\n"; });

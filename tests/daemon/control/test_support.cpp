@@ -178,7 +178,8 @@ void ManualServer::turn() {
 ControlServerOptions options_in(const TempDir& dir) {
   ControlServerOptions options;
   options.path = dir.file("c.sock");
-  options.group = "";  // this process's primary group, without the missing-group warning
+  options.group = "";       // this process's primary group, without the missing-group warning
+  options.max_clients = 8;  // as the shipped config/sim.yaml (control.max_clients)
   return options;
 }
 
