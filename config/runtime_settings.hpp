@@ -1,6 +1,6 @@
 #pragma once
 // The config's values for the daemon's own settings: the runtime's limits, the external-pose
-// stream and a virtual-time trial's options. The core's settings are mapped in
+// stream, a virtual-time trial's options, the control socket's and the transports' options. The core's settings are mapped in
 // config/planner_settings.hpp; these are the threads' and the trial runner's, declared here
 // beside their mapping so that every config-to-runtime mapping lives in config/. hoopd
 // (daemon/session.cpp) and hoopsim trials both map through here, so a virtual trial flies

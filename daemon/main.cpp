@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "config/schema.hpp"
 #include "daemon/config_commands.hpp"
 #include "daemon/service_loop.hpp"
 
@@ -24,8 +25,9 @@ int main(int argc, char** argv) {
                  "the simulated world)")
       ->check(CLI::ExistingFile);
   app.add_option("--socket", options.socket,
-                 "Control socket path (default: the config's control.socket, "
-                 "/run/hoopd/control.sock); lets tests and a second daemon run without root")
+                 "Control socket path (default: the config's control.socket, " +
+                     hoop::config::ControlConfig{}.socket +
+                     " in the built-in one); lets tests and a second daemon run without root")
       ->option_text("PATH");
   app.add_option("--check-config", check_path,
                  "Validate FILE and exit: a summary and exit 0, or every problem "

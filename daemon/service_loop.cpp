@@ -37,8 +37,7 @@ Result<Loaded> load(const std::string& path) {
 Result<std::unique_ptr<Session>> start(const Loaded& l, const ServiceOptions& o,
                                        const TrialRecord& last_trial = {}) {
   set_up_logging(l.config.logging.level);
-  return Session::start(
-      l.config, {l.name, o.socket.empty() ? l.config.control.socket : o.socket, last_trial});
+  return Session::start(l.config, {l.name, o.socket, last_trial});
 }
 
 // The last resort before exit: the stop, and time for the radio thread to send it.

@@ -22,7 +22,9 @@ namespace {
 // With sim://, a trigger makes the simulated thrower throw; the world throws once.
 class SimThrower final : public TrialHooks {
  public:
-  SimThrower(SimWorldTask& world, double delay) : world_(world), delay_(delay) {}
+  SimThrower(SimWorldTask& world, double delay) : world_(world), delay_(delay) {
+    HOOP_CHECK(std::isfinite(delay) && delay >= 0.0, "sim.throw_delay = " << delay << " s");
+  }
   std::string_view trigger_refusal() const override {
     return world_.thrown() ? "the simulated hoop was thrown already: each simulated world "
                              "throws once (restart hoopd, or send SIGHUP when disarmed)"
@@ -107,7 +109,7 @@ Result<bool> Session::open(const std::string& socket) {
     mocap_ = std::make_unique<SimMocapSource>(*world_);
     link_ = std::make_unique<SimVehicleLink>(*world_);
     // What the CRTP link sets at connect: the Kalman filter, which fuses the streamed pose.
-    if (config_.transports.stream_pose) world_->select_kalman();
+    if (config::link_options(config_).select_kalman) world_->select_kalman();
     hooks_ = std::make_unique<SimThrower>(*world_, config_.sim.throw_delay);
   } else {
     auto link = io::open_link(*link_uri, config::link_options(config_));
@@ -167,8 +169,11 @@ Result<bool> Session::open(const std::string& socket) {
                                                std::move(facts), log_writer_.get());
 
   control_socket::ControlServerOptions so;
-  static_cast<config::ControlSocketSettings&>(so) =
+  const config::ControlSocketSettings socket_settings =
       config::control_socket_settings(config_, socket);
+  so.path = socket_settings.path;
+  so.group = socket_settings.group;
+  so.max_clients = socket_settings.max_clients;
   auto server = control_socket::ControlServer::open(so, *commands_, server_log());
   if (!server) return Error{"control socket: " + server.error().message};
   server_ = std::move(server).value();

@@ -26,7 +26,7 @@ namespace hoop::daemon {
 
 struct SessionOptions {
   std::string config_name;  // for status and logs
-  std::string socket;       // the control socket's path (config or --socket)
+  std::string socket;       // hoopd --socket: the control socket's path; "" = control.socket
   TrialRecord last_trial;   // the previous session's, shown until the next trial (SIGHUP)
 };
 

@@ -80,7 +80,7 @@ struct BlindStart {
   double roll = 0.0, pitch = 0.0;                      // rad, its last attitude
   double used_hover = 0.0;                             // N, nominal plus the altitude integral
   double nominal_hover = 0.0;                          // N, mass times g
-  double g = 9.81;
+  double g = NAN;              // m/s² (vehicle.gravity; the pipeline fills it)
   double drag_per_mass = 0.0;  // 1/s, vertical
 };
 

@@ -43,7 +43,7 @@ class ProjectileWaypoint final : public WaypointTrajectory {
     Eigen::Vector3d position = Eigen::Vector3d::Zero();  // hoop centre at t_anchor
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // hoop centre velocity at t_anchor
     double t_anchor = 0.0;
-    double gravity = 9.81;
+    double gravity = NAN;             // m/s² (vehicle.gravity, through the predictor; required)
     Eigen::Vector3d normal{1, 0, 0};  // direction the quad should fly through
     double pass_speed = NAN;          // m/s along the normal at the crossing (required)
     double velocity_match = 0.0;      // 0..1, fraction of the hoop's in-plane velocity

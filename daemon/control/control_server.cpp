@@ -29,7 +29,10 @@ constexpr double kLogPerSecond = 10.0;  // lines
 
 Result<std::unique_ptr<ControlServer>> ControlServer::open(const ControlServerOptions& options,
                                                            CommandHandler& handler, Logger log) {
-  if (options.max_clients < 1) return Error{"control socket: max_clients must be at least 1"};
+  if (options.max_clients < 1) {
+    return Error{"control socket: max_clients must be at least 1, found " +
+                 std::to_string(options.max_clients)};
+  }
   if (options.max_line < 16) return Error{"control socket: max_line must be at least 16 bytes"};
   if (options.max_pending_output < options.max_line) {
     return Error{"control socket: max_pending_output must be at least max_line"};

@@ -28,7 +28,6 @@
 #include <string>
 #include <vector>
 
-#include "config/runtime_settings.hpp"
 #include "core/util/result.hpp"
 #include "daemon/control/log.hpp"
 #include "daemon/control/peer.hpp"
@@ -37,10 +36,14 @@
 
 namespace hoop::control_socket {
 
-// The path, the group and the most clients are the config's (config::ControlSocketSettings,
-// filled by config::control_socket_settings). The rest have no config key: they are the
-// protocol's bounds.
-struct ControlServerOptions : config::ControlSocketSettings {
+// The path, the group and the most clients are the config's (config::control_socket_settings:
+// control.*, or hoopd --socket), none of their own: an empty path and a most under 1 are
+// refused; an empty group is the daemon's own primary one. The rest have no config key: they
+// are the protocol's bounds.
+struct ControlServerOptions {
+  std::string path;
+  std::string group;
+  int max_clients = 0;
   std::size_t max_line = kMaxRequestBytes;
   std::size_t max_pending_output = kMaxReplyBytes;
   double idle_timeout_s = 300;   // no request for this long: closed

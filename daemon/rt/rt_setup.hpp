@@ -10,10 +10,13 @@
 
 namespace hoop::daemon::rt {
 
+// The config's (scheduler.lock_memory, scheduler.require_realtime, and the highest of the
+// tasks' scheduler.*.priority), none of its own: the flags read false until the session sets
+// them, and a most of 0 is refused.
 struct RtRequest {
-  bool lock_memory = true;        // mlockall(MCL_CURRENT | MCL_FUTURE) when permitted
+  bool lock_memory = false;       // mlockall(MCL_CURRENT | MCL_FUTURE) when permitted
   bool require_realtime = false;  // a missing right is an error, not a warning
-  int max_priority = 80;          // the highest SCHED_FIFO priority a thread will ask for
+  int max_priority = 0;           // the highest SCHED_FIFO priority a thread will ask for
 };
 
 struct RtReport {

@@ -12,6 +12,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "config/schema.hpp"
 #include "daemon/control/protocol.hpp"
 #include "tools/hoopctl/connection.hpp"
 #include "tools/hoopctl/exit_status.hpp"
@@ -23,7 +24,7 @@ using hoop::control_socket::Command;
 namespace hc = hoop::hoopctl;
 
 struct Options {
-  std::string socket = "/run/hoopd/control.sock";
+  std::string socket = hoop::config::ControlConfig{}.socket;  // control.socket's default
   bool json = false;
   double timeout_s = 2;
   bool watch = false;
@@ -153,6 +154,7 @@ int main(int argc, char** argv) {
   app.fallthrough();
   Options o;
   app.add_option("--socket", o.socket, "The daemon's control socket")
+      ->capture_default_str()
       ->type_name("PATH")
       ->capture_default_str();
   app.add_flag("--json", o.json, "Print the raw JSON reply line instead of the human answer");

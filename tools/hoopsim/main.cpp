@@ -7,6 +7,7 @@
 
 #include <unistd.h>
 #include <mutex>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -283,9 +284,16 @@ CLI::App* add_serve(CLI::App& app, hoop::tools::ServeOptions& s) {
       ->type_name("S")
       ->check(CLI::NonNegativeNumber);
   serve
-      ->add_option("--throw-delay", s.throw_delay,
-                   "From a param (hoopsim.throw = 1) or SIGUSR1 trigger to the throw (default: "
-                   "the config's sim.throw_delay, 0.5 s)")
+      ->add_option(
+          "--throw-delay", s.throw_delay,
+          "From a param (hoopsim.throw = 1) or SIGUSR1 trigger to the throw (default: "
+          "the config's sim.throw_delay, " +
+              [] {
+                std::ostringstream o;
+                o << hoop::config::SimConfig{}.throw_delay;
+                return o.str();
+              }() +
+              " s in the built-in one)")
       ->type_name("S")
       ->check(CLI::NonNegativeNumber);
   serve->add_option("--duration", s.duration, "Exit after S seconds (default: run until SIGINT)")

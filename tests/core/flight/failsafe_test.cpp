@@ -76,6 +76,7 @@ BlindStart at_rest(double height) {
   b.height = height;
   b.used_hover = b.nominal_hover = 0.3;
   b.drag_per_mass = 0.27;
+  b.g = 9.81;
   return b;
 }
 

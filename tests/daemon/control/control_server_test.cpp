@@ -209,11 +209,10 @@ TEST(ControlServer, ErrorsNameThePathAndTheReason) {
 // The options have no path or client count of their own (the config's control.*): left
 // unset, each is refused by name rather than opened somewhere.
 TEST(ControlServer, OptionsLeftUnsetAreRefused) {
-  TempDir dir;
   FakeHandler handler;
   auto server = ControlServer::open(ControlServerOptions{}, handler, {});
   ASSERT_FALSE(server.ok());
-  EXPECT_EQ(server.error().message, "control socket: max_clients must be at least 1");
+  EXPECT_EQ(server.error().message, "control socket: max_clients must be at least 1, found 0");
   ControlServerOptions options;
   options.max_clients = 8;
   server = ControlServer::open(options, handler, {});

@@ -34,7 +34,8 @@ using testing::VirtualTime;
 // As the daemon does it: real-time where the process may, ordinary otherwise. The assertions
 // hold either way.
 bool fifo_permitted() {
-  static const bool permitted = prepare_realtime({.lock_memory = false}).value().fifo_permitted;
+  static const bool permitted =
+      prepare_realtime({.lock_memory = false, .max_priority = 80}).value().fifo_permitted;
   return permitted;
 }
 

@@ -59,8 +59,9 @@ std::vector<std::string> lines_starting(const std::string& text, const std::stri
 
 TEST(PrepareRealtime, WithoutRightsWarnsOncePerRightNamingLimitAndFix) {
   const auto child = testing::run_unprivileged(0, 64 * 1024, [](std::string& out) {
-    out += describe(prepare_realtime({.lock_memory = true}));
-    out += describe(prepare_realtime({.lock_memory = true, .require_realtime = true}));
+    out += describe(prepare_realtime({.lock_memory = true, .max_priority = 80}));
+    out += describe(
+        prepare_realtime({.lock_memory = true, .require_realtime = true, .max_priority = 80}));
     return 0;
   });
   ASSERT_EQ(child.exit_code, 0) << child.output;
@@ -84,8 +85,9 @@ TEST(PrepareRealtime, WithoutRightsWarnsOncePerRightNamingLimitAndFix) {
 
 TEST(PrepareRealtime, WithoutMemoryLockingOnlyFifoIsAskedFor) {
   const auto child = testing::run_unprivileged(0, 64 * 1024, [](std::string& out) {
-    out += describe(prepare_realtime({.lock_memory = false}));
-    out += describe(prepare_realtime({.lock_memory = false, .require_realtime = true}));
+    out += describe(prepare_realtime({.lock_memory = false, .max_priority = 80}));
+    out += describe(
+        prepare_realtime({.lock_memory = false, .require_realtime = true, .max_priority = 80}));
     return 0;
   });
   ASSERT_EQ(child.exit_code, 0) << child.output;

@@ -66,7 +66,7 @@ TEST(LinkOptions, ALinkLossLeftUnsetIsAnError) {
   for (const double loss : {std::nan(""), 0.0, -1.0}) {
     const auto options = crtp_link_options({.link_loss = loss, .trigger_param = ""});
     ASSERT_FALSE(options) << loss;
-    EXPECT_NE(options.error().message.find("link_loss"), std::string::npos)
+    EXPECT_NE(options.error().message.find("found " + std::to_string(loss)), std::string::npos)
         << options.error().message;
   }
 }

@@ -59,7 +59,8 @@ TEST(ThrowControl, ADelayLeftUnsetIsRefusedWithItsValue) {
       ThrowControl c({0, 0, 1}, delay, -1.0);
       ADD_FAILURE() << "accepted a throw delay of " << delay;
     } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("throw delay"), std::string::npos) << e.what();
+      const std::string value = std::isnan(delay) ? "nan" : "-0.1";
+      EXPECT_NE(std::string(e.what()).find("throw delay " + value), std::string::npos) << e.what();
     }
   }
 }
