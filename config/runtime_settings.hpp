@@ -1,10 +1,10 @@
 #pragma once
 // The config's values for the daemon's own settings: the runtime's limits, the external-pose
-// stream, a virtual-time trial's options, the control socket's and the transports' options. The core's settings are mapped in
-// config/planner_settings.hpp; these are the threads' and the trial runner's, declared here
-// beside their mapping so that every config-to-runtime mapping lives in config/. hoopd
-// (daemon/session.cpp) and hoopsim trials both map through here, so a virtual trial flies
-// what the daemon would with the same config, and the schema stays the one declaration of
+// stream, a virtual-time trial's options, the control socket's and the transports' options. The
+// core's settings are mapped in config/planner_settings.hpp; these are the threads' and the trial
+// runner's, declared here beside their mapping so that every config-to-runtime mapping lives in
+// config/. hoopd (daemon/session.cpp) and hoopsim trials both map through here, so a virtual trial
+// flies what the daemon would with the same config, and the schema stays the one declaration of
 // each default: the structs below carry none of their own.
 
 #include <cmath>
