@@ -23,7 +23,8 @@ using hoop::testing::report_timing;
 using hoop::testing::wait_until;
 
 bool fifo_permitted() {
-  static const bool permitted = prepare_realtime({.lock_memory = false}).value().fifo_permitted;
+  static const bool permitted =
+      prepare_realtime({.lock_memory = false, .max_priority = 80}).value().fifo_permitted;
   return permitted;
 }
 
