@@ -11,8 +11,8 @@
 namespace hoop::uri {
 
 struct LinkOptions {
-  double link_loss =
-      NAN;  // s without a sign of the vehicle: the link is lost (failsafes.link_loss)
+  // s without a sign of the vehicle: the link is lost (failsafes.link_loss)
+  double link_loss = NAN;
   std::string trigger_param;  // "group.name" set to 1 on an accepted trigger; "" = none
   // stabilizer.estimator = 2 (the Kalman filter) at connect, since poses are streamed
   // (transports.stream_pose); a flag has no unset value, so false until the config says.
