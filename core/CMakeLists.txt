@@ -5,6 +5,7 @@ add_library(hoop_core STATIC
   estimation/motion_window.cpp
   flight/arming_checks.cpp
   flight/blind_descent.cpp
+  flight/dead_reckoning.cpp
   flight/trial_commander.cpp
   flight/fault.cpp
   flight/flight_pipeline.cpp

@@ -25,6 +25,7 @@ if(HOOP_BUILD_TESTS)
     core/estimation/outlier_gate_test.cpp
     core/estimation/thrust_scale_test.cpp
     core/flight/crossing_time_test.cpp
+    core/flight/dead_reckoning_test.cpp
     core/flight/pass_speed_test.cpp
     core/flight/pose_stream_test.cpp
     core/flight/arming_checks_test.cpp

@@ -70,7 +70,9 @@ BlindPlan plan_blind_descent(const BlindDescentProfile& p, const BlindStart& s) 
     const double tilt = std::tan(p.brake_tilt);
     plan.pitch = std::atan(ax * tilt);
     plan.roll = -std::atan(ay * tilt);
-    plan.tilt_time = speed / (s.g * tilt);
+    // v̇ = −a − k v stops after ln(1 + k v₀ / a) / k.
+    const double a = s.g * tilt, k = s.horizontal_drag_per_mass;
+    plan.tilt_time = k > 0.0 ? std::log1p(k * speed / a) / k : speed / a;
   }
   plan.stop_at = blind_touchdown_time(p, s.height, s.g, s.drag_per_mass, p.estimate_high, v_up,
                                       plan.climb_brake, plan.push, plan.descent_brake) +

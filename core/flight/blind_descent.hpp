@@ -82,6 +82,10 @@ struct BlindStart {
   double nominal_hover = 0.0;                          // N, mass times g
   double g = NAN;              // m/s² (vehicle.gravity; the pipeline fills it)
   double drag_per_mass = 0.0;  // 1/s, vertical
+  // 1/s, horizontal: a 3 m/s dash loses 0.7 m/s² to it, a quarter of the brake's own
+  // deceleration, and a brake timed without it carried a quad cut at 3.7 m/s (the fault
+  // suite's Committed_ForGood) back at 1.2 m/s.
+  double horizontal_drag_per_mass = 0.0;
 };
 
 BlindPlan plan_blind_descent(const BlindDescentProfile& profile, const BlindStart& start);

@@ -70,7 +70,8 @@ FlightPipeline::FlightPipeline(const PipelineSettings& s)
       schedule_(s.replan_period, s.control_period, s.commit_after_replans, s.commit_window),
       references_(s.start, s.vehicle.hover_thrust(), s.tracking.lookahead,
                   s.tracking.feedforward_lookahead),
-      flying_(s.planner.knots) {}
+      flying_(s.planner.knots),
+      reckoning_(s.vehicle.mass, s.vehicle.gravity, s.vehicle.drag) {}
 
 Result<State, trial::Refusal> FlightPipeline::command(Event e, bool dry) {
   if (dry && e != Event::kTrigger) {
@@ -184,12 +185,12 @@ void FlightPipeline::enter(State from, State to) {
       stats_.blind_since = -1.0;  // the next tick stamps it
       blind_ = plan_blind_descent(
           settings_.blind_descent,
-          {estimator_.quad_position().value()[2], coast_.velocity,
+          {estimator_.quad_position().value()[2], reckoning_.velocity(),
            estimator_.quad_angles().valid() ? estimator_.quad_angles().value()[2] : 0.0,
-           estimator_.quad_angles().valid() ? estimator_.quad_angles().value()[0] : 0.0,
-           estimator_.quad_angles().valid() ? estimator_.quad_angles().value()[1] : 0.0,
-           used_hover_thrust(), settings_.vehicle.hover_thrust(), settings_.vehicle.gravity,
-           settings_.vehicle.drag.z() / settings_.vehicle.mass});
+           reckoning_.euler()[0], reckoning_.euler()[1], used_hover_thrust(),
+           settings_.vehicle.hover_thrust(), settings_.vehicle.gravity,
+           settings_.vehicle.drag.z() / settings_.vehicle.mass,
+           settings_.vehicle.drag.head<2>().mean() / settings_.vehicle.mass});
       break;
     default:
       break;
@@ -290,6 +291,8 @@ control::AttitudeCommand FlightPipeline::tick(double t) {
   record_.reference_position = record_.reference_velocity = kUnknown;
   record_.coasting = false;
   const control::AttitudeCommand c = step(t);
+  flown_ = c;
+  flown_.thrust /= thrust_scale_.scale();
   sync_faults();
   record(t, c);
   return c;
@@ -327,6 +330,9 @@ control::AttitudeCommand FlightPipeline::step(double t) {
   if (estimator_.quad_position().last_time() != coast_.sample_time) {
     coast_.sample_time = estimator_.quad_position().last_time();
     coast_.seen_at = t;
+    reckoning_.reset(estimator_.quad_state(t));
+  } else {
+    reckoning_.advance(flown_, tick_dt_, used_hover_thrust());
   }
   commander_.check_failsafes({estimator_.quad_fresh(t), estimator_.quad_position().value()});
   references_.stamp(state(), t);
@@ -426,7 +432,6 @@ control::AttitudeCommand FlightPipeline::step(double t) {
       coast_.velocity_error = m.velocity - r.velocity;
     }
   }
-  coast_.velocity = m.velocity;
   record_.quad_position = vec3(m.position);
   record_.quad_velocity = vec3(m.velocity);
   record_.quad_euler = vec3(m.euler);

@@ -25,6 +25,7 @@
 #include "core/estimation/hoop_predictor.hpp"
 #include "core/estimation/thrust_scale.hpp"
 #include "core/flight/arming_checks.hpp"
+#include "core/flight/dead_reckoning.hpp"
 #include "core/flight/fault.hpp"
 #include "core/flight/mocap_estimator.hpp"
 #include "core/flight/mocap_frame.hpp"
@@ -162,8 +163,11 @@ class FlightPipeline final : private StateEntry {
     double seen_at = -1.0;      // ...and the tick time it first saw it
     Eigen::Vector3d position_error = Eigen::Vector3d::Zero();  // measured - reference
     Eigen::Vector3d velocity_error = Eigen::Vector3d::Zero();
-    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // what the loop last flew on
   } coast_;
+  // The quad's velocity and attitude through a mocap gap, from the commands sent since the
+  // last sample: what the blind descent brakes.
+  DeadReckoning reckoning_;
+  control::AttitudeCommand flown_;  // the last command, in the loop's nominal newtons
   bool coasting(double t) const;
   double waiting_since_ = -1.0;
   double startup_since_ = -1.0;  // the first start_up() call

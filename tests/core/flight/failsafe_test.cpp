@@ -234,6 +234,27 @@ TEST(BlindDescent, ADashIsBrakedWithATiltAgainstIt) {
   EXPECT_NEAR(yawed.command.roll, -p.brake_tilt, 1e-9);
 }
 
+// The horizontal drag brakes too: with it the tilt is held for the time v̇ = −g·tan(tilt) − k·v
+// takes to stop the dash (an independent integration), shorter than without. Timed without
+// it, a quad cut at 3.7 m/s (the fault suite's Committed_ForGood) came back at 1.2 m/s.
+TEST(BlindDescent, TheBrakeCountsOnTheDashsDrag) {
+  const BlindDescentProfile p;
+  BlindStart s = at_rest(2.0);
+  s.velocity = {2.9, 0.0, 0.0};
+  const double bare = plan_blind_descent(p, s).tilt_time;
+  s.horizontal_drag_per_mass = 0.227;  // 7.5e-3 N s/m over 33 g
+  const double dragged = plan_blind_descent(p, s).tilt_time;
+  double v = 2.9, t = 0.0;
+  const double a = 9.81 * std::tan(p.brake_tilt), dt = 1e-6;
+  while (v > 0.0) {
+    v -= (a + 0.227 * v) * dt;
+    t += dt;
+  }
+  EXPECT_NEAR(dragged, t, 1e-4);
+  EXPECT_NEAR(bare, 2.9 / a, 1e-9);
+  EXPECT_LT(dragged, bare - 0.1);
+}
+
 // The fly-away of issue 13: frames cut during a landing. No position is flown on past the
 // limit: the descent goes on blind, never above the hover thrust, then the motors stop.
 TEST(Failsafes, MocapLostWhileLandingIsABlindDescentThatStopsTheMotors) {
@@ -270,17 +291,21 @@ TEST(Failsafes, MocapLostWhileLandingIsABlindDescentThatStopsTheMotors) {
   }
   EXPECT_TRUE(blind);
   ASSERT_GT(stopped_at, 0.0) << "the blind descent never ended";
-  // From 1.6 m: the profile's touchdown plus the margin, after the stale limit.
+  // From 1.6 m: the profile's touchdown plus the margin, after the stale limit. The descent
+  // starts from the speed the loop's commands carried the landing's 0.4 m/s down to over the
+  // stale limit (these frames move on whatever is commanded, a vehicle would not): between
+  // 0.4 m/s down, whose push is mostly done already (0.4 of its 0.49 m/s), and rest.
   const BlindDescentProfile profile;
   const auto& vehicle = settings().vehicle;
-  // Landing at 0.4 m/s down: most of the push is done already (0.4 of its 0.49 m/s).
   const double push = 0.5 * (1.0 - 0.4 / (vehicle.gravity * 0.1 * 0.5));
-  EXPECT_NEAR(stopped_at - lost_at,
-              settings().mocap_stale +
-                  blind_touchdown_time(profile, 1.6, vehicle.gravity,
-                                       vehicle.drag.z() / vehicle.mass, 0.04, -0.4, 0.0, push) +
-                  profile.margin,
-              0.05);
+  const auto stop_after = [&](double v_up, double push_s) {
+    return settings().mocap_stale +
+           blind_touchdown_time(profile, 1.6, vehicle.gravity, vehicle.drag.z() / vehicle.mass,
+                                0.04, v_up, 0.0, push_s) +
+           profile.margin;
+  };
+  EXPECT_GE(stopped_at - lost_at, stop_after(-0.4, push) - 0.02);
+  EXPECT_LE(stopped_at - lost_at, stop_after(0.0, -1.0) + 0.02);
   EXPECT_EQ(h.pipeline.stats().last_fault, flight::Fault::kBlindDescentEnded);
 }
 
@@ -329,7 +354,10 @@ TEST(Failsafes, ThePositionIsNeverExtrapolatedBeyondTheLimit) {
     EXPECT_LE(std::abs(sp.roll), 1e-3 * kDegree);
     EXPECT_LE(std::abs(sp.pitch), 1e-3 * kDegree);
     if (h.pipeline.state() == State::kBlindDescent) {
-      EXPECT_LE(sp.thrust, hover_thrust(settings()) + 1e-9);
+      // The loop's commands, carried on from 2 m/s up, had it falling when the descent began:
+      // a descent is braked above the hover, by the profile's share and no more.
+      EXPECT_LE(sp.thrust,
+                BlindDescentProfile{}.descent_brake_fraction * hover_thrust(settings()) + 1e-9);
     }
   }
   EXPECT_NE(h.pipeline.state(), State::kHovering);
