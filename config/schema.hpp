@@ -117,7 +117,8 @@ struct PlannerConfig {
   double tolerance = 1e-4;      // stop early when the relative cost change is below this
   double replan_period = 0.05;  // s (the paper: 0.2)
   double rho = 1000.0;          // 1/s², sharpness of the waypoint's Gaussian time window
-  // Fraction of the hoop's in-plane velocity (its fall) the quad matches at the crossing.
+  // Fraction of the hoop's in-plane velocity (its fall) the quad matches at the crossing; less
+  // of it for a crossing the quad climbs to (core/flight/pass_speed.hpp matched_share).
   double hoop_velocity_match = 0.6;
   // The quad's velocity along the hoop's normal the waypoint asks for at the crossing: a share
   // of the speed a steady acceleration would arrive with, within [pass_speed, pass_speed_max]

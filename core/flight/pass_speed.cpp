@@ -29,4 +29,14 @@ double pass_speed(const model::State& x, double t, const slq::ProjectileWaypoint
   return std::clamp(rule.share * arrival, rule.least, rule.most);
 }
 
+double matched_share(const model::State& x, double t, const slq::ProjectileWaypoint::Params& hoop,
+                     double match) {
+  const double lead = hoop.t_wp - t;
+  if (!(lead >= kLeastLead)) return match;
+  const double rise = slq::ProjectileWaypoint::centre(hoop, hoop.t_wp)[2] - x[model::kPos + 2];
+  const double arrival_up = 2.0 * rise / lead - x[model::kVel + 2];
+  if (!std::isfinite(arrival_up)) return match;
+  return match * std::clamp(1.0 - arrival_up / kNoMatchClimb, 0.0, 1.0);
+}
+
 }  // namespace hoop::flight

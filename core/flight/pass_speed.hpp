@@ -36,4 +36,18 @@ struct PassSpeedRule {
 double pass_speed(const model::State& x, double t, const slq::ProjectileWaypoint::Params& hoop,
                   const PassSpeedRule& rule);
 
+// How much of the hoop's in-plane velocity (`planner.hoop_velocity_match`, `match`) a plan from
+// the quad's state x at t should ask to match at hoop.t_wp. Matching the hoop's fall makes the
+// crossing point forgive a timing error, but a quad that must climb to the crossing cannot
+// also arrive falling with the hoop: its plan traded the climb against the asked descent and
+// crossed low. So the share falls with the climb a steady acceleration to the hoop's centre
+// would arrive with, 2 Δz / T − v_z: all of `match` for a level or descending arrival, none
+// from an arrival kNoMatchClimb up. climb.yaml (0.8 m climbs), 1000 trials: 94.4 → 95.9 %
+// clean, 5.3 → 4.4 cm; mixed_climb.yaml 88.4 → 88.3 % and two combined draws 79.9 → 79.8 and
+// 87.8 → 87.7 % (16 × 200 trials); the suite's other hard files within 0.3 % (300 trials).
+// With no time left or a non-finite input it is `match`.
+inline constexpr double kNoMatchClimb = 2.0;  // m/s: 1 and 1.5 gave 94.5 and 95.8 % on climb
+double matched_share(const model::State& x, double t, const slq::ProjectileWaypoint::Params& hoop,
+                     double match);
+
 }  // namespace hoop::flight

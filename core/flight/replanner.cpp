@@ -55,6 +55,8 @@ PlanOutcome Replanner::solve(const PlanRequest& request) {
         crossing_.choose(request.x0, request.t, *predicted, request.thrust_max, request.cold);
   }
   out.waypoint.pass_speed = pass_speed(request.x0, request.t, out.waypoint, pass_);
+  out.waypoint.velocity_match =
+      matched_share(request.x0, request.t, out.waypoint, out.waypoint.velocity_match);
   waypoint_.emplace(out.waypoint);
   slq::SlqProblem problem;
   problem.x0 = request.x0;

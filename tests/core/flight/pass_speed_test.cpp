@@ -108,5 +108,32 @@ TEST(PassSpeed, RefusesARuleThatIsNoRule) {
       ThrowsMessage<std::invalid_argument>(HasSubstr("most inf")));
 }
 
+// The share of the hoop's fall asked falls with the climb a steady acceleration arrives with,
+// 2 Δz / T − v_z: none from kNoMatchClimb (2 m/s) up.
+TEST(MatchedShare, FallsWithTheClimbTheArrivalNeeds) {
+  const auto hoop = hanging();  // centre at 2 m, 1 s ahead
+  const double match = 0.6;
+  // Level with the centre, or above it (a descending arrival): all of it.
+  EXPECT_DOUBLE_EQ(matched_share(state({-1, 0, 2.0}, {0, 0, 0}), 0.0, hoop, match), match);
+  EXPECT_DOUBLE_EQ(matched_share(state({-1, 0, 2.5}, {0, 0, 0}), 0.0, hoop, match), match);
+  // 0.5 m below from rest: arriving at 1 m/s up, half of it.
+  EXPECT_NEAR(matched_share(state({-1, 0, 1.5}, {0, 0, 0}), 0.0, hoop, match), 0.3, 1e-12);
+  // Already climbing at 0.5 m/s from there: arriving at 0.5 m/s up, three quarters.
+  EXPECT_NEAR(matched_share(state({-1, 0, 1.5}, {0, 0, 0.5}), 0.0, hoop, match), 0.45, 1e-12);
+  // 1 m below from rest: 2 m/s up on arrival, none; and more than that, still none.
+  EXPECT_NEAR(matched_share(state({-1, 0, 1.0}, {0, 0, 0}), 0.0, hoop, match), 0.0, 1e-12);
+  EXPECT_EQ(matched_share(state({-1, 0, 0.5}, {0, 0, 0}), 0.0, hoop, match), 0.0);
+  // The same climb with more time needs less: 1 m in 2 s from rest arrives at 1 m/s up.
+  EXPECT_NEAR(matched_share(state({-1, 0, 1.0}, {0, 0, 0}), -1.0, hoop, match), 0.3, 1e-12);
+}
+
+TEST(MatchedShare, WithNoTimeLeftOrANonFiniteStateItIsTheConfigs) {
+  const auto hoop = hanging();
+  EXPECT_EQ(matched_share(state({-1, 0, 1.0}, {0, 0, 0}), 1.0, hoop, 0.6), 0.6);
+  EXPECT_EQ(matched_share(state({-1, 0, 1.0}, {0, 0, 0}), 2.0, hoop, 0.6), 0.6);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(matched_share(state({-1, 0, nan}, {0, 0, 0}), 0.0, hoop, 0.6), 0.6);
+}
+
 }  // namespace
 }  // namespace hoop::flight

@@ -42,6 +42,7 @@ planner:
   rho: 1000                       # 1/s^2, sharpness of the waypoint's Gaussian time window
   hoop_velocity_match: 0.6        # 0..1, share of the hoop's in-plane velocity (its fall) the quad
                                   # matches at the crossing: timing errors then miss by less
+                                  # (less of it for a crossing the quad climbs to)
   pass_speed: 1.5                 # m/s, 0..10, the least velocity along the hoop's normal the
                                   # waypoint asks for at the crossing
   pass_speed_share: 0.7           # 0..1.5, the speed asked is this share of the one a steady
