@@ -4,7 +4,8 @@
 // silent ground station (docs/protocols/crazyflie.md "Supervisor and watchdogs": after 500 ms
 // without setpoints it levels roll and pitch, zeroes the yaw rate and keeps the thrust; after
 // 2 s it cuts the motors). hoopd does the same, but better informed:
-//   - first it brakes what it knows it was doing, open loop from the last velocity mocap gave:
+//   - first it brakes what it knows it was doing, open loop from the velocity the last sample
+//     and the commands sent since give (dead_reckoning.hpp):
 //     a climb with thrust under hover, a horizontal dash with a tilt against it, each for the
 //     time that takes at its deceleration (a loss in mid take-off or mid-crossing would
 //     otherwise coast on for metres: issue 13's harness found a take-off that went to 8 m);
@@ -17,8 +18,9 @@
 //     weaker vehicle than the integral has seen, a sagging battery) still comes down, only
 //     later, and a right one does not come down harder than a firm landing;
 //   - the motors stop when a vehicle whose hover estimate is 4 % high would have reached the
-//     floor, plus a margin, timed from the last height mocap gave (the firmware's 2 s cut
-//     knows no height). A vehicle already down sits out the rest at under its weight.
+//     floor, plus a margin, timed from the height the last sample was carried on to (the
+//     firmware's 2 s cut knows no height). A vehicle already down sits out the rest at under
+//     its weight.
 // The numbers (BlindDescentProfile) and why they were chosen are in docs/failsafes.md.
 
 #include <Eigen/Core>
@@ -33,8 +35,9 @@ struct BlindDescentProfile {
   double brake_fraction = 0.60;
   double brake_tilt = 0.2618;  // rad
   double brake_from = 0.2;     // m/s
-  // The dash braked is the velocity the vehicle will have once level: the last velocity plus
-  // what its last tilt adds in the time its attitude loop takes to level (about 0.15 s). A
+  // The dash braked is the velocity the vehicle will have once level: its velocity plus what
+  // its tilt adds in the time its attitude loop takes to level (about 0.15 s; 0.16 s is the
+  // lag integral of the loop's fit in dead_reckoning.hpp, for a step from rest). A
   // loss while the loop was already braking hard (GoalHover, 37° back at 1.2 m/s) had the
   // blind brake go on against a dash that was gone, and touched down at 1.6 m/s backwards.
   double level_time = 0.15;  // s
@@ -74,7 +77,7 @@ struct BlindPlan {
 };
 
 struct BlindStart {
-  double height = 0.0;                                 // m, the last height mocap gave
+  double height = 0.0;  // m, the last sample's, carried on through the gap
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // m/s, world, its last estimate
   double yaw = 0.0;                                    // rad
   double roll = 0.0, pitch = 0.0;                      // rad, its last attitude

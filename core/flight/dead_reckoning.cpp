@@ -1,5 +1,6 @@
 #include "core/flight/dead_reckoning.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/math/euler_zyx.hpp"
@@ -15,6 +16,11 @@ DeadReckoning::DeadReckoning(double mass, double gravity, const Eigen::Vector3d&
 }
 
 void DeadReckoning::reset(const model::State& x) {
+  if (!x.segment<3>(model::kPos).allFinite() || !x.segment<3>(model::kVel).allFinite() ||
+      !x.segment<3>(model::kEuler).allFinite() || !x.segment<2>(model::kEulerRate).allFinite()) {
+    return;
+  }
+  position_ = x.segment<3>(model::kPos);
   velocity_ = x.segment<3>(model::kVel);
   euler_ = x.segment<3>(model::kEuler);
   tilt_rate_ = x.segment<2>(model::kEulerRate);
@@ -22,6 +28,11 @@ void DeadReckoning::reset(const model::State& x) {
 
 void DeadReckoning::advance(const control::AttitudeCommand& c, double dt, double hover) {
   if (!(dt > 0.0) || !std::isfinite(dt) || !(hover > 0.0) || !std::isfinite(hover)) return;
+  if (!std::isfinite(c.thrust) || !std::isfinite(c.roll) || !std::isfinite(c.pitch) ||
+      !std::isfinite(c.yaw_rate)) {
+    return;
+  }
+  dt = std::min(dt, kLongestStep);
   const double lift = gravity_ * c.thrust / hover;  // m/s² along the thrust axis
   const Eigen::Vector2d target(c.roll, c.pitch);
   const int steps = static_cast<int>(std::ceil(dt / kStep));
@@ -35,6 +46,7 @@ void DeadReckoning::advance(const control::AttitudeCommand& c, double dt, double
     const Eigen::Vector3d a =
         axis * lift - drag_.cwiseProduct(velocity_) / mass_ - Eigen::Vector3d(0.0, 0.0, gravity_);
     velocity_ += h * a;
+    position_ += h * velocity_;
   }
 }
 

@@ -185,8 +185,7 @@ void FlightPipeline::enter(State from, State to) {
       stats_.blind_since = -1.0;  // the next tick stamps it
       blind_ = plan_blind_descent(
           settings_.blind_descent,
-          {estimator_.quad_position().value()[2], reckoning_.velocity(),
-           estimator_.quad_angles().valid() ? estimator_.quad_angles().value()[2] : 0.0,
+          {reckoning_.position()[2], reckoning_.velocity(), reckoning_.euler()[2],
            reckoning_.euler()[0], reckoning_.euler()[1], used_hover_thrust(),
            settings_.vehicle.hover_thrust(), settings_.vehicle.gravity,
            settings_.vehicle.drag.z() / settings_.vehicle.mass,
@@ -330,9 +329,13 @@ control::AttitudeCommand FlightPipeline::step(double t) {
   if (estimator_.quad_position().last_time() != coast_.sample_time) {
     coast_.sample_time = estimator_.quad_position().last_time();
     coast_.seen_at = t;
-    reckoning_.reset(estimator_.quad_state(t));
+    // From the sample as captured, carried over its latency like any other gap.
+    reckoning_.reset(estimator_.quad_state(coast_.sample_time));
+    reckoning_.advance(flown_, std::clamp(t - coast_.sample_time, 0.0, settings_.mocap_stale),
+                       used_hover_thrust());
   } else {
-    reckoning_.advance(flown_, tick_dt_, used_hover_thrust());
+    // The time that passed, not the loop's period: a stalled tick flew the last command as long.
+    reckoning_.advance(flown_, std::clamp(since, 0.0, settings_.mocap_stale), used_hover_thrust());
   }
   commander_.check_failsafes({estimator_.quad_fresh(t), estimator_.quad_position().value()});
   references_.stamp(state(), t);

@@ -118,6 +118,8 @@ class FlightPipeline final : private StateEntry {
   const PipelineSettings& settings() const { return settings_; }
   // What the pipeline believes of the bodies (the runtime's status reports the same).
   const MocapEstimator& estimator() const { return estimator_; }
+  // What the vehicle is believed to be doing through a mocap gap (what a blind descent brakes).
+  const DeadReckoning& reckoning() const { return reckoning_; }
 
  private:
   // What entering a state takes: the loop reset, a take-off's or a landing's start, ... The

@@ -12,7 +12,7 @@ namespace {
 
 using Eigen::Vector3d;
 
-constexpr double kMass = 0.033, kG = 9.81;
+constexpr double kMass = 0.032, kG = 9.81;  // the shipped vehicle's
 constexpr double kDegree = M_PI / 180.0;
 
 model::State at(const Vector3d& velocity, const Vector3d& euler) {
@@ -37,9 +37,28 @@ void fly(DeadReckoning& r, const control::AttitudeCommand& c, double seconds) {
 
 TEST(DeadReckoning, StartsFromTheSampleItIsResetTo) {
   DeadReckoning r(kMass, kG, Vector3d::Zero());
-  r.reset(at({3.0, -0.5, 0.2}, {0.1, -0.4, 1.0}));
+  model::State x = at({3.0, -0.5, 0.2}, {0.1, -0.4, 1.0});
+  x.segment<3>(model::kPos) = Vector3d(-1.0, 0.5, 2.0);
+  r.reset(x);
+  EXPECT_EQ(r.position(), Vector3d(-1.0, 0.5, 2.0));
   EXPECT_EQ(r.velocity(), Vector3d(3.0, -0.5, 0.2));
   EXPECT_EQ(r.euler(), Vector3d(0.1, -0.4, 1.0));
+}
+
+// The position follows the velocity: at hover thrust, level, 0.5 s at 0.8 m/s up covers 0.4 m;
+// with no thrust the quad falls g t² / 2 on top of its climb.
+TEST(DeadReckoning, ThePositionIsCarriedOnByTheVelocity) {
+  control::AttitudeCommand hover;
+  hover.thrust = kMass * kG;
+  DeadReckoning r(kMass, kG, Vector3d::Zero());
+  model::State x = at({0.0, 0.0, 0.8}, Vector3d::Zero());
+  x.segment<3>(model::kPos) = Vector3d(0.0, 0.0, 0.3);
+  r.reset(x);
+  fly(r, hover, 0.5);
+  EXPECT_NEAR(r.position().z(), 0.3 + 0.4, 1e-9);
+  r.reset(x);
+  fly(r, control::AttitudeCommand{}, 0.5);
+  EXPECT_NEAR(r.position().z(), 0.3 + 0.4 - 0.5 * kG * 0.25, 5e-3);
 }
 
 // Level at the hover thrust with no drag nothing changes; with drag the velocity decays as
@@ -60,7 +79,7 @@ TEST(DeadReckoning, LevelAtHoverKeepsTheVelocityButForDrag) {
 
 // The attitude follows a step through the fitted onboard loop: well on the way after 0.16 s,
 // settled after 1 s, and behind the command by 0.16 s of the step in all (the sum of the fit's
-// time constants, 40 / 250), which is what the blind brake's levelling time counts on.
+// time constants, 40 / 250), near the 0.15 s the blind brake's levelling time counts on.
 TEST(DeadReckoning, TheAttitudeFollowsAStepThroughTheOnboardLoop) {
   DeadReckoning r(kMass, kG, Vector3d::Zero());
   r.reset(at(Vector3d::Zero(), Vector3d::Zero()));
@@ -95,7 +114,7 @@ TEST(DeadReckoning, ATiltCarriesTheVelocityOnAsTheVehicleWouldFlyIt) {
   EXPECT_NEAR(r.velocity().y(), 0.0, 1e-12);
 }
 
-TEST(DeadReckoning, ANonPositiveOrNonFiniteStepOrHoverIsIgnored) {
+TEST(DeadReckoning, ANonFiniteOrNonPositiveInputIsIgnored) {
   DeadReckoning r(kMass, kG, Vector3d::Zero());
   r.reset(at({1.0, 2.0, 3.0}, {0.1, 0.2, 0.3}));
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -104,8 +123,31 @@ TEST(DeadReckoning, ANonPositiveOrNonFiniteStepOrHoverIsIgnored) {
   r.advance(tilted(0.5), nan, kMass * kG);
   r.advance(tilted(0.5), 0.01, 0.0);
   r.advance(tilted(0.5), 0.01, nan);
+  control::AttitudeCommand broken = tilted(0.5);
+  broken.pitch = nan;
+  r.advance(broken, 0.01, kMass * kG);
+  broken = tilted(0.5);
+  broken.thrust = std::numeric_limits<double>::infinity();
+  r.advance(broken, 0.01, kMass * kG);
+  model::State unknown = at({nan, 0.0, 0.0}, Vector3d::Zero());
+  r.reset(unknown);
   EXPECT_EQ(r.velocity(), Vector3d(1.0, 2.0, 3.0));
   EXPECT_EQ(r.euler(), Vector3d(0.1, 0.2, 0.3));
+}
+
+// A stalled caller's hour counts as kLongestStep: the estimate stays finite and is what a
+// second of the command gives.
+TEST(DeadReckoning, AVeryLongStepCountsAsTheLongest) {
+  control::AttitudeCommand hover;
+  hover.thrust = kMass * kG;
+  hover.pitch = 0.1;
+  DeadReckoning once(kMass, kG, Vector3d::Zero()), capped(kMass, kG, Vector3d::Zero());
+  once.reset(at(Vector3d::Zero(), Vector3d::Zero()));
+  capped.reset(at(Vector3d::Zero(), Vector3d::Zero()));
+  once.advance(hover, DeadReckoning::kLongestStep, kMass * kG);
+  capped.advance(hover, 3600.0, kMass * kG);
+  EXPECT_TRUE(capped.velocity().allFinite());
+  EXPECT_EQ(capped.velocity(), once.velocity());
 }
 
 TEST(DeadReckoning, AnUnsetVehicleIsRefusedWithItsValues) {

@@ -242,12 +242,12 @@ TEST(BlindDescent, TheBrakeCountsOnTheDashsDrag) {
   BlindStart s = at_rest(2.0);
   s.velocity = {2.9, 0.0, 0.0};
   const double bare = plan_blind_descent(p, s).tilt_time;
-  s.horizontal_drag_per_mass = 0.227;  // 7.5e-3 N s/m over 33 g
+  s.horizontal_drag_per_mass = 0.234;  // 7.5e-3 N s/m over 32 g
   const double dragged = plan_blind_descent(p, s).tilt_time;
   double v = 2.9, t = 0.0;
   const double a = 9.81 * std::tan(p.brake_tilt), dt = 1e-6;
   while (v > 0.0) {
-    v -= (a + 0.227 * v) * dt;
+    v -= (a + 0.234 * v) * dt;
     t += dt;
   }
   EXPECT_NEAR(dragged, t, 1e-4);
@@ -270,9 +270,15 @@ TEST(Failsafes, MocapLostWhileLandingIsABlindDescentThatStopsTheMotors) {
   const double hover = hover_thrust(settings());
   bool blind = false;
   double stopped_at = -1.0;
+  double reckoned_up = NAN;      // m/s, the vertical velocity the descent started from...
+  double reckoned_height = NAN;  // m, ...and its height
   for (int i = 0; i < 1000 && stopped_at < 0.0; ++i) {
     const control::AttitudeCommand sp = h.pipeline.tick(h.t);
     if (h.pipeline.state() == State::kBlindDescent) {
+      if (!blind) {
+        reckoned_up = h.pipeline.reckoning().velocity().z();
+        reckoned_height = h.pipeline.reckoning().position().z();
+      }
       blind = true;
       EXPECT_EQ(sp.roll, 0.0);
       EXPECT_EQ(sp.pitch, 0.0);
@@ -291,21 +297,28 @@ TEST(Failsafes, MocapLostWhileLandingIsABlindDescentThatStopsTheMotors) {
   }
   EXPECT_TRUE(blind);
   ASSERT_GT(stopped_at, 0.0) << "the blind descent never ended";
-  // From 1.6 m: the profile's touchdown plus the margin, after the stale limit. The descent
-  // starts from the speed the loop's commands carried the landing's 0.4 m/s down to over the
-  // stale limit (these frames move on whatever is commanded, a vehicle would not): between
-  // 0.4 m/s down, whose push is mostly done already (0.4 of its 0.49 m/s), and rest.
+  // The profile's touchdown plus the margin, after the stale limit, from the height and
+  // vertical velocity the descent started with: the last frame's 1.6 m and 0.4 m/s down,
+  // carried on by the loop's commands through the gap. These scripted frames moved down
+  // regardless of what was commanded, and the coasting loop, seeing the quad below its
+  // reference, asked more than the hover: slower than 0.4 m/s, still descending, and lower
+  // than the last frame by what such speeds cover in the stale limit.
+  ASSERT_TRUE(std::isfinite(reckoned_up));
+  EXPECT_LT(reckoned_up, -0.1);
+  EXPECT_GT(reckoned_up, -0.4);
+  EXPECT_LT(reckoned_height, 1.6 - 0.1 * settings().mocap_stale);
+  EXPECT_GT(reckoned_height, 1.6 - 0.4 * settings().mocap_stale);
   const BlindDescentProfile profile;
   const auto& vehicle = settings().vehicle;
-  const double push = 0.5 * (1.0 - 0.4 / (vehicle.gravity * 0.1 * 0.5));
-  const auto stop_after = [&](double v_up, double push_s) {
-    return settings().mocap_stale +
-           blind_touchdown_time(profile, 1.6, vehicle.gravity, vehicle.drag.z() / vehicle.mass,
-                                0.04, v_up, 0.0, push_s) +
-           profile.margin;
-  };
-  EXPECT_GE(stopped_at - lost_at, stop_after(-0.4, push) - 0.02);
-  EXPECT_LE(stopped_at - lost_at, stop_after(0.0, -1.0) + 0.02);
+  const double pushed = vehicle.gravity * 0.1 * 0.5;  // the push's own final speed, m/s
+  const double push = 0.5 * std::clamp(1.0 + reckoned_up / pushed, 0.0, 1.0);
+  EXPECT_NEAR(
+      stopped_at - lost_at,
+      settings().mocap_stale +
+          blind_touchdown_time(profile, reckoned_height, vehicle.gravity,
+                               vehicle.drag.z() / vehicle.mass, 0.04, reckoned_up, 0.0, push) +
+          profile.margin,
+      0.05);
   EXPECT_EQ(h.pipeline.stats().last_fault, flight::Fault::kBlindDescentEnded);
 }
 
@@ -349,17 +362,25 @@ TEST(Failsafes, ThePositionIsNeverExtrapolatedBeyondTheLimit) {
     p[2] += 0.02;
     h.steady(p, 1);
   }
+  double blind_since = -1.0;
   for (int i = 0; i < 300; ++i, h.t += 0.01) {
     const control::AttitudeCommand sp = h.pipeline.tick(h.t);
     EXPECT_LE(std::abs(sp.roll), 1e-3 * kDegree);
     EXPECT_LE(std::abs(sp.pitch), 1e-3 * kDegree);
     if (h.pipeline.state() == State::kBlindDescent) {
-      // The loop's commands, carried on from 2 m/s up, had it falling when the descent began:
-      // a descent is braked above the hover, by the profile's share and no more.
-      EXPECT_LE(sp.thrust,
-                BlindDescentProfile{}.descent_brake_fraction * hover_thrust(settings()) + 1e-9);
+      if (blind_since < 0.0) blind_since = h.t;
+      // The commands the loop sent through the gap (the least thrust, for a quad 0.2 m over
+      // its reference and climbing at 2 m/s) carried the climb over into a fall of about
+      // 0.6 m/s: a descent may be braked above the hover, by the profile's share, and only
+      // for as long as braking 0.6 m/s to the push's speed takes (about 50 ms); never a climb.
+      const double since = h.t - blind_since;
+      EXPECT_LE(sp.thrust, (since < 0.1 ? BlindDescentProfile{}.descent_brake_fraction : 1.0) *
+                                   hover_thrust(settings()) +
+                               1e-9)
+          << since << " s into the descent";
     }
   }
+  EXPECT_GE(blind_since, 0.0);
   EXPECT_NE(h.pipeline.state(), State::kHovering);
 }
 

@@ -54,5 +54,41 @@ TEST(PipelineAllocation, TicksAndReplansAllocateNothing) {
   EXPECT_EQ(allocations, 0u);
 }
 
+// Mocap lost in flight: the ticks that carry the vehicle's state on through the gap, the blind
+// descent's plan and its profile to the motors' stop.
+TEST(PipelineAllocation, AMocapGapAndTheBlindDescentAllocateNothing) {
+  const PipelineSettings s = hoop::testing::shipped_settings();
+  FlightPipeline pipeline(s);
+  bool on_ground = true;
+  auto frame = [&](double t) {
+    MocapFrame f;
+    f.capture_time = t;
+    f.quad.valid = f.hoop.valid = true;
+    f.quad.position = on_ground ? Eigen::Vector3d(s.start.x(), s.start.y(), 0.0) : s.start;
+    f.hoop.position = {0, 0, 1.1};
+    return f;
+  };
+  pipeline.on_mocap(frame(0.0));
+  pipeline.on_mocap(frame(0.01));
+  ASSERT_TRUE(pipeline.command(trial::Event::kArm));
+  ASSERT_TRUE(pipeline.command(trial::Event::kTakeoff));
+  on_ground = false;
+  int i = 2;
+  for (; i < 200; ++i) {  // mocap says the quad went straight to its hover point
+    pipeline.on_mocap(frame(i * 0.01));
+    (void)pipeline.tick(i * 0.01);
+  }
+  const hoop::testing::AllocationCounter counter;
+  bool blind = false;
+  for (const int end = i + 800; i < end; ++i) {  // no frame from here on: 8 s
+    (void)pipeline.tick(i * 0.01);
+    blind = blind || pipeline.state() == trial::State::kBlindDescent;
+  }
+  const std::size_t allocations = counter.count();
+  EXPECT_TRUE(blind) << "the test must reach the blind descent";
+  EXPECT_EQ(pipeline.state(), trial::State::kEmergency) << "and run it to the motors' stop";
+  EXPECT_EQ(allocations, 0u);
+}
+
 }  // namespace
 }  // namespace hoop::flight
