@@ -1,6 +1,7 @@
 # Every benchmark builds into one executable, hoop_bench; `tools/dev bench` runs it.
 find_package(benchmark REQUIRED)
 add_executable(hoop_bench
+  core/dead_reckoning_bench.cpp
   core/model_bench.cpp
   core/slq_bench.cpp
   daemon/control_tick_bench.cpp
